@@ -1,0 +1,106 @@
+"""Fast Downward, from the ``up-fast-downward`` wheel: the strong planner.
+
+It runs as a subprocess on PDDL files we write (about 100-150 ms per call, nearly all process
+start and the Python translator: measured-dependencies §5). The timeout is enforced by killing the
+process group. Install with ``pip install 'surmount[fast-downward]'``.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from surmount.errors import MissingDependencyError
+from surmount.planning.base import Planner, PlanResult, PlanStats, PlanStatus
+from surmount.symbolic.pddl_io import domain_to_pddl, task_to_pddl
+from surmount.symbolic.structs import Task
+
+# (driver options before the files, planner options after them)
+ALIASES = {
+    "lama-first": (["--alias", "lama-first"], []),
+    "gbf-ff": ([], ["--search", "lazy_greedy([ff()], preferred=[ff()])"]),
+    "astar-lmcut": ([], ["--search", "astar(lmcut())"]),
+}
+
+_UNSOLVABLE = {10, 11}
+_TIMEOUT = {21, 23, 24}
+
+
+def fast_downward_script() -> Path:
+    """Path of the ``fast-downward.py`` driver inside the installed wheel."""
+    try:
+        import up_fast_downward
+    except ImportError:
+        raise MissingDependencyError("Fast Downward (up-fast-downward)", "fast-downward") from None
+    script = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
+    if not script.is_file():
+        raise MissingDependencyError(f"the Fast Downward driver ({script})", "fast-downward")
+    return script
+
+
+class FastDownwardPlanner(Planner):
+    """Fast Downward with a named configuration (``lama-first`` by default)."""
+
+    name = "fast-downward"
+
+    def __init__(self, timeout_s: float = 30.0, config: str = "lama-first"):
+        super().__init__(timeout_s)
+        if config not in ALIASES:
+            from surmount.errors import UnknownNameError
+
+            raise UnknownNameError("Fast Downward configuration", config, ALIASES)
+        self.config = config
+        self.script = fast_downward_script()
+
+    def _solve(self, task: Task, timeout_s: float, start: float) -> PlanResult:
+        with tempfile.TemporaryDirectory(prefix="surmount-fd-") as tmp:
+            d, p, plan_file = Path(tmp, "domain.pddl"), Path(tmp, "problem.pddl"), Path(tmp, "plan")
+            d.write_text(domain_to_pddl(task.domain))
+            p.write_text(task_to_pddl(task))
+            before, after = ALIASES[self.config]
+            cmd = [sys.executable, str(self.script), *before, "--plan-file", str(plan_file), str(d), str(p), *after]
+            proc = subprocess.Popen(cmd, cwd=tmp, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
+            try:
+                out, _ = proc.communicate(timeout=max(0.0, timeout_s - (time.perf_counter() - start)))
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.communicate()
+                return PlanResult(PlanStatus.TIMEOUT, (), self._stats(start), f"no plan within {timeout_s:g} s")
+            stats = self._stats(start, _expanded(out))
+            if proc.returncode == 0 and plan_file.is_file():
+                return PlanResult(PlanStatus.SOLVED, self._read_plan(task, plan_file), stats)
+            if proc.returncode in _UNSOLVABLE:
+                return PlanResult(PlanStatus.UNSOLVABLE, (), stats, "Fast Downward proved the task unsolvable")
+            if proc.returncode in _TIMEOUT:
+                return PlanResult(PlanStatus.TIMEOUT, (), stats, "Fast Downward ran out of time")
+            tail = " | ".join(out.strip().splitlines()[-3:])
+            return PlanResult(PlanStatus.ERROR, (), stats, f"Fast Downward exit code {proc.returncode}: {tail}")
+
+    def _stats(self, start: float, expanded: int | None = None) -> PlanStats:
+        return PlanStats(self.name, time.perf_counter() - start, expanded)
+
+    @staticmethod
+    def _read_plan(task: Task, plan_file: Path):
+        steps = []
+        for line in plan_file.read_text().splitlines():
+            line = line.strip()
+            if not line or line.startswith(";"):
+                continue
+            name, *args = line.strip("()").split()
+            steps.append(task.ground_operator(name, *args))
+        return tuple(steps)
+
+
+def _expanded(output: str) -> int | None:
+    for line in output.splitlines():
+        if "Expanded " in line and "state" in line:
+            try:
+                return int(line.split("Expanded ")[1].split()[0])
+            except ValueError:
+                return None
+    return None

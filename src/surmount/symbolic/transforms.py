@@ -1,0 +1,59 @@
+"""Task transformations used when an operator fails: the restricted domain of prior-work-notes §5.3."""
+
+from __future__ import annotations
+
+from surmount.errors import ValidationError
+from surmount.symbolic.structs import Domain, LiftedAtom, LiftedOperator, Object, Task, Type, Variable
+
+
+def restrict(task: Task, operator: str, first_argument: str) -> Task:
+    """Forbid ``operator`` when its first argument is ``first_argument``; everything else stays.
+
+    As in the original system (§5.3): the operator's first parameter gets a new subtype
+    ``<type>_except_<arg>`` of its type and every other object of that type is re-typed to it, so
+    the planner can no longer apply the operator with that first argument while every other
+    operator (whose parameters keep the parent type) is unaffected. Objects compare by name, so
+    states and goals of the original task stay valid for the restricted one. Restrictions compose.
+    """
+    op = task.domain.operator(operator)
+    if not op.parameters:
+        raise ValidationError(f"operator {op.name!r} has no parameters to restrict")
+    banned = task.object(first_argument)
+    param = op.parameters[0]
+    if any(t.name.endswith(f"_except_{banned.name}") for t in param.type.ancestors()):
+        return task  # an earlier restriction already excludes it
+    if not banned.type.is_subtype_of(param.type):
+        raise ValidationError(f"{banned} (a {banned.type}) can never be the first argument of {op.signature()}")
+    sub = Type(f"{param.type.name}_except_{banned.name}", param.type)
+    if sub.name in {t.name for t in task.domain.types}:
+        return task  # already restricted the same way
+    retype = {o.name: Object(o.name, sub) for o in task.all_objects if o.type == param.type and o != banned}
+
+    def move(term):
+        return retype.get(term.name, term) if isinstance(term, Object) else term
+
+    def fix_op(o: LiftedOperator) -> LiftedOperator:
+        mapping: dict = {}
+        params = o.parameters
+        if o.name == op.name:
+            params = (Variable(param.name, sub), *params[1:])
+            mapping = {param: params[0]}
+
+        def remap(a: LiftedAtom) -> LiftedAtom:
+            return LiftedAtom(a.predicate, tuple(mapping.get(t, move(t)) for t in a.terms))
+
+        pre = type(o.precondition)(
+            frozenset(map(remap, o.precondition.positive)), frozenset(map(remap, o.precondition.negative))
+        )
+        return LiftedOperator(
+            o.name, params, pre, frozenset(map(remap, o.add_effects)), frozenset(map(remap, o.delete_effects)), o.cost
+        )
+
+    domain = Domain(
+        task.domain.name,
+        (*task.domain.types, sub),
+        task.domain.predicates,
+        tuple(fix_op(o) for o in task.domain.operators),
+        tuple(move(c) for c in task.domain.constants),
+    )
+    return Task(domain, tuple(move(o) for o in task.objects), task.init, task.goal, task.name)

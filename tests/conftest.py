@@ -1,0 +1,40 @@
+"""Shared fixtures: torch single-threaded (2 threads collapse under contention), fixture paths."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("MUJOCO_GL", "osmesa")
+
+FIXTURES = Path(__file__).parent / "fixtures"
+IPC = FIXTURES / "ipc"
+PICKPLACE_DIR = Path(__file__).parents[1] / "src" / "surmount" / "envs" / "pickplace"
+
+
+def pytest_configure(config):
+    try:
+        import torch
+
+        torch.set_num_threads(1)
+    except ImportError:  # the symbolic tests do not need torch
+        pass
+
+
+@pytest.fixture
+def pickplace_task():
+    from surmount.symbolic import read_task
+
+    return read_task(PICKPLACE_DIR / "domain.pddl", PICKPLACE_DIR / "problem.pddl")
+
+
+def ipc_cases() -> list[tuple[Path, Path]]:
+    """(domain, problem) pairs of every IPC fixture."""
+    out = []
+    for d in sorted(IPC.iterdir()):
+        if d.is_dir():
+            out += [(d / "domain.pddl", p) for p in sorted(d.glob("p*.pddl"))]
+    return out
