@@ -8,7 +8,6 @@ from pathlib import Path
 import pytest
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-os.environ.setdefault("MUJOCO_GL", "osmesa")
 
 FIXTURES = Path(__file__).parent / "fixtures"
 IPC = FIXTURES / "ipc"
@@ -38,3 +37,21 @@ def ipc_cases() -> list[tuple[Path, Path]]:
         if d.is_dir():
             out += [(d / "domain.pddl", p) for p in sorted(d.glob("p*.pddl"))]
     return out
+
+
+@pytest.fixture(scope="session")
+def world():
+    """One real Pick&Place world for the session (building one costs ~2 s); reset it yourself."""
+    from surmount.envs.pickplace.world import PickPlaceWorld
+
+    w = PickPlaceWorld(seed=0)
+    yield w
+    w.close()
+
+
+@pytest.fixture
+def clean_world(world):
+    """The session world with its pre-novelty layout restored after the test."""
+    layout = world.env.layout
+    yield world
+    world.env.set_layout(layout)

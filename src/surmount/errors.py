@@ -29,7 +29,7 @@ class UnknownNameError(SurmountError, KeyError):
         super().__init__(self.__str__())
 
     def __str__(self) -> str:
-        return f"unknown {self.kind} {self.name!r}{did_you_mean(self.name, self.known)}; known: {', '.join(self.known) or '(none)'}"
+        return f"unknown {self.kind} {self.name!r}{did_you_mean(self.name, self.known)} Known: {', '.join(self.known) or '(none)'}"
 
 
 class ConfigError(SurmountError, ValueError):
@@ -60,4 +60,4 @@ def did_you_mean(name: str, known: Iterable[str]) -> str:
     """Return ``"; did you mean 'X'?"`` for the closest known name, or an empty string."""
     lowered = {k.lower(): k for k in known}
     close = difflib.get_close_matches(name.lower(), list(lowered), n=1, cutoff=0.5)
-    return f"; did you mean {lowered[close[0]]!r}?" if close else ""
+    return f"; did you mean {lowered[close[0]]!r}?" if close else "."

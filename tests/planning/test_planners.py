@@ -30,7 +30,11 @@ def test_fast_downward_plans_apply_and_reach_goal(domain_file, problem_file):
 
 def test_pickplace_plan(pickplace_task):
     result = make_planner().solve(pickplace_task)
-    assert result.lines() == ["(pick can pick gripper)", "(move pick drop gripper)", "(drop can drop gripper)"]
+    assert result.lines() == [
+        "(pick can pick gripper)",
+        "(move pick drop gripper)",
+        "(drop can drop gripper)",
+    ]
 
 
 @pytest.mark.parametrize("name", ["pyperplan", pytest.param("fast-downward", marks=pytest.mark.integration)])

@@ -16,7 +16,11 @@ def test_static_pruning_on_depot():
     statics = {p.name for p in static_predicates(task)}
     assert {"truck", "hoist", "place"} <= statics
     for op in ground_task(task):
-        assert op.precondition.positive - {a for a in op.precondition.positive if a.predicate.name not in statics} <= task.init.atoms
+        assert (
+            op.precondition.positive
+            - {a for a in op.precondition.positive if a.predicate.name not in statics}
+            <= task.init.atoms
+        )
 
 
 def test_restrict_forbids_only_that_first_argument(pickplace_task):
@@ -37,7 +41,10 @@ def test_restrict_composes(pickplace_task):
 
 
 def test_ground_plan_validation(pickplace_task):
-    plan = [pickplace_task.ground_operator(*s.split()) for s in ("pick can pick gripper", "move pick drop gripper", "drop can drop gripper")]
+    plan = [
+        pickplace_task.ground_operator(*s.split())
+        for s in ("pick can pick gripper", "move pick drop gripper", "drop can drop gripper")
+    ]
     assert validate_plan(pickplace_task, plan) == (True, "valid")
     ok, why = validate_plan(pickplace_task, plan[1:])
     assert not ok and "step 2" in why

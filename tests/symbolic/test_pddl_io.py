@@ -3,7 +3,14 @@ import hashlib
 import pytest
 
 from surmount.errors import PDDLError
-from surmount.symbolic import domain_to_pddl, parse_domain, parse_problem, read_domain, read_task, task_to_pddl
+from surmount.symbolic import (
+    domain_to_pddl,
+    parse_domain,
+    parse_problem,
+    read_domain,
+    read_task,
+    task_to_pddl,
+)
 from tests.conftest import IPC, PICKPLACE_DIR, ipc_cases
 
 
@@ -13,7 +20,11 @@ def test_fixtures_are_unmodified_copies():
         assert hashlib.sha256((IPC / name).read_bytes()).hexdigest() == digest, name
 
 
-@pytest.mark.parametrize("domain_file,problem_file", ipc_cases() + [(PICKPLACE_DIR / "domain.pddl", PICKPLACE_DIR / "problem.pddl")], ids=str)
+@pytest.mark.parametrize(
+    "domain_file,problem_file",
+    ipc_cases() + [(PICKPLACE_DIR / "domain.pddl", PICKPLACE_DIR / "problem.pddl")],
+    ids=str,
+)
 def test_round_trip(domain_file, problem_file):
     domain = read_domain(domain_file)
     task = read_task(domain, problem_file)
@@ -38,7 +49,9 @@ def test_untyped_domain_reads_as_object():
 
 def test_syntax_error_names_file_and_line(tmp_path):
     bad = tmp_path / "bad.pddl"
-    bad.write_text("(define (domain x)\n  (:predicates (p ?a))\n  (:action a :parameters (?a) :precondition (and (p ?a) :effect (p ?a)))\n")
+    bad.write_text(
+        "(define (domain x)\n  (:predicates (p ?a))\n  (:action a :parameters (?a) :precondition (and (p ?a) :effect (p ?a)))\n"
+    )
     with pytest.raises(PDDLError) as err:
         read_domain(bad)
     assert err.value.path == str(bad) and err.value.line == 3
@@ -47,7 +60,9 @@ def test_syntax_error_names_file_and_line(tmp_path):
 
 def test_undeclared_predicate_is_reported_with_line(tmp_path):
     bad = tmp_path / "bad.pddl"
-    bad.write_text("(define (domain x)\n  (:predicates (p ?a))\n  (:action a :parameters (?a)\n   :precondition (q ?a) :effect (p ?a)))\n")
+    bad.write_text(
+        "(define (domain x)\n  (:predicates (p ?a))\n  (:action a :parameters (?a)\n   :precondition (q ?a) :effect (p ?a)))\n"
+    )
     with pytest.raises(PDDLError, match="undeclared predicate 'q'") as err:
         read_domain(bad)
     assert err.value.line == 4
@@ -55,7 +70,9 @@ def test_undeclared_predicate_is_reported_with_line(tmp_path):
 
 def test_unsupported_feature_is_rejected(tmp_path):
     bad = tmp_path / "bad.pddl"
-    bad.write_text("(define (domain x) (:requirements :disjunctive-preconditions)\n (:predicates (p) (q))\n (:action a :parameters () :precondition (or (p) (q)) :effect (p)))\n")
+    bad.write_text(
+        "(define (domain x) (:requirements :disjunctive-preconditions)\n (:predicates (p) (q))\n (:action a :parameters () :precondition (or (p) (q)) :effect (p)))\n"
+    )
     with pytest.raises(PDDLError, match="unsupported condition"):
         read_domain(bad)
 

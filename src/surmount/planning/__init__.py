@@ -22,7 +22,9 @@ def _fast_downward(**kw):
 
 
 PLANNERS.register("pyperplan", _pyperplan, "pyperplan in-process (GBFS + h_FF): ~1 ms per Pick&Place plan")
-PLANNERS.register("fast-downward", _fast_downward, "Fast Downward (lama-first) from the up-fast-downward wheel")
+PLANNERS.register(
+    "fast-downward", _fast_downward, "Fast Downward (lama-first) from the up-fast-downward wheel"
+)
 
 
 def make_planner(name: str = "pyperplan", *, cached: bool = True, **kwargs) -> Planner:

@@ -77,7 +77,12 @@ class Planner(ABC):
         try:
             return self._solve(task, limit, start)
         except Exception as e:  # a crash inside a planner is an outcome the agent reacts to
-            return PlanResult(PlanStatus.ERROR, (), PlanStats(self.name, time.perf_counter() - start), f"{type(e).__name__}: {e}")
+            return PlanResult(
+                PlanStatus.ERROR,
+                (),
+                PlanStats(self.name, time.perf_counter() - start),
+                f"{type(e).__name__}: {e}",
+            )
 
     @abstractmethod
     def _solve(self, task: Task, timeout_s: float, start: float) -> PlanResult: ...

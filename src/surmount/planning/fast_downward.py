@@ -63,23 +63,45 @@ class FastDownwardPlanner(Planner):
             d.write_text(domain_to_pddl(task.domain))
             p.write_text(task_to_pddl(task))
             before, after = ALIASES[self.config]
-            cmd = [sys.executable, str(self.script), *before, "--plan-file", str(plan_file), str(d), str(p), *after]
-            proc = subprocess.Popen(cmd, cwd=tmp, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
+            cmd = [
+                sys.executable,
+                str(self.script),
+                *before,
+                "--plan-file",
+                str(plan_file),
+                str(d),
+                str(p),
+                *after,
+            ]
+            proc = subprocess.Popen(
+                cmd,
+                cwd=tmp,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT,
+                text=True,
+                start_new_session=True,
+            )
             try:
                 out, _ = proc.communicate(timeout=max(0.0, timeout_s - (time.perf_counter() - start)))
             except subprocess.TimeoutExpired:
                 os.killpg(proc.pid, signal.SIGKILL)
                 proc.communicate()
-                return PlanResult(PlanStatus.TIMEOUT, (), self._stats(start), f"no plan within {timeout_s:g} s")
+                return PlanResult(
+                    PlanStatus.TIMEOUT, (), self._stats(start), f"no plan within {timeout_s:g} s"
+                )
             stats = self._stats(start, _expanded(out))
             if proc.returncode == 0 and plan_file.is_file():
                 return PlanResult(PlanStatus.SOLVED, self._read_plan(task, plan_file), stats)
             if proc.returncode in _UNSOLVABLE:
-                return PlanResult(PlanStatus.UNSOLVABLE, (), stats, "Fast Downward proved the task unsolvable")
+                return PlanResult(
+                    PlanStatus.UNSOLVABLE, (), stats, "Fast Downward proved the task unsolvable"
+                )
             if proc.returncode in _TIMEOUT:
                 return PlanResult(PlanStatus.TIMEOUT, (), stats, "Fast Downward ran out of time")
             tail = " | ".join(out.strip().splitlines()[-3:])
-            return PlanResult(PlanStatus.ERROR, (), stats, f"Fast Downward exit code {proc.returncode}: {tail}")
+            return PlanResult(
+                PlanStatus.ERROR, (), stats, f"Fast Downward exit code {proc.returncode}: {tail}"
+            )
 
     def _stats(self, start: float, expanded: int | None = None) -> PlanStats:
         return PlanStats(self.name, time.perf_counter() - start, expanded)

@@ -47,7 +47,10 @@ class PyperplanPlanner(Planner):
             names = self._search(strips)
         except _Timeout:
             return PlanResult(
-                PlanStatus.TIMEOUT, (), self._stats(start, strips, len(ops)), f"no plan within {timeout_s:g} s"
+                PlanStatus.TIMEOUT,
+                (),
+                self._stats(start, strips, len(ops)),
+                f"no plan within {timeout_s:g} s",
             )
         stats = self._stats(start, strips, len(ops))
         if names is None:
@@ -81,7 +84,8 @@ class PyperplanPlanner(Planner):
 
 
 def _to_strips(task: Task, ops: tuple[GroundOperator, ...], deadline: float):
-    from pyperplan.task import Operator, Task as StripsTask
+    from pyperplan.task import Operator
+    from pyperplan.task import Task as StripsTask
 
     class _DeadlineTask(StripsTask):
         expansions = 0
@@ -101,8 +105,12 @@ def _to_strips(task: Task, ops: tuple[GroundOperator, ...], deadline: float):
     by_name: dict[str, GroundOperator] = {}
     for op in ops:
         pre = {str(a) for a in op.precondition.positive} | {_neg(a) for a in op.precondition.negative}
-        add = {str(a) for a in op.add_effects} | {_neg(a) for a in op.delete_effects - op.add_effects if a in negated}
-        dele = {str(a) for a in op.delete_effects - op.add_effects} | {_neg(a) for a in op.add_effects if a in negated}
+        add = {str(a) for a in op.add_effects} | {
+            _neg(a) for a in op.delete_effects - op.add_effects if a in negated
+        }
+        dele = {str(a) for a in op.delete_effects - op.add_effects} | {
+            _neg(a) for a in op.add_effects if a in negated
+        }
         facts |= pre | add | dele
         name = str(op)
         by_name[name] = op

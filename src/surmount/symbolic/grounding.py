@@ -11,7 +11,16 @@ from __future__ import annotations
 from collections import defaultdict
 from collections.abc import Iterator
 
-from surmount.symbolic.structs import Atom, GroundOperator, LiftedAtom, LiftedOperator, Object, Predicate, Task, Variable
+from surmount.symbolic.structs import (
+    Atom,
+    GroundOperator,
+    LiftedAtom,
+    LiftedOperator,
+    Object,
+    Predicate,
+    Task,
+    Variable,
+)
 
 
 def static_predicates(task: Task) -> frozenset[Predicate]:
@@ -33,7 +42,9 @@ def ground_task(task: Task, *, prune_unreachable: bool = True) -> tuple[GroundOp
     return tuple(sorted(ops, key=str))
 
 
-def _ground_schema(op: LiftedOperator, task: Task, statics: frozenset[Predicate], facts) -> Iterator[GroundOperator]:
+def _ground_schema(
+    op: LiftedOperator, task: Task, statics: frozenset[Predicate], facts
+) -> Iterator[GroundOperator]:
     init = task.init.atoms
     static_pos = [a for a in op.precondition.positive if a.predicate in statics]
     static_neg = [a for a in op.precondition.negative if a.predicate in statics]

@@ -103,7 +103,9 @@ def _rename_root_type(text: str, which: int) -> str:
         if types:
             types = types.replace(types[: len("(:types")], f"(:types {_ROOT}", 1)
         else:
-            tail = re.sub(r"\((:constants|:predicates)", rf"(:types {_ROOT}) (\1", tail, count=1, flags=re.IGNORECASE)
+            tail = re.sub(
+                r"\((:constants|:predicates)", rf"(:types {_ROOT}) (\1", tail, count=1, flags=re.IGNORECASE
+            )
     return head + types + tail
 
 
@@ -161,7 +163,9 @@ class _DomainReader:
         self.types = self._types(raw.types)
 
     def _types(self, table) -> dict[str, Type]:
-        parents = {str(k).lower(): (str(v).lower() if v is not None else "object") for k, v in dict(table).items()}
+        parents = {
+            str(k).lower(): (str(v).lower() if v is not None else "object") for k, v in dict(table).items()
+        }
         parents = {k: ("object" if v == _ROOT else v) for k, v in parents.items() if k != _ROOT}
         out: dict[str, Type] = {"object": OBJECT, _ROOT: OBJECT}
 
@@ -190,7 +194,9 @@ class _DomainReader:
 
     def domain(self) -> Domain:
         raw = self.raw
-        self.constants = {str(c.name).lower(): Object(str(c.name).lower(), self.type_of(c)) for c in raw.constants}
+        self.constants = {
+            str(c.name).lower(): Object(str(c.name).lower(), self.type_of(c)) for c in raw.constants
+        }
         self.predicates = {
             str(p.name).lower(): Predicate(str(p.name).lower(), tuple(self.type_of(t) for t in p.terms))
             for p in raw.predicates
@@ -211,7 +217,12 @@ class _DomainReader:
         pos, neg = _literals(action.precondition, lambda a: self._atom(a, scope, where), where)
         add, dele, cost = _effects(action.effect, lambda a: self._atom(a, scope, where), where)
         return LiftedOperator(
-            str(action.name).lower(), params, Conjunction(frozenset(pos), frozenset(neg)), frozenset(add), frozenset(dele), cost
+            str(action.name).lower(),
+            params,
+            Conjunction(frozenset(pos), frozenset(neg)),
+            frozenset(add),
+            frozenset(dele),
+            cost,
         )
 
     def _atom(self, raw, scope, where: str) -> LiftedAtom:
@@ -291,7 +302,11 @@ def _problem(raw, domain: Domain, source: str | None, text: str) -> Task:
         tags = sorted(str(t).lower() for t in c.type_tags)
         tname = tags[0] if tags and tags[0] != _ROOT else "object"
         if tname not in reader_types:
-            raise PDDLError(f"object {str(c.name).lower()!r} has undeclared type {tname!r}", source, _line_of(text, f"'{c.name}'"))
+            raise PDDLError(
+                f"object {str(c.name).lower()!r} has undeclared type {tname!r}",
+                source,
+                _line_of(text, f"'{c.name}'"),
+            )
         objects[str(c.name).lower()] = Object(str(c.name).lower(), reader_types[tname])
 
     def atom(rawp) -> Atom:
@@ -301,7 +316,9 @@ def _problem(raw, domain: Domain, source: str | None, text: str) -> Task:
         for t in rawp.terms:
             tname = str(t.name).lower()
             if tname not in objects:
-                raise PDDLError(f"undeclared object {tname!r} in ({name} ...)", source, _line_of(text, f"'{tname}'"))
+                raise PDDLError(
+                    f"undeclared object {tname!r} in ({name} ...)", source, _line_of(text, f"'{tname}'")
+                )
             args.append(objects[tname])
         return pred(*args)
 
@@ -338,7 +355,8 @@ def domain_to_pddl(domain: Domain) -> str:
         requirements=_requirements(domain, None),
         # Parents are written explicitly ("- object"): the formatter otherwise merges an untyped
         # term into the next typed group, which changes its type.
-        types={t.name: t.parent.name if t.parent else None for t in domain.types if t.name != "object"} or None,
+        types={t.name: t.parent.name if t.parent else None for t in domain.types if t.name != "object"}
+        or None,
         constants=[_raw_constant(c, typed) for c in domain.constants],
         predicates=[_raw_predicate_decl(p, typed) for p in domain.predicates],
         functions=functions,
@@ -383,7 +401,9 @@ def _requirements(domain: Domain, task: Task | None):
     reqs = {R.STRIPS}
     if any(t.name != "object" for t in domain.types):
         reqs.add(R.TYPING)
-    negative = any(op.precondition.negative for op in domain.operators) or (task is not None and task.goal.negative)
+    negative = any(op.precondition.negative for op in domain.operators) or (
+        task is not None and task.goal.negative
+    )
     if negative:
         reqs.add(R.NEG_PRECONDITION)
     if domain.uses_costs:
@@ -432,7 +452,9 @@ def _raw_atom(a: Atom | LiftedAtom, typed: bool):
 def _raw_conjunction(c: Conjunction, typed: bool):
     from pddl.logic.base import And, Not
 
-    parts = [_raw_atom(a, typed) for a in sorted(c.positive)] + [Not(_raw_atom(a, typed)) for a in sorted(c.negative)]
+    parts = [_raw_atom(a, typed) for a in sorted(c.positive)] + [
+        Not(_raw_atom(a, typed)) for a in sorted(c.negative)
+    ]
     return parts[0] if len(parts) == 1 else And(*parts)
 
 

@@ -17,8 +17,15 @@ from surmount.errors import UnknownNameError, ValidationError
 
 
 def _check_name(name: str, kind: str) -> None:
-    if not isinstance(name, str) or not name or any(c.isspace() or c in "()?;" for c in name) or name != name.lower():
-        raise ValidationError(f"{kind} name {name!r} must be a non-empty lower-case PDDL name without spaces or ()?;")
+    if (
+        not isinstance(name, str)
+        or not name
+        or any(c.isspace() or c in "()?;" for c in name)
+        or name != name.lower()
+    ):
+        raise ValidationError(
+            f"{kind} name {name!r} must be a non-empty lower-case PDDL name without spaces or ()?;"
+        )
 
 
 @dataclass(frozen=True, order=True)
@@ -281,7 +288,9 @@ class LiftedOperator:
         params = set(self.parameters)
         for atom in self._all_atoms():
             for term in atom.variables - params:
-                raise ValidationError(f"operator {self.name!r} uses {term.name} in {atom}, which is not a parameter")
+                raise ValidationError(
+                    f"operator {self.name!r} uses {term.name} in {atom}, which is not a parameter"
+                )
         if self.cost is not None and self.cost < 0:
             raise ValidationError(f"operator {self.name!r} has a negative cost {self.cost}")
 
@@ -367,7 +376,11 @@ class GroundOperator:
         return hash((self.lifted.name, self.objects))
 
     def __eq__(self, other: object) -> bool:
-        return isinstance(other, GroundOperator) and self.lifted == other.lifted and self.objects == other.objects
+        return (
+            isinstance(other, GroundOperator)
+            and self.lifted == other.lifted
+            and self.objects == other.objects
+        )
 
 
 def _by_name(items: Iterable, kind: str) -> dict:
@@ -413,7 +426,9 @@ class Domain:
         for op in self.operators:
             for p in op.parameters:
                 if p.type.name not in type_table:
-                    raise ValidationError(f"operator {op.name!r}: parameter {p} has undeclared type {p.type.name!r}")
+                    raise ValidationError(
+                        f"operator {op.name!r}: parameter {p} has undeclared type {p.type.name!r}"
+                    )
             for pred in op.predicates():
                 if preds.get(pred.name) != pred:
                     raise ValidationError(
@@ -517,7 +532,9 @@ class Task:
         return Task(self.domain, self.objects, state, self.goal, self.name)
 
     def with_domain(self, domain: Domain, objects: Iterable[Object] | None = None) -> Task:
-        return Task(domain, tuple(self.objects if objects is None else objects), self.init, self.goal, self.name)
+        return Task(
+            domain, tuple(self.objects if objects is None else objects), self.init, self.goal, self.name
+        )
 
     def ground_operator(self, name: str, *object_names: str) -> GroundOperator:
         """Ground an operator by names: ``task.ground_operator("move", "pick", "drop", "gripper")``."""

@@ -23,7 +23,9 @@ def restrict(task: Task, operator: str, first_argument: str) -> Task:
     if any(t.name.endswith(f"_except_{banned.name}") for t in param.type.ancestors()):
         return task  # an earlier restriction already excludes it
     if not banned.type.is_subtype_of(param.type):
-        raise ValidationError(f"{banned} (a {banned.type}) can never be the first argument of {op.signature()}")
+        raise ValidationError(
+            f"{banned} (a {banned.type}) can never be the first argument of {op.signature()}"
+        )
     sub = Type(f"{param.type.name}_except_{banned.name}", param.type)
     if sub.name in {t.name for t in task.domain.types}:
         return task  # already restricted the same way
@@ -46,7 +48,12 @@ def restrict(task: Task, operator: str, first_argument: str) -> Task:
             frozenset(map(remap, o.precondition.positive)), frozenset(map(remap, o.precondition.negative))
         )
         return LiftedOperator(
-            o.name, params, pre, frozenset(map(remap, o.add_effects)), frozenset(map(remap, o.delete_effects)), o.cost
+            o.name,
+            params,
+            pre,
+            frozenset(map(remap, o.add_effects)),
+            frozenset(map(remap, o.delete_effects)),
+            o.cost,
         )
 
     domain = Domain(

@@ -13,8 +13,7 @@
     (picked_up ?obj - object)
     (over ?g - gripper ?obj - object)
     (at_grab_level ?g - gripper ?obj - object)
-    (open ?obj - object)
-    (open_gripper ?g - gripper)
+    (open ?obj - object) ; the gripper or the door
     (locked ?obj - object)
     (door_collision)
     (dropped_off)

@@ -3,5 +3,5 @@
 ; agent adds what its detector reports at the start of each episode.
 (define (problem pickplace-can)
   (:domain pickplace)
-  (:init (at can pick) (at_gripper gripper pick) (open_gripper gripper))
+  (:init (at can pick) (at_gripper gripper pick) (open gripper))
   (:goal (and (at can drop) (not (picked_up can)))))

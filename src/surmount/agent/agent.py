@@ -1,0 +1,198 @@
+"""The plan-execute-monitor agent (prior-work-notes §1.3).
+
+detect → plan → execute operator by operator → monitor the expected effects. When every executor
+of an operator fails, the agent records an **impasse** (the operator, its arguments, the symbolic
+state before and after, every executor tried), tells its impasse handler (the learner, if any),
+and re-plans in the domain restricted so that the failed operator cannot be applied with that
+first argument (§5.3). Every decision is an event.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from surmount.agent.events import EventLog
+from surmount.executors.base import ExecutorLibrary, ExecutorResult
+from surmount.planning.base import Planner, PlanResult
+from surmount.symbolic.structs import GroundOperator, State, Task
+from surmount.symbolic.transforms import restrict
+from surmount.world import World
+
+
+@dataclass(frozen=True)
+class AgentConfig:
+    """How the agent plans and re-plans."""
+
+    planner: str = "pyperplan"
+    """Planner name: pyperplan or fast-downward."""
+    planner_timeout_s: float = 10.0
+    max_replans: int = 3
+    """Re-plans per episode (after an impasse or when the goal does not hold at the plan's end)."""
+    use_prior_facts: bool = True
+    """Plan the first step from the problem's initial facts joined with what the detector sees
+    (as the original did): prior knowledge of the scene survives a blinded detector."""
+
+
+@dataclass(frozen=True)
+class Impasse:
+    """Every executor of ``operator`` failed in ``state_before``."""
+
+    operator: GroundOperator
+    state_before: State
+    state_after: State
+    tried: tuple[ExecutorResult, ...]
+    step: int
+
+    def to_json(self) -> dict:
+        return {
+            "operator": str(self.operator),
+            "operator_name": self.operator.name,
+            "arguments": [o.name for o in self.operator.objects],
+            "state_before": self.state_before.literals(),
+            "state_after": self.state_after.literals(),
+            "tried": [r.to_json() for r in self.tried],
+            "step": self.step,
+        }
+
+
+@dataclass
+class EpisodeResult:
+    """The outcome of one episode."""
+
+    episode: int
+    seed: int | None
+    success: bool
+    steps: int
+    wall_s: float
+    impasses: list[Impasse] = field(default_factory=list)
+    executed: list[ExecutorResult] = field(default_factory=list)
+    plans: int = 0
+    reason: str = ""
+
+    def operator_success(self, operator: str) -> bool | None:
+        """Whether ``operator`` succeeded when it was last tried (None if never tried)."""
+        tried = [r for r in self.executed if r.operator.strip("(").split()[0] == operator]
+        return None if not tried else tried[-1].succeeded
+
+
+ImpasseHandler = Callable[[Impasse, "PlanningAgent"], None]
+
+
+class PlanningAgent:
+    """Plans with ``planner`` and acts through ``library`` in ``world``."""
+
+    def __init__(
+        self,
+        world: World,
+        library: ExecutorLibrary,
+        planner: Planner,
+        config: AgentConfig | None = None,
+        events: EventLog | None = None,
+        novelty_patterns: frozenset[str] = frozenset(),
+        on_impasse: ImpasseHandler | None = None,
+    ):
+        self.world = world
+        self.library = library
+        self.planner = planner
+        self.config = config or AgentConfig()
+        self.events = events or EventLog(None)
+        self.novelty_patterns = novelty_patterns
+        self.on_impasse = on_impasse
+
+    # ------------------------------------------------------------------ episode
+
+    def run_episode(self, episode: int = 0, seed: int | None = None) -> EpisodeResult:
+        """Reset the world and try to reach the task goal."""
+        start = time.perf_counter()
+        self.world.reset(seed)
+        self.events.context(episode=episode)
+        self.events.emit("episode_start", seed=seed, novelty_patterns=sorted(self.novelty_patterns))
+        result = EpisodeResult(episode, seed, False, 0, 0.0)
+        state = self.world.detect()
+        if self.config.use_prior_facts:
+            state = state.union(self.world.task.init.atoms)
+        result.reason = self._pursue(self.world.task, state, result)
+        result.success = self.world.task.goal_reached(self.world.detect())
+        result.steps = self.world.steps
+        result.wall_s = time.perf_counter() - start
+        self.events.emit(
+            "episode_end",
+            success=result.success,
+            steps=result.steps,
+            reason=result.reason,
+            impasses=[str(i.operator) for i in result.impasses],
+            info=self.world.info(),
+        )
+        return result
+
+    def _pursue(self, task: Task, state: State, result: EpisodeResult) -> str:
+        replans = 0
+        while True:
+            plan = self._plan(task.with_init(state), result, "initial" if result.plans == 0 else "replan")
+            if not plan.solved:
+                return f"no plan ({plan.status.value})"
+            impasse = self._execute(plan.plan, task, result)
+            if self.world.task.goal_reached(self.world.detect()):
+                return "goal reached"
+            if self.world.time_up:
+                return "episode time limit"
+            if replans >= self.config.max_replans:
+                return "re-plan budget spent"
+            replans += 1
+            if impasse is not None:
+                op = impasse.operator
+                task = restrict(task, op.name, op.objects[0].name) if op.objects else task
+                self.events.emit(
+                    "restrict", operator=op.name, first_argument=op.objects[0].name if op.objects else None
+                )
+            state = self.world.detect()
+
+    def _plan(self, task: Task, result: EpisodeResult, why: str) -> PlanResult:
+        plan = self.planner.solve(task, self.config.planner_timeout_s)
+        result.plans += 1
+        self.events.emit(
+            "plan",
+            why=why,
+            status=plan.status.value,
+            plan=plan.lines(),
+            state=task.init.literals(),
+            planner=plan.stats.planner,
+            time_s=round(plan.stats.time_s, 6),
+            cached=plan.stats.cached,
+            message=plan.message,
+        )
+        return plan
+
+    def _execute(self, plan: tuple[GroundOperator, ...], task: Task, result: EpisodeResult) -> Impasse | None:
+        """Execute ``plan``; return the impasse that stopped it, if any."""
+        for planned in plan:
+            # Plans of a restricted task name re-typed objects; act with the base task's operator.
+            op = self.world.task.ground_operator(planned.name, *(o.name for o in planned.objects))
+            before = self.world.detect()
+            beta = self.world.expected_effects(op)
+            tried: list[ExecutorResult] = []
+            candidates = self.library.candidates(op.name, before, self.novelty_patterns)
+            self.events.emit(
+                "operator_start",
+                operator=str(op),
+                expected=beta.literals(),
+                candidates=[x.name for x in candidates],
+            )
+            for executor in candidates:
+                r = executor.execute(self.world, op, beta)
+                tried.append(r)
+                result.executed.append(r)
+                self.events.emit("executor", **r.to_json(), step=self.world.steps)
+                if r.succeeded or self.world.time_up:
+                    break
+            if tried and tried[-1].succeeded:
+                continue
+            impasse = Impasse(op, before, self.world.detect(), tuple(tried), self.world.steps)
+            result.impasses.append(impasse)
+            self.events.emit("impasse", **impasse.to_json())
+            if self.on_impasse is not None:
+                self.on_impasse(impasse, self)
+            return impasse
+        return None

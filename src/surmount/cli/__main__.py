@@ -1,0 +1,5 @@
+import sys
+
+from surmount.cli.main import main
+
+sys.exit(main())

@@ -1,0 +1,45 @@
+"""Listings: ``surmount envs``."""
+
+from __future__ import annotations
+
+
+def add_envs_parser(sub) -> None:
+    p = sub.add_parser(
+        "envs",
+        help="list the environments",
+        description="List the agent environments (for `surmount run --env`) and the registered Gymnasium ids.",
+    )
+    p.set_defaults(func=envs)
+
+
+def envs(args) -> int:
+    from surmount.envs import ENVIRONMENTS
+    from surmount.envs.families import FAMILIES
+
+    print("Agent environments (surmount run --env NAME):")
+    for name in FAMILIES.names():
+        print(f"  {name:<34} {FAMILIES.description(name)}")
+    print("\nGymnasium environments (gymnasium.make(ID) after `import surmount`):")
+    for env_id, (_, desc) in ENVIRONMENTS.items():
+        print(f"  {env_id:<34} {desc}")
+    return 0
+
+
+def add_novelties_parser(sub) -> None:
+    p = sub.add_parser(
+        "novelties",
+        help="list the registered novelties",
+        description="List every registered novelty with a one-line description.",
+    )
+    p.set_defaults(func=novelties)
+
+
+def novelties(args) -> int:
+    from surmount.novelties import NOVELTIES
+
+    for name in NOVELTIES.names():
+        cls = NOVELTIES.get(name)
+        scope = "local" if cls.local else "global"
+        print(f"  {name:<10} {NOVELTIES.description(name)}  [{scope}; breaks {', '.join(cls.breaks) or '?'}]")
+    print("\nCompose with '+', e.g. --novelty Obstacle+Lightoff.")
+    return 0

@@ -1,0 +1,81 @@
+"""The ``surmount`` command line.
+
+Bad input (a wrong name, file, key or value) gets one line on stderr saying what was wrong and
+what is accepted, and exit code 2; no traceback reaches the user for it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+from surmount.errors import SurmountError
+
+COMMANDS = {
+    "run": "surmount.cli.run:add_parser",
+    "plan": "surmount.cli.plan:add_parser",
+    "envs": "surmount.cli.listing:add_envs_parser",
+    "novelties": "surmount.cli.listing:add_novelties_parser",
+    "render": "surmount.cli.render:add_parser",
+}
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):  # argparse's own errors: one line, exit 2
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="surmount",
+        description="Break task impasses quickly: neuro-symbolic planning and learning for open-world robotics.",
+    )
+    parser.add_argument("--version", action="version", version=_version())
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    import importlib
+
+    for spec in COMMANDS.values():
+        module, fn = spec.split(":")
+        getattr(importlib.import_module(module), fn)(sub)
+    return parser
+
+
+def _version() -> str:
+    from surmount import __version__
+
+    return f"surmount {__version__}"
+
+
+def main(argv: list[str] | None = None) -> int:
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    argv = sys.argv[1:] if argv is None else argv
+    parser = build_parser()
+    if argv and not argv[0].startswith("-") and argv[0] not in parser._subparsers._group_actions[0].choices:  # type: ignore[union-attr]
+        from surmount.errors import did_you_mean
+
+        known = list(COMMANDS)
+        print(
+            f"surmount: error: unknown command {argv[0]!r}{did_you_mean(argv[0], known)} Commands: {', '.join(known)}",
+            file=sys.stderr,
+        )
+        return 2
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:  # argparse's own errors and --help/--version
+        return int(e.code or 0)
+    if args.command is None:
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except SurmountError as e:
+        print(f"surmount {args.command}: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("interrupted; rerun the same command to resume", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

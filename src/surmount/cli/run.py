@@ -1,0 +1,305 @@
+"""``surmount run``: run the planning agent for N episodes and summarise them.
+
+Writes ``DIR/config.yaml`` (fully resolved), ``DIR/events.jsonl`` (every decision),
+``DIR/episodes.jsonl`` (one line per finished episode) and ``DIR/summary.json``. Rerunning the same
+command on a killed run resumes after its last finished episode; a finished run is not re-run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from surmount.agent import AgentConfig, EventLog, PlanningAgent
+from surmount.config import dump_yaml, from_dict, load_yaml, to_dict
+from surmount.errors import ConfigError, ValidationError
+from surmount.io import JsonLines, atomic_write_json, read_jsonl
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    """Everything that determines a ``surmount run``."""
+
+    env: str = "PickPlaceCan"
+    episodes: int = 50
+    seed: int = 0
+    """Episode ``i`` is seeded with ``seed + i``."""
+    novelty: str | None = None
+    inject_at: int = 0
+    """Episode index at which the novelty is injected (0: from the start)."""
+    agent: AgentConfig = field(default_factory=AgentConfig)
+    world: dict[str, Any] = field(default_factory=dict)
+    """Simulator settings of the environment family (e.g. robot, horizon)."""
+
+    def __post_init__(self) -> None:
+        if self.episodes <= 0:
+            raise ValidationError(f"--episodes must be > 0, got {self.episodes}")
+        if self.inject_at < 0:
+            raise ValidationError(f"--inject-at must be >= 0, got {self.inject_at}")
+        if self.inject_at and not self.novelty:
+            raise ValidationError("--inject-at needs --novelty")
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "run",
+        help="run the planning agent for N episodes",
+        description="Run the plan-execute-monitor agent; writes summary.json, events.jsonl and the resolved config to --out. Rerun to resume.",
+    )
+    p.add_argument(
+        "--env", default="PickPlaceCan", help="environment (see `surmount envs`; default PickPlaceCan)"
+    )
+    p.add_argument("--episodes", type=int, default=50, help="number of episodes (default 50)")
+    p.add_argument("--seed", type=int, default=0, help="base seed; episode i uses seed+i (default 0)")
+    p.add_argument("--novelty", default=None, help="novelty name(s) joined with + (see `surmount novelties`)")
+    p.add_argument(
+        "--inject-at", type=int, default=0, help="episode at which the novelty is injected (default 0)"
+    )
+    p.add_argument("--planner", default=None, help="pyperplan (default) or fast-downward")
+    p.add_argument("--robot", default=None, help="RoboSuite robot (default Kinova3)")
+    p.add_argument("--config", default=None, help="YAML file with RunConfig keys (command-line flags win)")
+    p.add_argument("--out", default=None, help="output directory (default runs/run__ENV__NOVELTY__seedS)")
+    p.add_argument("--overwrite", action="store_true", help="start afresh even if --out holds another run")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=run)
+
+
+def resolve_config(args: argparse.Namespace) -> RunConfig:
+    data: dict[str, Any] = load_yaml(args.config) if args.config else {}
+    flags = {
+        "env": args.env,
+        "episodes": args.episodes,
+        "seed": args.seed,
+        "novelty": args.novelty,
+        "inject_at": args.inject_at,
+    }
+    for key, value in flags.items():
+        default = next(f.default for f in dataclasses.fields(RunConfig) if f.name == key)
+        if value != default or key not in data:
+            data[key] = value
+    if args.planner:
+        data.setdefault("agent", {})["planner"] = args.planner
+    if args.robot:
+        data.setdefault("world", {})["robot"] = args.robot
+    cfg = from_dict(RunConfig, data)
+    _validate_names(cfg)
+    return cfg
+
+
+def _validate_names(cfg: RunConfig) -> None:
+    from surmount.envs.families import family
+    from surmount.planning import PLANNERS
+
+    fam = family(cfg.env)
+    from_dict(fam.config_cls, cfg.world, where="world")
+    PLANNERS.get(cfg.agent.planner)
+    if cfg.novelty:
+        from surmount.novelties import parse_novelty_spec
+
+        parse_novelty_spec(cfg.novelty)
+
+
+def default_out(cfg: RunConfig) -> Path:
+    return Path("runs") / f"run__{cfg.env}__{(cfg.novelty or 'none').replace('+', '-')}__seed{cfg.seed}"
+
+
+def run(args: argparse.Namespace) -> int:
+    cfg = resolve_config(args)
+    out = Path(args.out) if args.out else default_out(cfg)
+    done = _prepare_out(out, cfg, args.overwrite)
+    if len(done) >= cfg.episodes:
+        summary = (
+            json.loads((out / "summary.json").read_text())
+            if (out / "summary.json").exists()
+            else summarise(cfg, done, 0.0)
+        )
+        print(f"{out} already holds a finished run of this config; not re-run.")
+        print_summary(summary, out)
+        return 0
+    summary = execute(cfg, out, done, progress=not args.quiet)
+    print_summary(summary, out)
+    return 0
+
+
+def _prepare_out(out: Path, cfg: RunConfig, overwrite: bool) -> list[dict]:
+    """Validate ``out`` and return the episodes already finished there (resume)."""
+    if out.exists() and not out.is_dir():
+        raise ValidationError(f"--out {out} exists and is not a directory")
+    saved = out / "config.yaml"
+    if saved.exists() and not overwrite:
+        old = load_yaml(saved)
+        new = to_dict(cfg)
+        diff = _first_difference(old, new, ignore={"episodes"})
+        if diff:
+            raise ConfigError(
+                f"{out} holds a run with a different config ({diff}); use another --out or --overwrite"
+            )
+        return read_jsonl(out / "episodes.jsonl") if (out / "episodes.jsonl").exists() else []
+    if overwrite and out.exists():
+        for name in ("config.yaml", "events.jsonl", "episodes.jsonl", "summary.json"):
+            (out / name).unlink(missing_ok=True)
+    out.mkdir(parents=True, exist_ok=True)
+    dump_yaml(cfg, saved)
+    return []
+
+
+def _first_difference(old: Any, new: Any, ignore: set[str], path: str = "") -> str:
+    if isinstance(old, dict) and isinstance(new, dict):
+        for key in sorted(set(old) | set(new)):
+            if key in ignore and not path:
+                continue
+            d = _first_difference(old.get(key), new.get(key), ignore, f"{path}.{key}" if path else key)
+            if d:
+                return d
+        return ""
+    if isinstance(old, list | tuple) and isinstance(new, list | tuple):
+        old, new = list(old), list(new)
+    return "" if old == new else f"{path}: {old!r} there, {new!r} now"
+
+
+def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True) -> dict:
+    """Run the remaining episodes of ``cfg`` into ``out`` and write the summary."""
+    import torch  # noqa: F401  (learned executors run in-process; keep one thread)
+
+    torch.set_num_threads(1)
+    from surmount.envs.families import family
+    from surmount.planning import make_planner
+
+    fam = family(cfg.env)
+    world = fam.make_world(from_dict(fam.config_cls, cfg.world, where="world"))
+    events = EventLog(out / "events.jsonl", run=out.name)
+    planner = make_planner(cfg.agent.planner, timeout_s=cfg.agent.planner_timeout_s)
+    agent = PlanningAgent(world, fam.make_library(), planner, cfg.agent, events)
+    novelty_on = False
+    start_wall = time.perf_counter()
+    prior_wall = sum(e.get("wall_s", 0.0) for e in done)
+    bar = _progress(cfg.episodes, len(done), progress, cfg)
+    records = JsonLines(out / "episodes.jsonl")
+    steps = sum(e["steps"] for e in done)
+    successes = sum(e["success"] for e in done)
+    try:
+        for ep in range(len(done), cfg.episodes):
+            if cfg.novelty and not novelty_on and ep >= cfg.inject_at:
+                from surmount.novelties import apply_novelties
+
+                applied = apply_novelties(world, cfg.novelty, seed=cfg.seed)
+                agent.novelty_patterns = frozenset()  # the agent is not told (it meets an impasse)
+                events.emit("novelty_injected", episode=ep, novelties=[n.name for n in applied])
+                novelty_on = True
+            result = agent.run_episode(ep, seed=cfg.seed + ep)
+            rec = {
+                "episode": ep,
+                "seed": cfg.seed + ep,
+                "success": result.success,
+                "steps": result.steps,
+                "wall_s": round(result.wall_s, 4),
+                "novelty": cfg.novelty if novelty_on else None,
+                "impasses": [i.operator.name for i in result.impasses],
+                "reason": result.reason,
+            }
+            records.write(rec)
+            done.append(rec)
+            steps += result.steps
+            successes += result.success
+            if bar is not None:
+                elapsed = time.perf_counter() - start_wall
+                new_steps = (
+                    sum(e["steps"] for e in done[-(ep + 1 - bar.initial) :]) if ep + 1 > bar.initial else 0
+                )
+                bar.set_postfix_str(
+                    f"success={successes / len(done):.2f} steps/s={new_steps / max(elapsed, 1e-9):.0f}"
+                )
+                bar.update(1)
+    finally:
+        records.close()
+        events.close()
+        if bar is not None:
+            bar.close()
+    wall = prior_wall + (time.perf_counter() - start_wall)
+    summary = summarise(cfg, done, wall, planner)
+    atomic_write_json(out / "summary.json", summary)
+    return summary
+
+
+def _progress(total: int, initial: int, enabled: bool, cfg: RunConfig):
+    if not enabled:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(
+        total=total,
+        initial=initial,
+        desc=f"{cfg.env}{'/' + cfg.novelty if cfg.novelty else ''}",
+        unit="ep",
+        dynamic_ncols=True,
+    )
+
+
+def summarise(cfg: RunConfig, episodes: list[dict], wall_s: float, planner=None) -> dict:
+    n = len(episodes)
+    impasses = Counter(op for e in episodes for op in e["impasses"])
+    episodes_with = Counter(op for e in episodes for op in set(e["impasses"]))
+    steps = sum(e["steps"] for e in episodes)
+    summary = {
+        "env": cfg.env,
+        "novelty": cfg.novelty,
+        "inject_at": cfg.inject_at,
+        "seed": cfg.seed,
+        "episodes": n,
+        "successes": sum(bool(e["success"]) for e in episodes),
+        "success_rate": round(sum(bool(e["success"]) for e in episodes) / n, 4) if n else 0.0,
+        "impasses": dict(sorted(impasses.items())),
+        "impasse_rate": {op: round(c / n, 4) for op, c in sorted(episodes_with.items())},
+        "mean_steps": round(steps / n, 1) if n else 0.0,
+        "steps": steps,
+        "wall_s": round(wall_s, 2),
+        "steps_per_s": round(steps / wall_s, 1) if wall_s > 0 else None,
+    }
+    if cfg.novelty and cfg.inject_at:
+        post = [e for e in episodes if e["episode"] >= cfg.inject_at]
+        pre = [e for e in episodes if e["episode"] < cfg.inject_at]
+        summary["success_rate_pre"] = round(sum(e["success"] for e in pre) / len(pre), 4) if pre else None
+        summary["success_rate_post"] = round(sum(e["success"] for e in post) / len(post), 4) if post else None
+    if planner is not None and hasattr(planner, "hits"):
+        summary["planner"] = {
+            "name": planner.name,
+            "calls": planner.hits + planner.misses,
+            "cache_hits": planner.hits,
+        }
+    return summary
+
+
+def print_summary(summary: dict, out: Path) -> None:
+    lines = [
+        f"environment   {summary['env']}"
+        + (
+            f"  novelty {summary['novelty']} (from episode {summary['inject_at']})"
+            if summary.get("novelty")
+            else ""
+        ),
+        f"episodes      {summary['episodes']}",
+        f"successes     {summary['successes']}  (success rate {summary['success_rate']:.2f})",
+    ]
+    if summary.get("success_rate_pre") is not None:
+        lines.append(f"before/after  {summary['success_rate_pre']:.2f} / {summary['success_rate_post']:.2f}")
+    imp = summary.get("impasses") or {}
+    lines.append(
+        "impasses      "
+        + (
+            ", ".join(f"{op}: {c} ({summary['impasse_rate'][op]:.0%} of episodes)" for op, c in imp.items())
+            if imp
+            else "none"
+        )
+    )
+    lines.append(
+        f"steps         {summary['steps']} (mean {summary['mean_steps']} per episode, {summary.get('steps_per_s')} steps/s)"
+    )
+    lines.append(f"wall time     {summary['wall_s']} s")
+    lines.append(f"written to    {out}/summary.json, events.jsonl, episodes.jsonl, config.yaml")
+    print("\n".join(lines))

@@ -1,0 +1,127 @@
+"""Scripted executors for pick, move and drop (prior-work-notes §2.4, §5.1).
+
+They are P-controllers on privileged positions, as the original scripted Pick and Drop were; the
+original MOVE (Reach) was a learned policy, replaced here by a scripted straight-line transport so
+that the pre-novelty agent needs no training. Their termination is β (the executor stops as soon
+as the operator's expected effects hold); each policy only says how to move.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from surmount.executors.base import Executor, ExecutorLibrary
+from surmount.symbolic.structs import GroundOperator
+
+OPEN, CLOSE = -1.0, 1.0
+TRANSPORT_Z = 1.05
+"""End-effector height of the transport: the held can's bottom clears the bin walls (0.9 m) and a
+plate over bin 2 (0.95 m), but not the walls of a raised bin (1.05 m)."""
+MAX_SPEED = 0.6
+"""Largest action component during transport (1.0 is 5 cm per step with OSC_POSITION)."""
+DESCEND_Z = {"drop": 0.12, "pick": 0.15}
+"""Approach height above a bin's base for a move that ends at a bin; other areas: their centre."""
+
+
+def goto(
+    eef: np.ndarray, target: np.ndarray, gripper: float, gain: float = 10.0, max_speed: float = 1.0
+) -> np.ndarray:
+    """A P-control action toward ``target`` along a straight line (the delta vector is scaled, not clipped per axis)."""
+    delta = (np.asarray(target, dtype=float) - eef) * gain
+    peak = float(np.max(np.abs(delta)))
+    if peak > max_speed:
+        delta *= max_speed / peak
+    return np.array([*delta, gripper])
+
+
+class PickPolicy:
+    """Open, hover over the can, descend to grab level, close until grasped, lift (§2.4)."""
+
+    PHASE_LIMIT = 200
+
+    def reset(self, world, operator: GroundOperator) -> None:
+        self.phase, self.t = "approach", 0
+
+    def _next(self, phase: str) -> None:
+        self.phase, self.t = phase, 0
+
+    def act(self, world):
+        s = world.sensors()
+        self.t += 1
+        if self.t > self.PHASE_LIMIT:
+            return None
+        if self.phase == "approach":
+            target = s.can + np.array([0.0, 0.0, 0.10])
+            if (
+                np.linalg.norm(s.eef[:2] - s.can[:2]) < 0.01
+                and abs(s.eef[2] - target[2]) < 0.02
+                and s.finger_gap > 0.13
+            ):
+                self._next("descend")
+            return goto(s.eef, target, OPEN, max_speed=0.8)
+        if self.phase == "descend":
+            if abs(s.eef[2] - s.can[2]) < 0.005 or (self.t > 60 and abs(s.eef[2] - s.can[2]) < 0.015):
+                self._next("close")
+            return goto(s.eef, s.can, OPEN, max_speed=0.5)
+        if self.phase == "close":
+            if s.grasped and self.t >= 8:
+                self._next("lift")
+            return np.array([0.0, 0.0, 0.0, CLOSE])
+        # lift: β (picked_up) ends the executor
+        return goto(s.eef, np.array([s.eef[0], s.eef[1], TRANSPORT_Z]), CLOSE, max_speed=0.5)
+
+
+class MovePolicy:
+    """Lift to the transport height, go straight to above the target area, descend into it."""
+
+    PHASE_LIMIT = 250
+
+    def __init__(self, transport_z: float = TRANSPORT_Z):
+        self.transport_z = transport_z
+
+    def reset(self, world, operator: GroundOperator) -> None:
+        to = operator.objects[1].name
+        centre = world.area_position(to)
+        self.target = centre + np.array([0.0, 0.0, DESCEND_Z[to]]) if to in DESCEND_Z else centre
+        self.gripper = CLOSE if world.sensors().finger_gap < 0.13 else OPEN
+        self.phase, self.t = "lift", 0
+
+    def act(self, world):
+        s = world.sensors()
+        self.t += 1
+        if self.t > self.PHASE_LIMIT:
+            return None
+        above = np.array([self.target[0], self.target[1], self.transport_z])
+        if self.phase == "lift":
+            if abs(s.eef[2] - self.transport_z) < 0.02:
+                self.phase, self.t = "transport", 0
+            return goto(
+                s.eef, np.array([s.eef[0], s.eef[1], self.transport_z]), self.gripper, max_speed=MAX_SPEED
+            )
+        if self.phase == "transport":
+            if np.linalg.norm(s.eef[:2] - above[:2]) < 0.01:
+                self.phase, self.t = "descend", 0
+            return goto(s.eef, above, self.gripper, max_speed=MAX_SPEED)
+        return goto(s.eef, self.target, self.gripper, max_speed=0.4)
+
+
+class DropPolicy:
+    """Open the gripper in place (§2.4: Executor_Drop opens until open(gripper))."""
+
+    def reset(self, world, operator: GroundOperator) -> None:
+        self.hold = world.sensors().eef.copy()
+
+    def act(self, world):
+        s = world.sensors()
+        return goto(s.eef, self.hold, OPEN, max_speed=0.3)
+
+
+def scripted_library(max_steps: int = 500) -> ExecutorLibrary:
+    """The pre-novelty executor library: one scripted executor per operator (§2.4, §5.1)."""
+    return ExecutorLibrary(
+        [
+            Executor("pick/scripted", "pick", PickPolicy(), max_steps=max_steps),
+            Executor("move/scripted", "move", MovePolicy(), max_steps=max_steps),
+            Executor("drop/scripted", "drop", DropPolicy(), max_steps=min(max_steps, 100)),
+        ]
+    )

@@ -1,0 +1,200 @@
+"""The RoboSuite scene: stock ``PickPlace`` (can only) with the novelty props always present.
+
+Geometry follows prior-work-notes §2.2 (offsets there are relative to bin 1; here they are world
+coordinates). Every prop that a novelty uses (door, cylinder, plate with a hole) is in the model of
+every variant, parked where it is harmless, and the activate and light-switch areas exist as
+visual-only sites, so that the model and the symbolic vocabulary are the same before and after a
+novelty. A novelty changes the :class:`SceneLayout`; :meth:`SurmountPickPlace.set_layout` writes
+it into the compiled MuJoCo model (no recompilation, so ``hard_reset=False`` keeps working).
+
+Two scene mechanics run after every step (§4, Q15): entering the activate sphere unlocks a locked
+door and removes it (edge-triggered), entering the light-switch sphere toggles the light.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from robosuite.environments.manipulation.pick_place import PickPlace
+from robosuite.models.objects import CylinderObject, DoorObject, PlateWithHoleObject
+from robosuite.utils.mjcf_utils import array_to_string, new_site
+
+from surmount.envs.pickplace.geometry import (
+    ACTIVATE_POS,
+    ACTIVATE_RADIUS,
+    BIN1_POS,
+    CAN_X_RANGE,
+    CAN_Y_RANGE,
+    FAR_AWAY,
+    LIGHTSWITCH_POS,
+    LIGHTSWITCH_RADIUS,
+    SceneLayout,
+)
+
+
+class SurmountPickPlace(PickPlace):
+    """``PickPlace`` with one can, the novelty props, the two areas and their mechanics."""
+
+    def __init__(self, layout: SceneLayout | None = None, **kwargs):
+        self.layout = layout or SceneLayout()
+        self.light_on = self.layout.light_on
+        self.door_locked = self.layout.door_locked
+        self.door_removed = False
+        self._inside = {"activate": False, "lightswitch": False}
+        kwargs.setdefault("bin1_pos", BIN1_POS)
+        kwargs.setdefault("bin2_pos", self.layout.bin2_pos)
+        super().__init__(single_object_mode=2, object_type="can", **kwargs)
+
+    # ------------------------------------------------------------------------------ model
+
+    def _load_model(self):
+        super()._load_model()
+        arena = self.model.mujoco_arena
+        self._remove_bin2_dividers(arena)
+        self.door = DoorObject(name="Door", friction=0.0, damping=0.0, lock=True)
+        self.cylinder = CylinderObject(
+            name="Obstacle", size=[0.03, 0.4], rgba=[0.1, 0.7, 0.1, 1], joints=None, density=1000
+        )
+        self.plate = PlateWithHoleObject(name="Plate")
+        for prop in (self.door, self.cylinder, self.plate):
+            prop.get_obj().set("pos", array_to_string(FAR_AWAY))
+        self.model.merge_objects([self.door, self.cylinder, self.plate])
+        arena.worldbody.append(
+            new_site(
+                "activate_area",
+                rgba=(0.1, 0.3, 1.0, 0.25),
+                pos=ACTIVATE_POS,
+                size=(ACTIVATE_RADIUS,),
+                group="1",
+            )
+        )
+        arena.worldbody.append(
+            new_site(
+                "lightswitch_area",
+                rgba=(1.0, 0.1, 0.1, 0.25),
+                pos=LIGHTSWITCH_POS,
+                size=(LIGHTSWITCH_RADIUS,),
+                group="1",
+            )
+        )
+
+    @staticmethod
+    def _remove_bin2_dividers(arena) -> None:
+        # Stock bin 2 is split in four quadrants for the four-object task. With one can, the drop
+        # area of §3.2 is a 0.15 m sphere around the bin centre, which the dividers would block.
+        bin2 = arena.worldbody.find("./body[@name='bin2']")
+        for geom in list(bin2.findall("geom")):
+            if geom.get("pos") == "0 0 0.05":
+                bin2.remove(geom)
+
+    def _get_placement_initializer(self):
+        super()._get_placement_initializer()
+        sampler = self.placement_initializer.samplers["CollisionObjectSampler"]
+        sampler.x_range, sampler.y_range = list(CAN_X_RANGE), list(CAN_Y_RANGE)
+
+    def _setup_references(self):
+        super()._setup_references()
+        m = self.sim.model
+        self.door_body_id = m.body_name2id(self.door.root_body)
+        self.cylinder_body_id = m.body_name2id(self.cylinder.root_body)
+        self.plate_body_id = m.body_name2id(self.plate.root_body)
+        self.door_hinge_id = m.joint_name2id(self.door.hinge_joint)
+        self.door_hinge_qpos_addr = m.get_joint_qpos_addr(self.door.hinge_joint)
+        self.activate_pos = np.array(ACTIVATE_POS)
+        self.lightswitch_pos = np.array(LIGHTSWITCH_POS)
+        self.eef_body_id = m.body_name2id(self.robots[0].gripper["right"].naming_prefix + "eef")
+        # Captured once per compiled model: references are set up again at every reset, possibly
+        # with the light off.
+        if getattr(self, "_light_model", None) is not m:
+            self._light_model = m
+            self._light_defaults = (
+                np.array(m.light_diffuse),
+                np.array(m.light_ambient),
+                np.array(m.vis.headlight.diffuse),
+            )
+            self.door_hinge_range = np.array(m.jnt_range[self.door_hinge_id])
+
+    # ------------------------------------------------------------------------------ layout
+
+    def set_layout(self, layout: SceneLayout) -> None:
+        """Adopt ``layout`` now and at every later reset."""
+        self.layout = layout
+        self.bin2_pos = np.array(layout.bin2_pos)
+        self._apply_layout()
+
+    def _apply_layout(self) -> None:
+        m = self.sim.model
+        lay = self.layout
+        m.body_pos[self.sim.model.body_name2id("bin2")] = lay.bin2_pos
+        self._place(self.door_body_id, lay.door_pos, lay.door_yaw)
+        self._place(self.cylinder_body_id, lay.cylinder_pos)
+        self._place(self.plate_body_id, lay.plate_pos)
+        self.light_on = lay.light_on
+        self.door_locked = lay.door_locked
+        self.door_removed = False
+        self._set_door_lock(self.door_locked)
+        self._set_lights(self.light_on)
+        self.sim.forward()
+
+    def _place(self, body_id: int, bottom_pos, yaw: float = 0.0) -> None:
+        # Layout positions are the prop's bottom, as robosuite's placement samplers use them.
+        obj = {
+            self.door_body_id: self.door,
+            self.cylinder_body_id: self.cylinder,
+            self.plate_body_id: self.plate,
+        }[body_id]
+        pos = np.array(bottom_pos, dtype=float) - np.array(obj.bottom_offset)
+        self.sim.model.body_pos[body_id] = pos
+        self.sim.model.body_quat[body_id] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+
+    def _set_door_lock(self, locked: bool) -> None:
+        # A locked door cannot swing: its hinge range is clamped shut.
+        self.sim.model.jnt_range[self.door_hinge_id] = (0.0, 0.0) if locked else self.door_hinge_range
+
+    def _set_lights(self, on: bool) -> None:
+        diffuse, ambient, head = self._light_defaults
+        scale = 1.0 if on else 0.08
+        self.sim.model.light_diffuse[:] = diffuse * scale
+        self.sim.model.light_ambient[:] = ambient * scale
+        self.sim.model.vis.headlight.diffuse[:] = head * scale
+
+    def _reset_internal(self):
+        super()._reset_internal()
+        self._apply_layout()
+        self._inside = {"activate": False, "lightswitch": False}
+
+    # ------------------------------------------------------------------------------ mechanics
+
+    @property
+    def eef_pos(self) -> np.ndarray:
+        return self.sim.data.body_xpos[self.eef_body_id]
+
+    def _post_action(self, action):
+        reward, done, info = super()._post_action(action)
+        self.run_mechanics()
+        return reward, done, info
+
+    def run_mechanics(self) -> None:
+        """Edge-triggered area effects: unlock and remove the door; toggle the light."""
+        eef = self.eef_pos
+        in_activate = float(np.linalg.norm(eef - self.activate_pos)) < ACTIVATE_RADIUS
+        in_switch = float(np.linalg.norm(eef - self.lightswitch_pos)) < LIGHTSWITCH_RADIUS
+        if in_activate and not self._inside["activate"] and self.door_locked:
+            self.door_locked = False
+            self._set_door_lock(False)
+            self.door_removed = True
+            self._place(self.door_body_id, FAR_AWAY)  # the door is removed, not pulled (§4)
+            self.sim.forward()
+        if in_switch and not self._inside["lightswitch"]:
+            self.light_on = not self.light_on
+            self._set_lights(self.light_on)
+        self._inside = {"activate": in_activate, "lightswitch": in_switch}
+
+    def door_aperture(self) -> float:
+        """Relative hinge opening in [0, 1] (1 when the door has been removed)."""
+        if self.door_removed:
+            return 1.0
+        lo, hi = self.door_hinge_range
+        q = float(self.sim.data.qpos[self.door_hinge_qpos_addr])
+        return (q - lo) / (hi - lo) if hi > lo else 0.0

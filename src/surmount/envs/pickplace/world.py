@@ -1,0 +1,242 @@
+"""The Pick&Place :class:`~surmount.world.World`: the RoboSuite scene with its detector and task.
+
+Faithful settings (prior-work-notes §2.1): Kinova3 with an OSC_POSITION arm controller (action
+``[dx, dy, dz, gripper]`` in [-1, 1]^4), 20 Hz, horizon 1000, ``hard_reset=False`` (a reset takes
+3 ms instead of 210 ms; measured-dependencies §1).
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from surmount.errors import ValidationError
+from surmount.symbolic.pddl_io import read_task
+from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
+
+PACKAGE_DIR = Path(__file__).parent
+DOMAIN_FILE = PACKAGE_DIR / "domain.pddl"
+PROBLEM_FILE = PACKAGE_DIR / "problem.pddl"
+ROBOTS = ("Kinova3", "Panda", "Sawyer", "IIWA", "UR5e", "Jaco")
+
+
+@dataclass(frozen=True)
+class PickPlaceConfig:
+    """The simulator settings of the Pick&Place Can domain."""
+
+    robot: str = "Kinova3"
+    """RoboSuite robot; Kinova3 as in the paper."""
+    controller: str = "OSC_POSITION"
+    """Arm controller; OSC_POSITION gives the 4-D action of §2.1."""
+    horizon: int = 1000
+    """Primitive steps per episode."""
+    control_freq: int = 20
+    """Control frequency in Hz."""
+    hard_reset: bool = False
+    """Rebuild the model at every reset (slow; off by default)."""
+    render: bool = False
+    """Create the offscreen renderer (needed for images and videos only)."""
+    camera: str = "frontview"
+    image_size: tuple[int, int] = (512, 512)
+
+    def __post_init__(self) -> None:
+        if self.robot not in ROBOTS:
+            from surmount.errors import UnknownNameError
+
+            raise UnknownNameError("robot", self.robot, ROBOTS)
+        if self.controller not in ("OSC_POSITION", "OSC_POSE"):
+            raise ValidationError(f"controller must be OSC_POSITION or OSC_POSE, got {self.controller!r}")
+        if self.horizon <= 0 or self.control_freq <= 0:
+            raise ValidationError(
+                f"horizon and control_freq must be > 0, got {self.horizon}, {self.control_freq}"
+            )
+
+
+def base_task() -> Task:
+    """The Pick&Place Can task of §3.4, read from the package's PDDL files."""
+    return read_task(DOMAIN_FILE, PROBLEM_FILE)
+
+
+def expected_effects(op: GroundOperator, task: Task) -> Conjunction[Atom]:
+    """What each operator must bring about, as the detector sees it (β and the monitor's test).
+
+    - ``pick``: ``picked_up(obj)`` (§3.4, synapses.py); the PDDL delete ``¬at(obj, loc)`` is not
+      observable: the pick area (0.3 m) still contains the lifted can.
+    - ``move``: its PDDL effects, the gripper at ``?to`` and no longer at ``?from``. (The original
+      hard-codes ``at(can, ?to)``; with the can grasped at its centre the two coincide, and these
+      also hold for moves to the activate or light-switch area in a re-plan.)
+    - ``drop``: its PDDL effects (``at(obj, loc)``, ``¬picked_up(obj)``) and ``¬grasped(obj)`` of
+      the original: released, fallen, in the bin.
+    - any other (learned) operator: its PDDL effects.
+    """
+    if op.name == "pick":
+        return Conjunction(frozenset(a for a in op.add_effects if a.predicate.name == "picked_up"))
+    if op.name == "drop":
+        effects = op.effects
+        return Conjunction(effects.positive, effects.negative | {task.atom("grasped", op.objects[0].name)})
+    return op.effects
+
+
+@dataclass(frozen=True)
+class Sensors:
+    """What a scripted controller reads: end-effector and can positions, grasp, finger gap."""
+
+    eef: np.ndarray
+    can: np.ndarray
+    grasped: bool
+    finger_gap: float
+
+
+class PickPlaceWorld:
+    """Pick&Place Can in RoboSuite, seen through the §3.2 detector.
+
+    ``layout`` places the novelty props (pre-novelty by default). The raw robosuite environment is
+    ``self.env``; scripted executors read privileged positions through :attr:`env` as a real
+    robot's controllers read proprioception, while the planner sees only :meth:`detect`.
+    """
+
+    def __init__(self, config: PickPlaceConfig | None = None, layout=None, seed: int | None = None):
+        if config is not None and config.render:
+            os.environ.setdefault("MUJOCO_GL", "osmesa")  # CPU offscreen rendering (Debian's libosmesa6)
+        from surmount.envs.pickplace.detector import PickPlaceDetector
+        from surmount.envs.pickplace.scene import SurmountPickPlace
+
+        self.config = config or PickPlaceConfig()
+        self.task = base_task()
+        self.env = SurmountPickPlace(layout=layout, **_robosuite_kwargs(self.config, seed))
+        self.detector = PickPlaceDetector(self.env, self.task)
+        self._steps = 0
+        self._obs: dict[str, np.ndarray] = {}
+        self.reset(seed)
+
+    # ------------------------------------------------------------------ World protocol
+
+    def reset(self, seed: int | None = None) -> None:
+        if seed is not None:
+            rng = np.random.default_rng(seed)
+            self.env.rng = rng
+            for sampler in self.env.placement_initializer.samplers.values():
+                sampler.rng = rng
+        self._obs = self.env.reset()
+        self._steps = 0
+
+    def step(self, action: np.ndarray) -> None:
+        if self.time_up:
+            raise ValidationError(f"the episode is over ({self.config.horizon} steps); call reset()")
+        self._obs, _, _, _ = self.env.step(np.asarray(action, dtype=np.float64))
+        self._steps += 1
+
+    def detect(self) -> State:
+        return self.detector.detect()
+
+    def detect_vector(self) -> np.ndarray:
+        return self.detector.vector()
+
+    def observation(self) -> np.ndarray:
+        """Proprioception, the can's state and the six area distances of §2.3 (float32)."""
+        o = self._obs
+        return np.concatenate([o["robot0_proprio-state"], o["object-state"], self.area_distances()]).astype(
+            np.float32
+        )
+
+    def expected_effects(self, operator: GroundOperator) -> Conjunction[Atom]:
+        return expected_effects(operator, self.task)
+
+    @property
+    def steps(self) -> int:
+        return self._steps
+
+    @property
+    def time_up(self) -> bool:
+        return self._steps >= self.config.horizon
+
+    def info(self) -> dict[str, Any]:
+        return {
+            "robosuite/success": bool(self.env._check_success()),
+            "light_on": bool(self.env.light_on),
+            "door_locked": bool(self.env.door_locked),
+        }
+
+    # ------------------------------------------------------------------ extras
+
+    def sensors(self) -> Sensors:
+        """Privileged readings for scripted controllers (never masked by the light)."""
+        env = self.env
+        det = self.detector
+        data = env.sim.data
+        grasped, _ = det._contacts(data)
+        gap = float(np.linalg.norm(data.body_xpos[det.left_finger] - data.body_xpos[det.right_finger]))
+        return Sensors(np.array(env.eef_pos), np.array(data.body_xpos[det.can_body]), grasped, gap)
+
+    def area_position(self, name: str) -> np.ndarray:
+        """Centre of a named area (pick, drop, activate, lightswitch)."""
+        areas = self.detector.area_positions()
+        if name not in areas:
+            from surmount.errors import UnknownNameError
+
+            raise UnknownNameError("area", name, areas)
+        return np.array(areas[name], dtype=float)
+
+    @property
+    def action_dim(self) -> int:
+        return int(self.env.action_dim)
+
+    @property
+    def observation_dim(self) -> int:
+        return int(self.observation().shape[0])
+
+    def area_distances(self) -> np.ndarray:
+        """The six "lidar-like" distances of §2.3; the first five read 10 m when the light is off."""
+        env = self.env
+        eef = env.eef_pos
+        door = env.sim.data.body_xpos[env.door_body_id]
+        # door poles at ±~0.11 m along the door, plate centre over its hole, cylinder axis
+        yaw_dir = np.array([1.0, 0.0])
+        poles = [door[:2] + 0.10 * yaw_dir, door[:2] - 0.12 * yaw_dir]
+        plate = env.sim.data.body_xpos[env.plate_body_id][:2] + np.array([0.11, 0.0])
+        cyl = env.sim.data.body_xpos[env.cylinder_body_id][:2]
+        d = [float(np.linalg.norm(eef[:2] - p)) for p in (*poles, plate, cyl)]
+        d += [float(np.linalg.norm(eef - env.activate_pos)), float(np.linalg.norm(eef - env.lightswitch_pos))]
+        out = np.minimum(np.array(d, dtype=np.float32), 10.0)
+        if not env.light_on:
+            out[:5] = 10.0
+        return out
+
+    def render(self) -> np.ndarray:
+        """An RGB image (H, W, 3) from the configured camera; needs ``render=True``."""
+        if not self.config.render:
+            raise ValidationError(
+                "this world was built with render=False; build it with PickPlaceConfig(render=True)"
+            )
+        w, h = self.config.image_size
+        img = self.env.sim.render(width=w, height=h, camera_name=self.config.camera)
+        return np.ascontiguousarray(img[::-1])
+
+    def close(self) -> None:
+        self.env.close()
+
+
+def _robosuite_kwargs(config: PickPlaceConfig, seed: int | None) -> dict[str, Any]:
+    from robosuite.controllers import load_composite_controller_config, load_part_controller_config
+
+    composite = load_composite_controller_config(robot=config.robot)
+    arm = load_part_controller_config(default_controller=config.controller)
+    arm["gripper"] = {"type": "GRIP"}
+    composite["body_parts"]["right"] = arm
+    return dict(
+        robots=config.robot,
+        controller_configs=composite,
+        has_renderer=False,
+        has_offscreen_renderer=config.render,
+        use_camera_obs=False,
+        horizon=config.horizon,
+        control_freq=config.control_freq,
+        hard_reset=config.hard_reset,
+        render_camera=config.camera,
+        ignore_done=True,
+        seed=seed,
+    )

@@ -1,0 +1,135 @@
+"""Symbolic goals as vectors, for goal-conditioned RL and HER (prior-work-notes §5.4, Q5 of §12).
+
+One consistent encoding: a goal over ``n`` grounded predicates is a ``2n`` vector ``[values, mask]``.
+``values`` holds each predicate in distance form (metres for predicates that have a distance, 0/1
+for booleans) and ``mask`` says which predicates the goal specifies. An achieved goal is the
+detector's vector with a full mask, so HER's relabelling (desired := a later achieved goal) yields
+a fully specified symbolic state. A goal is met when every specified predicate has the same truth
+value in the achieved state (a distance below its threshold, or a boolean equal); the reward is
+computed on the specified predicates only. ``mode="index0"`` reproduces the original HyGOAL reward
+(§11 quirk 2): only predicate 0, ``at(can,drop)``, counts.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from surmount.errors import UnknownNameError, ValidationError
+
+
+@dataclass(frozen=True)
+class PredicateSpec:
+    """How one grounded predicate is read from its value: true when ``value < threshold`` if
+    ``below`` (a distance), else when ``value > threshold`` (a boolean or an aperture)."""
+
+    key: str
+    threshold: float
+    below: bool
+    has_distance: bool
+
+
+@dataclass(frozen=True)
+class GoalEncoding:
+    """Encodes symbolic goals and computes batched rewards on them."""
+
+    specs: tuple[PredicateSpec, ...]
+    mode: str = "mask"
+    reward_success: float = 1000.0
+    reward_step: float = -1.0
+
+    def __post_init__(self) -> None:
+        if self.mode not in ("mask", "index0"):
+            raise ValidationError(f"goal reward mode must be 'mask' or 'index0', got {self.mode!r}")
+
+    @property
+    def n(self) -> int:
+        return len(self.specs)
+
+    @property
+    def keys(self) -> tuple[str, ...]:
+        return tuple(s.key for s in self.specs)
+
+    @property
+    def dim(self) -> int:
+        return 2 * self.n
+
+    # ------------------------------------------------------------------ encoding
+
+    def achieved(self, values: np.ndarray) -> np.ndarray:
+        """The achieved goal for a detector vector: all predicates specified."""
+        values = np.asarray(values, dtype=np.float32)
+        return np.concatenate([values, np.ones(self.n, dtype=np.float32)])
+
+    def goal(self, literals: Mapping[str, bool | float]) -> np.ndarray:
+        """A desired goal from ``{key: truth or value}``; unspecified predicates are masked out.
+
+        A truth value becomes the canonical value of that truth: 0 m for a true distance predicate
+        (at the area), the threshold's far side for a false one, 1/0 for booleans.
+        """
+        out = np.zeros(self.dim, dtype=np.float32)
+        index = {s.key: i for i, s in enumerate(self.specs)}
+        for key, value in literals.items():
+            if key not in index:
+                raise UnknownNameError("goal predicate", key, index)
+            i = index[key]
+            out[i] = self._canonical(self.specs[i], value)
+            out[self.n + i] = 1.0
+        return out
+
+    @staticmethod
+    def _canonical(spec: PredicateSpec, value: bool | float) -> float:
+        if isinstance(value, bool | np.bool_):
+            if spec.below:
+                return 0.0 if value else 2.0 * spec.threshold + 1.0
+            return 1.0 if value else 0.0
+        return float(value)
+
+    def truth(self, values: np.ndarray) -> np.ndarray:
+        """Truth of each predicate for value arrays of shape (..., n)."""
+        thr = np.array([s.threshold for s in self.specs], dtype=np.float32)
+        below = np.array([s.below for s in self.specs])
+        return np.where(below, values < thr, values > thr)
+
+    # ------------------------------------------------------------------ reward
+
+    def is_success(self, achieved: np.ndarray, desired: np.ndarray) -> np.ndarray:
+        """Batched: does each achieved goal meet its desired goal? Shapes (..., 2n) -> (...)."""
+        achieved = np.asarray(achieved, dtype=np.float32)
+        desired = np.asarray(desired, dtype=np.float32)
+        a_truth = self.truth(achieved[..., : self.n])
+        d_truth = self.truth(desired[..., : self.n])
+        mask = desired[..., self.n :] > 0.5
+        if self.mode == "index0":
+            # The original HyGOAL reward (§11 quirk 2): |achieved[0] - desired[0]| below threshold.
+            return np.abs(achieved[..., 0] - desired[..., 0]) < self.specs[0].threshold
+        agree = (a_truth == d_truth) | ~mask
+        return np.all(agree, axis=-1)
+
+    def compute_reward(self, achieved: np.ndarray, desired: np.ndarray, info=None) -> np.ndarray:
+        """``reward_success`` where the goal is met, else ``reward_step`` (batched, float32)."""
+        ok = self.is_success(achieved, desired)
+        return np.where(ok, self.reward_success, self.reward_step).astype(np.float32)
+
+    def describe(self, desired: np.ndarray) -> list[str]:
+        """The literals a desired goal specifies, as text."""
+        truth = self.truth(desired[: self.n])
+        return [
+            (k if t else f"not {k}")
+            for k, t, m in zip(self.keys, truth, desired[self.n :] > 0.5, strict=True)
+            if m
+        ]
+
+
+def encoding_from(
+    keys: Sequence[str],
+    thresholds: Sequence[float],
+    below: Sequence[bool],
+    has_distance: Sequence[bool],
+    **kw,
+) -> GoalEncoding:
+    return GoalEncoding(
+        tuple(PredicateSpec(*t) for t in zip(keys, thresholds, below, has_distance, strict=True)), **kw
+    )

@@ -1,0 +1,62 @@
+"""Every registered Gymnasium environment passes Gymnasium's and SB3's checkers."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import surmount  # noqa: F401  (registers the environments)
+from surmount.envs import environment_ids
+
+pytestmark = pytest.mark.integration
+
+
+@pytest.mark.parametrize("env_id", environment_ids())
+def test_check_env(env_id):
+    from gymnasium.utils.env_checker import check_env
+    from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+    env = gym.make(env_id)
+    try:
+        check_env(env.unwrapped, skip_render_check=True)
+        sb3_check_env(env.unwrapped, warn=False)
+    finally:
+        env.close()
+
+
+def test_goal_env_semantics():
+    env = gym.make("surmount/PickPlaceCanGoal-Move-v0").unwrapped
+    obs, _ = env.reset(seed=0)
+    assert env.encoding.describe(obs["desired_goal"]) == [
+        "at_gripper(gripper,drop)",
+        "not at_gripper(gripper,pick)",
+    ]
+    assert obs["observation"].dtype == np.float32 and obs["achieved_goal"].shape == (32,)
+    # the move MDP starts with the can grasped and lifted (the scripted pick ran in reset)
+    assert {"(grasped can)", "(picked_up can)"} <= set(env.world.detect().literals())
+    # batched compute_reward equals the per-sample one
+    ach = np.stack([obs["achieved_goal"]] * 5)
+    des = np.stack(
+        [
+            obs["desired_goal"],
+            obs["achieved_goal"],
+            obs["desired_goal"],
+            obs["achieved_goal"],
+            obs["desired_goal"],
+        ]
+    )
+    batched = env.compute_reward(ach, des, [{}] * 5)
+    assert (
+        list(batched)
+        == [env.compute_reward(a, d, {}) for a, d in zip(ach, des, strict=True)]
+        == [-1, 1000, -1, 1000, -1]
+    )
+    env.close()
+
+
+def test_truncation_is_not_termination():
+    env = gym.make("surmount/PickPlaceCan-Move-v0", max_episode_steps=5)
+    env.reset(seed=1)
+    for _ in range(5):
+        _, r, terminated, truncated, info = env.step(np.zeros(4, dtype=np.float32))
+    assert (terminated, truncated, r, info["is_success"]) == (False, True, -1.0, False)
+    env.close()

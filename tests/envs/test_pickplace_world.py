@@ -1,0 +1,58 @@
+"""The Pick&Place scene, detector and world on the real simulator."""
+
+import numpy as np
+import pytest
+
+from surmount.envs.pickplace.detector import KEYS, goal_encoding
+
+pytestmark = pytest.mark.integration
+
+
+def literals(world):
+    return set(world.detect().literals())
+
+
+def test_initial_state_and_vector(clean_world):
+    w = clean_world
+    w.reset(seed=3)
+    lits = literals(w)
+    assert {"(at can pick)", "(at_gripper gripper pick)", "(open gripper)"} <= lits
+    assert not {"(at can drop)", "(picked_up can)", "(grasped can)", "(light_off)", "(locked door)"} & lits
+    vec = w.detect_vector()
+    assert vec.shape == (16,) and vec.dtype == np.float32
+    # the vector's truth (through the goal encoding's thresholds) equals the boolean state
+    np.testing.assert_array_equal(goal_encoding().truth(vec), np.array(w.detector.readings().truth))
+    assert len(KEYS) == 16 and KEYS[0] == "at(can,drop)"
+
+
+def test_seeding_reproduces_the_scene(clean_world):
+    w = clean_world
+    w.reset(seed=11)
+    a = w.observation()
+    w.reset(seed=12)
+    w.reset(seed=11)
+    np.testing.assert_array_equal(a, w.observation())
+
+
+def test_light_off_masks_the_detector(clean_world):
+    w = clean_world
+    w.env.set_layout(w.env.layout.replace(light_on=False))
+    w.reset(seed=3)
+    lits = literals(w)
+    assert "(light_off)" in lits and "(locked door)" in lits
+    assert not any(lit.startswith(("(at ", "(at_gripper", "(grasped", "(over")) for lit in lits)
+    assert (w.area_distances()[:5] == 10.0).all() and w.area_distances()[5] < 10.0
+
+
+def test_light_switch_toggles_on_entry(clean_world):
+    w = clean_world
+    w.env.set_layout(w.env.layout.replace(light_on=False))
+    w.reset(seed=3)
+    from surmount.envs.pickplace.executors import goto
+
+    target = w.area_position("lightswitch")
+    for _ in range(200):
+        w.step(goto(w.sensors().eef, target, -1.0, max_speed=0.6))
+        if w.env.light_on:
+            break
+    assert w.env.light_on and "(at_gripper gripper lightswitch)" in literals(w)
