@@ -13,7 +13,7 @@ import typing
 from pathlib import Path
 from typing import Any, TypeVar
 
-from surmount.errors import ConfigError, did_you_mean
+from surmount.errors import ConfigError, SurmountError, did_you_mean
 
 C = TypeVar("C")
 
@@ -35,7 +35,7 @@ def from_dict(cls: type[C], data: dict[str, Any] | None, *, where: str = "") -> 
         kwargs[key] = _coerce(hints[key], value, path)
     try:
         return cls(**kwargs)
-    except ConfigError:
+    except SurmountError:
         raise
     except (TypeError, ValueError) as e:
         raise ConfigError(f"{where or cls.__name__}: {e}") from None

@@ -3,10 +3,18 @@
 One consistent encoding: a goal over ``n`` grounded predicates is a ``2n`` vector ``[values, mask]``.
 ``values`` holds each predicate in distance form (metres for predicates that have a distance, 0/1
 for booleans) and ``mask`` says which predicates the goal specifies. An achieved goal is the
-detector's vector with a full mask, so HER's relabelling (desired := a later achieved goal) yields
-a fully specified symbolic state. A goal is met when every specified predicate has the same truth
-value in the achieved state (a distance below its threshold, or a boolean equal); the reward is
-computed on the specified predicates only. ``mode="index0"`` reproduces the original HyGOAL reward
+detector's vector with the *mask of the episode's desired goal*, so that HER's relabelling
+(desired := a later achieved goal) yields a goal over the same predicates, with the truth values of
+a state the agent reached: the relabelled goals stay in the distribution of the real ones (with a
+full mask they would not: the policy would never see a partial goal succeed). A goal is met when
+every specified predicate has the same truth value in the achieved state (a distance below its
+threshold, or a boolean equal); the reward is computed on the specified predicates only.
+
+How a specified predicate is compared: a boolean by equality; a predicate with a distance by
+distance, ``|achieved - desired| < threshold`` (as the original compared ``at(can,drop)``, §5.4).
+For a goal "at the area" (desired 0) that is the predicate's truth; for a relabelled goal it asks
+for the distance the agent reached, which is what gives HER its curriculum; a goal "not at area X"
+names the distance it means (e.g. that of the area the goal is at, as the original did). ``mode="index0"`` reproduces the original HyGOAL reward
 (§11 quirk 2): only predicate 0, ``at(can,drop)``, counts.
 """
 
@@ -58,16 +66,23 @@ class GoalEncoding:
 
     # ------------------------------------------------------------------ encoding
 
-    def achieved(self, values: np.ndarray) -> np.ndarray:
-        """The achieved goal for a detector vector: all predicates specified."""
+    def achieved(self, values: np.ndarray, desired: np.ndarray | None = None) -> np.ndarray:
+        """The achieved goal for a detector vector, over the predicates ``desired`` specifies
+        (all of them when ``desired`` is None)."""
         values = np.asarray(values, dtype=np.float32)
-        return np.concatenate([values, np.ones(self.n, dtype=np.float32)])
+        mask = (
+            np.ones(self.n, dtype=np.float32)
+            if desired is None
+            else np.asarray(desired[self.n :], dtype=np.float32)
+        )
+        return np.concatenate([values, mask])
 
     def goal(self, literals: Mapping[str, bool | float]) -> np.ndarray:
         """A desired goal from ``{key: truth or value}``; unspecified predicates are masked out.
 
         A truth value becomes the canonical value of that truth: 0 m for a true distance predicate
-        (at the area), the threshold's far side for a false one, 1/0 for booleans.
+        (at the area), twice the threshold for a false one (give a distance to mean another), 1/0
+        for booleans.
         """
         out = np.zeros(self.dim, dtype=np.float32)
         index = {s.key: i for i, s in enumerate(self.specs)}
@@ -83,7 +98,7 @@ class GoalEncoding:
     def _canonical(spec: PredicateSpec, value: bool | float) -> float:
         if isinstance(value, bool | np.bool_):
             if spec.below:
-                return 0.0 if value else 2.0 * spec.threshold + 1.0
+                return 0.0 if value else 2.0 * spec.threshold
             return 1.0 if value else 0.0
         return float(value)
 
@@ -105,7 +120,10 @@ class GoalEncoding:
         if self.mode == "index0":
             # The original HyGOAL reward (§11 quirk 2): |achieved[0] - desired[0]| below threshold.
             return np.abs(achieved[..., 0] - desired[..., 0]) < self.specs[0].threshold
-        agree = (a_truth == d_truth) | ~mask
+        dist = np.array([s.has_distance for s in self.specs])
+        tol = np.array([s.threshold for s in self.specs], dtype=np.float32)
+        close = np.abs(achieved[..., : self.n] - desired[..., : self.n]) < tol
+        agree = np.where(dist, close, a_truth == d_truth) | ~mask
         return np.all(agree, axis=-1)
 
     def compute_reward(self, achieved: np.ndarray, desired: np.ndarray, info=None) -> np.ndarray:

@@ -18,6 +18,12 @@ COMMANDS = {
     "envs": "surmount.cli.listing:add_envs_parser",
     "novelties": "surmount.cli.listing:add_novelties_parser",
     "render": "surmount.cli.render:add_parser",
+    "adapt": "surmount.cli.experiments:add_adapt_parser",
+    "sweep": "surmount.cli.experiments:add_sweep_parser",
+    "table": "surmount.cli.experiments:add_table_parser",
+    "plot": "surmount.cli.experiments:add_plot_parser",
+    "agents": "surmount.cli.experiments:add_agents_parser",
+    "sequence": "surmount.cli.experiments:add_sequence_parser",
 }
 
 
@@ -72,6 +78,8 @@ def main(argv: list[str] | None = None) -> int:
     except SurmountError as e:
         print(f"surmount {args.command}: error: {e}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # e.g. `surmount agents -v | head`
+        return 0
     except KeyboardInterrupt:
         print("interrupted; rerun the same command to resume", file=sys.stderr)
         return 130

@@ -18,8 +18,8 @@ def add_parser(sub) -> None:
     p.add_argument("--seed", type=int, default=0, help="scene seed (default 0)")
     p.add_argument(
         "--camera",
-        default="frontview",
-        help="robosuite camera: frontview (default), agentview, birdview, sideview",
+        default="agentview",
+        help="robosuite camera: agentview (default), frontview, birdview, sideview",
     )
     p.add_argument(
         "--size",

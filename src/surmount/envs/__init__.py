@@ -28,6 +28,24 @@ ENVIRONMENTS: dict[str, tuple[dict, str]] = {
 }
 
 
+_NOVELTIES = {
+    "Hole": "a plate with a hole over the drop bin",
+    "Elevated": "the drop bin raised 15 cm",
+    "Obstacle": "a tall cylinder in the transport path",
+    "Door": "a locked door across the corridor (the activate area unlocks it)",
+    "Lightoff": "the light off: the detector is blinded until the light switch",
+}
+for _name, _desc in _NOVELTIES.items():
+    ENVIRONMENTS[f"surmount/PickPlaceCan-{_name}-v0"] = (
+        {"novelty": _name},
+        f"the full task with the {_name} novelty: {_desc}",
+    )
+    ENVIRONMENTS[f"surmount/PickPlaceCan-Move-{_name}-v0"] = (
+        {"operator": "move", "novelty": _name},
+        f"the move MDP with the {_name} novelty",
+    )
+
+
 def register_envs() -> None:
     """Register the ``surmount/...`` Gymnasium environments (idempotent)."""
     import gymnasium as gym

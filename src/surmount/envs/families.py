@@ -20,6 +20,8 @@ class EnvFamily:
     config_cls: type
     make_world: Callable[[Any], Any]
     make_library: Callable[[], Any]
+    initiation: Callable[[Any], Any]
+    """I of a learned executor from the failure state (Q8 of §12)."""
 
 
 def _pickplace_world(config):
@@ -32,6 +34,12 @@ def _pickplace_library():
     from surmount.envs.pickplace.executors import scripted_library
 
     return scripted_library()
+
+
+def _pickplace_initiation(state):
+    from surmount.envs.pickplace.world import initiation_from_failure
+
+    return initiation_from_failure(state)
 
 
 def _pickplace_config_cls():
@@ -57,6 +65,7 @@ FAMILIES.register(
         _pickplace_config_cls(),
         _pickplace_world,
         _pickplace_library,
+        _pickplace_initiation,
     ),
     "RoboSuite Pick&Place Can, Kinova3 + OSC_POSITION, scripted pick/move/drop executors",
 )

@@ -133,6 +133,29 @@ class PickPlaceDetector:
         assert self._cache is not None
         return self._cache
 
+    def goal_literals(self, conj) -> dict[str, bool | float]:
+        """A conjunction as goal literals ``{key: truth or distance}`` for :mod:`surmount.goals`.
+
+        A negated area literal of a subject that the goal places at another area means "at the
+        distance between the two areas" (the original's goal vectors, §5.4): ``¬at_gripper(pick)``
+        with ``at_gripper(drop)`` is the pick area's distance from the drop area.
+        """
+        areas = self.area_positions()
+        there = {
+            a.objects[0].name: a.objects[1].name
+            for a in conj.positive
+            if a.predicate.name in ("at", "at_gripper")
+        }
+        out: dict[str, bool | float] = {self.key_of[a]: True for a in conj.positive if a in self.key_of}
+        for a in conj.negative:
+            if a not in self.key_of:
+                continue
+            value: bool | float = False
+            if a.predicate.name in ("at", "at_gripper") and a.objects[0].name in there:
+                value = float(np.linalg.norm(areas[a.objects[1].name] - areas[there[a.objects[0].name]]))
+            out[self.key_of[a]] = value
+        return out
+
     def area_positions(self) -> dict[str, np.ndarray]:
         env = self.env
         return {

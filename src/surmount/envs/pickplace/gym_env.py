@@ -11,7 +11,8 @@ One class, three uses:
 
 Observations are float32; ``terminated`` means success only; the time limit is ``truncated``.
 The sparse reward is that of §6.1: ``+1000`` on success, ``-1`` otherwise (named terms in
-``info["rewards"]``).
+``info["rewards"]``). Success is the operator's expected effects β (``success="beta"``) or, for
+*move*, the environment's own test of the original ReachWrapper, ``at(can, ?to)`` (``"env"``).
 """
 
 from __future__ import annotations
@@ -46,6 +47,8 @@ class PickPlaceEnv(gym.Env):
         reward_success: float = 1000.0,
         reward_step: float = -1.0,
         lock_gripper: bool | None = None,
+        success: str = "beta",
+        terminate_on_success: bool = True,
         render_mode: str | None = None,
     ):
         from surmount.envs.pickplace.detector import goal_encoding
@@ -53,6 +56,14 @@ class PickPlaceEnv(gym.Env):
         from surmount.envs.pickplace.world import PickPlaceConfig, PickPlaceWorld
         from surmount.planning import make_planner
 
+        if success not in ("beta", "env"):
+            raise ValidationError(
+                f"success must be 'beta' (the operator's expected effects) or 'env' (the environment's own test), got {success!r}"
+            )
+        self.success_mode = success
+        # HER relabels goals but keeps the stored `done` flags: with termination on success those
+        # flags contradict the relabelled goals, so goal-conditioned training runs to the time limit.
+        self.terminate_on_success = terminate_on_success
         if render_mode not in (None, "rgb_array"):
             raise ValidationError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
         cfg = (
@@ -103,10 +114,21 @@ class PickPlaceEnv(gym.Env):
         return self.goal_from(conj)
 
     def goal_from(self, conj: Conjunction[Atom]) -> np.ndarray:
-        key_of = self.world.detector.key_of
-        literals: dict[str, bool] = {key_of[a]: True for a in conj.positive if a in key_of}
-        literals.update({key_of[a]: False for a in conj.negative if a in key_of})
-        return self.encoding.goal(literals)
+        """The goal vector of a conjunction of literals (β, the task goal)."""
+        return self.encoding.goal(self.world.detector.goal_literals(conj))
+
+    def goal_from_current_state(self, keys) -> np.ndarray:
+        """The current state as a goal over ``keys``: the detector's values, those predicates masked in."""
+        vec = self.world.detect_vector()
+        index = {k: i for i, k in enumerate(self.encoding.keys)}
+        return self.encoding.goal(
+            {
+                k: float(vec[index[k]])
+                if self.encoding.specs[index[k]].has_distance
+                else bool(vec[index[k]] > 0.5)
+                for k in keys
+            }
+        )
 
     def set_goals(self, goals: list[np.ndarray]) -> None:
         """Goals sampled uniformly at each reset (HyGOAL's goal set); empty: the default goal."""
@@ -171,9 +193,12 @@ class PickPlaceEnv(gym.Env):
         if self.goal_conditioned:
             return bool(self.encoding.is_success(obs["achieved_goal"], obs["desired_goal"]))
         state = self.world.detect()
-        if self._beta is not None:
-            return self._beta.holds(state)
-        return self.world.task.goal_reached(state)
+        if self._beta is None:
+            return self.world.task.goal_reached(state)
+        if self.success_mode == "env" and self._op is not None and self._op.name == "move":
+            # §6.1 ReachWrapper: success when the can is at the destination (0.15 m for drop).
+            return self.world.task.atom("at", "can", self._op.objects[1].name) in state
+        return self._beta.holds(state)
 
     def _obs(self):
         obs = self.world.observation()

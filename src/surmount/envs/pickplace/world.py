@@ -40,7 +40,7 @@ class PickPlaceConfig:
     """Rebuild the model at every reset (slow; off by default)."""
     render: bool = False
     """Create the offscreen renderer (needed for images and videos only)."""
-    camera: str = "frontview"
+    camera: str = "agentview"
     image_size: tuple[int, int] = (512, 512)
 
     def __post_init__(self) -> None:
@@ -81,6 +81,17 @@ def expected_effects(op: GroundOperator, task: Task) -> Conjunction[Atom]:
     return op.effects
 
 
+INITIATION_PREDICATES = ("at", "at_gripper", "picked_up", "light_off", "locked")
+"""Predicates of the failure state that make a learned executor's I (Q8 of §12): those the plan
+is written in, and the lasting conditions of the scene. Fleeting ones (``over``,
+``at_grab_level``, contacts) are left out so that I holds again in the same situation."""
+
+
+def initiation_from_failure(state: State) -> Conjunction[Atom]:
+    """I(s): every stored literal of the failure state holds."""
+    return Conjunction(frozenset(a for a in state.atoms if a.predicate.name in INITIATION_PREDICATES))
+
+
 @dataclass(frozen=True)
 class Sensors:
     """What a scripted controller reads: end-effector and can positions, grasp, finger gap."""
@@ -104,6 +115,8 @@ class PickPlaceWorld:
             os.environ.setdefault("MUJOCO_GL", "osmesa")  # CPU offscreen rendering (Debian's libosmesa6)
         from surmount.envs.pickplace.detector import PickPlaceDetector
         from surmount.envs.pickplace.scene import SurmountPickPlace
+
+        _quiet_robosuite()
 
         self.config = config or PickPlaceConfig()
         self.task = base_task()
@@ -218,6 +231,17 @@ class PickPlaceWorld:
 
     def close(self) -> None:
         self.env.close()
+
+
+def _quiet_robosuite() -> None:
+    """robosuite logs every controller config it loads at INFO; keep warnings only."""
+    import logging
+
+    for name in ("robosuite_logs", "robosuite"):
+        logger = logging.getLogger(name)
+        logger.setLevel(logging.WARNING)
+        for h in logger.handlers:
+            h.setLevel(logging.WARNING)
 
 
 def _robosuite_kwargs(config: PickPlaceConfig, seed: int | None) -> dict[str, Any]:

@@ -1,0 +1,221 @@
+"""Experiment commands: ``adapt``, ``sweep``, ``table``, ``plot``, ``agents``."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from surmount.config import from_dict, load_yaml
+
+
+def add_adapt_parser(sub) -> None:
+    p = sub.add_parser(
+        "adapt",
+        help="one adaptation run (the paper's protocol); rerun to resume",
+        description="Meet the novelty, hit the impasse, learn a new executor; evaluate the whole agent every --eval-every steps. Writes results.csv, summary.json, config.yaml, meta.json, events.jsonl, TensorBoard logs and checkpoints to --out.",
+    )
+    p.add_argument("--env", default="PickPlaceCan")
+    p.add_argument(
+        "--novelty", required=True, help="novelty name(s) joined with + (see `surmount novelties`)"
+    )
+    p.add_argument("--agent", default="sac", help="adaptation agent (see `surmount agents`; default sac)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--max-steps", type=int, default=500_000, help="training-step cap (default 500000)")
+    p.add_argument(
+        "--eval-every", type=int, default=20_000, help="training steps between evaluations (default 20000)"
+    )
+    p.add_argument(
+        "--eval-episodes", type=int, default=20, help="full-task episodes per evaluation (default 20)"
+    )
+    p.add_argument("--threshold", type=float, default=0.8, help="convergence success rate (default 0.8)")
+    p.add_argument(
+        "--agent-config",
+        default=None,
+        help="YAML file of the agent's hyper-parameters (see `surmount agents -v`)",
+    )
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="hyper-parameter override, e.g. --set net_arch=[256,256] (repeatable)",
+    )
+    p.add_argument("--out", default=None, help="run directory (default runs/AGENT__NOVELTY__seedS)")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=adapt)
+
+
+def _overrides(pairs: list[str]) -> dict:
+    import yaml
+
+    from surmount.errors import ConfigError
+
+    out = {}
+    for pair in pairs:
+        key, sep, value = pair.partition("=")
+        if not sep or not key:
+            raise ConfigError(f"--set takes KEY=VALUE, got {pair!r}")
+        out[key.strip()] = yaml.safe_load(value)
+    return out
+
+
+def adapt(args: argparse.Namespace) -> int:
+    from surmount.experiments.harness import AdaptConfig, run_adaptation, run_dir_name
+
+    params = load_yaml(args.agent_config) if args.agent_config else {}
+    params.update(_overrides(args.set))
+    cfg = from_dict(
+        AdaptConfig,
+        {
+            "env": args.env,
+            "novelty": args.novelty,
+            "agent": args.agent,
+            "seed": args.seed,
+            "max_steps": args.max_steps,
+            "eval_every": args.eval_every,
+            "eval_episodes": args.eval_episodes,
+            "threshold": args.threshold,
+            "agent_params": params,
+        },
+    )
+    cfg.validate()
+    out = Path(args.out) if args.out else Path("runs") / run_dir_name(cfg)
+    summary = run_adaptation(cfg, out, progress=not args.quiet)
+    print(
+        f"{out}: T_adapt={summary['T_adapt']} success_post={summary['success_post']:.2f} converged={summary['converged']} "
+        f"steps={summary['steps']} wall={summary['wall_s']} s"
+    )
+    return 0
+
+
+def add_sweep_parser(sub) -> None:
+    p = sub.add_parser(
+        "sweep",
+        help="run a grid of adaptation runs (local processes or Ray)",
+        description="Run agents × novelties × seeds from a strict YAML sweep file. Re-running skips finished runs and resumes unfinished ones.",
+    )
+    p.add_argument("config", help="sweep YAML file (see sweeps/)")
+    p.add_argument("--out", required=True, help="sweep directory (one run directory per run inside)")
+    p.add_argument("--workers", type=int, default=2, help="local worker processes (default 2: one per core)")
+    p.add_argument(
+        "--ray-address", default=None, help="run on a Ray cluster: 'auto', 'HOST:PORT' or 'ray://HOST:PORT'"
+    )
+    p.set_defaults(func=sweep)
+
+
+def sweep(args: argparse.Namespace) -> int:
+    from surmount.experiments.sweep import load_sweep, run_sweep
+
+    cfg = load_sweep(args.config)
+    total = len(cfg.runs())
+    summaries = run_sweep(cfg, Path(args.out), workers=args.workers, ray_address=args.ray_address)
+    from surmount.experiments.harness import status
+
+    finished = sum(
+        status(Path(args.out) / d.name) == "finished" for d in Path(args.out).iterdir() if d.is_dir()
+    )
+    print(
+        f"sweep {cfg.name}: {finished}/{total} runs finished ({len(summaries)} this time); `surmount table {args.out}` for Table I"
+    )
+    return 0 if finished >= total else 1
+
+
+def add_table_parser(sub) -> None:
+    p = sub.add_parser("table", help="print Table I (Markdown) from run directories")
+    p.add_argument("dir", help="a sweep directory or any directory holding run directories")
+    p.set_defaults(func=table)
+
+
+def table(args: argparse.Namespace) -> int:
+    from surmount.experiments.results import table as make_table
+
+    print(make_table(args.dir))
+    return 0
+
+
+def add_plot_parser(sub) -> None:
+    p = sub.add_parser("plot", help="plot learning curves from run directories")
+    p.add_argument("dir")
+    p.add_argument("--out", required=True, help="output PNG")
+    p.set_defaults(func=plot)
+
+
+def plot(args: argparse.Namespace) -> int:
+    from surmount.experiments.results import plot as make_plot
+
+    print(f"wrote {make_plot(args.dir, args.out)}")
+    return 0
+
+
+def add_agents_parser(sub) -> None:
+    p = sub.add_parser("agents", help="list the adaptation agents")
+    p.add_argument(
+        "-v", "--verbose", action="store_true", help="show each agent's hyper-parameters and defaults"
+    )
+    p.set_defaults(func=agents)
+
+
+def agents(args: argparse.Namespace) -> int:
+    import dataclasses
+
+    from surmount.experiments.agents import AGENTS
+
+    for name in AGENTS.names():
+        cls = AGENTS.get(name)
+        print(f"  {name:<14} {AGENTS.description(name)}")
+        if args.verbose and dataclasses.is_dataclass(cls.Config):
+            for f in dataclasses.fields(cls.Config):
+                default = f.default if f.default is not dataclasses.MISSING else f.default_factory()  # type: ignore[misc]
+                print(f"      {f.name} = {default!r}")
+    return 0
+
+
+def add_sequence_parser(sub) -> None:
+    p = sub.add_parser(
+        "sequence",
+        help="the paper's novelty sequence (Hole → Elevated → Obstacle → Door → Light-off)",
+        description="Adapt to each novelty in order, evaluating before it, right after it, after training, and every earlier novelty again (forgetting). Writes DIR/sequence.csv and one run directory per novelty; rerun to resume.",
+    )
+    p.add_argument("--agent", default="hygoal")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--novelties",
+        default=",".join(("Hole", "Elevated", "Obstacle", "Door", "Lightoff")),
+        help="comma-separated order (default the paper's)",
+    )
+    p.add_argument("--max-steps", type=int, default=500_000)
+    p.add_argument("--eval-every", type=int, default=20_000)
+    p.add_argument("--eval-episodes", type=int, default=20)
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="hyper-parameter override (repeatable)",
+    )
+    p.add_argument("--out", required=True)
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=sequence)
+
+
+def sequence(args: argparse.Namespace) -> int:
+    from surmount.experiments.sequence import SequenceConfig, run_sequence
+
+    cfg = from_dict(
+        SequenceConfig,
+        {
+            "agent": args.agent,
+            "seed": args.seed,
+            "novelties": [n.strip() for n in args.novelties.split(",") if n.strip()],
+            "max_steps": args.max_steps,
+            "eval_every": args.eval_every,
+            "eval_episodes": args.eval_episodes,
+            "agent_params": _overrides(args.set),
+        },
+    )
+    rows = run_sequence(cfg, Path(args.out), progress=not args.quiet)
+    print(f"{'novelty':<10} {'phase':<15} {'evaluated on':<12} success")
+    for r in rows:
+        print(f"{r['novelty']:<10} {r['phase']:<15} {r['evaluated_on']:<12} {float(r['success_rate']):.2f}")
+    print(f"written to {args.out}/sequence.csv")
+    return 0

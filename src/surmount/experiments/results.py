@@ -1,0 +1,203 @@
+"""Results from run directories only: Table I (Markdown) and learning curves (PNG)."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from collections import defaultdict
+from dataclasses import dataclass
+from pathlib import Path
+
+from surmount.errors import ValidationError
+
+NOVELTY_ORDER = ["Hole", "Elevated", "Obstacle", "Door", "Lightoff"]
+
+
+@dataclass
+class Run:
+    path: Path
+    agent: str
+    novelty: str
+    seed: int
+    curve: list[tuple[int, float]]
+    summary: dict | None
+    max_steps: int
+    threshold: float
+
+    @property
+    def finished(self) -> bool:
+        return self.summary is not None
+
+    @property
+    def t_adapt(self) -> int:
+        """Steps to the first evaluation ≥ threshold; the cap if none (also for unfinished runs)."""
+        if self.summary is not None:
+            return int(self.summary["T_adapt"])
+        return next((s for s, v in self.curve if v >= self.threshold), self.max_steps)
+
+    @property
+    def success_post(self) -> float:
+        if self.summary is not None:
+            return float(self.summary["success_post"])
+        first = next((v for s, v in self.curve if v >= self.threshold), None)
+        return first if first is not None else (self.curve[-1][1] if self.curve else 0.0)
+
+
+def load_runs(root: str | Path) -> list[Run]:
+    """Every run directory under ``root`` (a run dir holds ``config.yaml`` and ``results.csv``)."""
+    import yaml
+
+    root = Path(root)
+    if not root.is_dir():
+        raise ValidationError(f"no such directory: {root}")
+    runs = []
+    for cfg_path in sorted(root.rglob("config.yaml")):
+        d = cfg_path.parent
+        if not (d / "results.csv").exists():
+            continue
+        cfg = yaml.safe_load(cfg_path.read_text()) or {}
+        if "agent" not in cfg or "novelty" not in cfg:
+            continue
+        with open(d / "results.csv") as f:
+            curve = [(int(r["steps"]), float(r["success_rate"])) for r in csv.DictReader(f)]
+        summary = json.loads((d / "summary.json").read_text()) if (d / "summary.json").exists() else None
+        runs.append(
+            Run(
+                d,
+                cfg["agent"],
+                cfg["novelty"],
+                int(cfg["seed"]),
+                curve,
+                summary,
+                int(cfg["max_steps"]),
+                float(cfg.get("threshold", 0.8)),
+            )
+        )
+    if not runs:
+        raise ValidationError(f"no run directories (config.yaml + results.csv) under {root}")
+    return runs
+
+
+def mean_ci(values: list[float]) -> tuple[float, float]:
+    """Mean and the half-width of its 95% confidence interval (Student t; 0 for one value)."""
+    n = len(values)
+    m = sum(values) / n
+    if n < 2:
+        return m, 0.0
+    from scipy import stats
+
+    sd = math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1))
+    return m, float(stats.t.ppf(0.975, n - 1)) * sd / math.sqrt(n)
+
+
+def _order(novelties) -> list[str]:
+    return sorted(novelties, key=lambda n: (NOVELTY_ORDER.index(n) if n in NOVELTY_ORDER else 99, n))
+
+
+def table(root: str | Path) -> str:
+    """Table I: success rate and T_adapt (×10³ steps), mean ± 95% CI over seeds, best in bold."""
+    runs = load_runs(root)
+    groups: dict[tuple[str, str], list[Run]] = defaultdict(list)
+    for r in runs:
+        groups[(r.agent, r.novelty)].append(r)
+    agents = sorted({r.agent for r in runs})
+    novelties = _order({r.novelty for r in runs})
+    lines = []
+    for title, metric, best_is_max, fmt in (
+        ("Success rate (post-training)", lambda r: r.success_post, True, "{:.2f} ± {:.2f}"),
+        (
+            "T_adapt (×10³ env steps)",
+            lambda r: r.t_adapt / 1000.0,
+            False,
+            "{:.1f} ± {:.1f}" if max(r.max_steps for r in runs) < 100_000 else "{:.0f} ± {:.0f}",
+        ),
+    ):
+        stats = {k: mean_ci([metric(r) for r in v]) for k, v in groups.items()}
+        lines.append(f"**{title}**\n")
+        lines.append("| agent | " + " | ".join(novelties) + " |")
+        lines.append("|---|" + "---|" * len(novelties))
+        best = {}
+        for n in novelties:
+            vals = [stats[(a, n)][0] for a in agents if (a, n) in stats]
+            if vals:
+                best[n] = max(vals) if best_is_max else min(vals)
+        for a in agents:
+            cells = []
+            for n in novelties:
+                if (a, n) not in stats:
+                    cells.append("–")
+                    continue
+                m, ci = stats[(a, n)]
+                g = groups[(a, n)]
+                cell = fmt.format(m, ci)
+                if len(agents) > 1 and abs(m - best[n]) < 1e-12:
+                    cell = f"**{cell}**"
+                unfinished = sum(not r.finished for r in g)
+                cell += f" (n={len(g)}" + (f", {unfinished} unfinished" if unfinished else "") + ")"
+                cells.append(cell)
+            lines.append(f"| {a} | " + " | ".join(cells) + " |")
+        lines.append("")
+    caps = sorted({r.max_steps for r in runs})
+    lines.append(
+        f"Caps: {', '.join(str(c) for c in caps)} steps; a run that does not converge counts as T_adapt = cap. Mean ± 95% CI (Student t) over seeds."
+    )
+    return "\n".join(lines)
+
+
+def plot(root: str | Path, out: str | Path) -> Path:
+    """Learning curves: success vs training steps, mean and 95% CI band over seeds, a panel per novelty."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    out = Path(out)
+    if out.suffix.lower() != ".png":
+        raise ValidationError(f"--out must be a .png file, got {out}")
+    runs = load_runs(root)
+    novelties = _order({r.novelty for r in runs})
+    agents = sorted({r.agent for r in runs})
+    fig, axes = plt.subplots(
+        1, len(novelties), figsize=(4.2 * len(novelties), 3.6), squeeze=False, sharey=True
+    )
+    colors = {a: plt.cm.tab10(i % 10) for i, a in enumerate(agents)}
+    for ax, novelty in zip(axes[0], novelties, strict=True):
+        for agent in agents:
+            group = [r for r in runs if r.agent == agent and r.novelty == novelty and r.curve]
+            if not group:
+                continue
+            grid = sorted({s for r in group for s, _ in r.curve})
+            # a converged run stopped training: its success is carried forward (the protocol's value)
+            ys = np.array([[_at(r.curve, s) for s in grid] for r in group])
+            mean = ys.mean(axis=0)
+            x = np.array(grid) / 1000.0
+            ax.plot(x, mean, color=colors[agent], label=f"{agent} (n={len(group)})")
+            if len(group) > 1:
+                from scipy import stats
+
+                half = stats.t.ppf(0.975, len(group) - 1) * ys.std(axis=0, ddof=1) / np.sqrt(len(group))
+                ax.fill_between(
+                    x, np.clip(mean - half, 0, 1), np.clip(mean + half, 0, 1), color=colors[agent], alpha=0.2
+                )
+        ax.axhline(0.8, color="grey", linestyle="--", linewidth=1)
+        ax.set_title(novelty)
+        ax.set_xlabel("training steps (×10³)")
+        ax.set_ylim(-0.02, 1.02)
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("success rate (full task)")
+    axes[0][-1].legend(loc="lower right", fontsize=8)
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
+def _at(curve: list[tuple[int, float]], step: int) -> float:
+    value = curve[0][1]
+    for s, v in curve:
+        if s <= step:
+            value = v
+    return value

@@ -1,0 +1,177 @@
+"""Sweeps: the grid agents × novelties × seeds, run locally or on a Ray cluster.
+
+A sweep file is strict YAML (an unknown key is an error that names it). Each run goes to
+``OUT/<agent>__<novelty>__seed<S>/``; re-running a sweep skips finished runs and resumes unfinished
+ones from their checkpoints. Locally, ``workers`` processes run side by side (one per core, torch
+single-threaded); with a Ray address each run is a Ray task, retried when its worker dies.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import sys
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from surmount.config import from_dict, load_yaml, to_dict
+from surmount.errors import ConfigError, MissingDependencyError, ValidationError
+from surmount.experiments.harness import AdaptConfig, run_adaptation, run_dir_name, status
+
+
+@dataclass(frozen=True)
+class SweepConfig:
+    """A grid of adaptation runs."""
+
+    name: str = "sweep"
+    env: str = "PickPlaceCan"
+    agents: tuple[str, ...] = ("sac",)
+    novelties: tuple[str, ...] = ("Door",)
+    seeds: tuple[int, ...] = (0,)
+    max_steps: int = 500_000
+    eval_every: int = 20_000
+    eval_episodes: int = 20
+    threshold: float = 0.8
+    stop_at_convergence: bool = True
+    eval_seed: int = 100_000
+    agent_params: dict[str, Any] = field(default_factory=dict)
+    """Hyper-parameter overrides for every agent."""
+    agent_overrides: dict[str, dict[str, Any]] = field(default_factory=dict)
+    """Per-agent overrides, on top of agent_params: {agent: {key: value}}."""
+    world: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if not self.agents or not self.novelties or not self.seeds:
+            raise ValidationError("a sweep needs at least one agent, one novelty and one seed")
+        unknown = set(self.agent_overrides) - set(self.agents)
+        if unknown:
+            raise ConfigError(
+                f"agent_overrides names {sorted(unknown)}, which are not in agents {list(self.agents)}"
+            )
+
+    def runs(self) -> list[AdaptConfig]:
+        out = []
+        for agent in self.agents:
+            params = {**self.agent_params, **self.agent_overrides.get(agent, {})}
+            for novelty in self.novelties:
+                for seed in self.seeds:
+                    out.append(
+                        AdaptConfig(
+                            env=self.env,
+                            novelty=novelty,
+                            agent=agent,
+                            seed=seed,
+                            max_steps=self.max_steps,
+                            eval_every=self.eval_every,
+                            eval_episodes=self.eval_episodes,
+                            threshold=self.threshold,
+                            stop_at_convergence=self.stop_at_convergence,
+                            eval_seed=self.eval_seed,
+                            agent_params=params,
+                            world=dict(self.world),
+                        )
+                    )
+        return out
+
+
+def load_sweep(path: str | Path) -> SweepConfig:
+    """Read and validate a sweep file: every run's names and hyper-parameters are checked."""
+    cfg = from_dict(SweepConfig, load_yaml(path), where="")
+    for run in cfg.runs():
+        run.validate()
+    return cfg
+
+
+def _run_one(cfg_dict: dict[str, Any], out: str) -> dict[str, Any]:
+    """Run one adaptation (in a worker process or a Ray task)."""
+    import os
+
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    cfg = from_dict(AdaptConfig, cfg_dict)
+    Path(out).mkdir(parents=True, exist_ok=True)
+    (Path(out) / "worker.pid").write_text(str(os.getpid()))
+    return run_adaptation(cfg, Path(out), progress=False)
+
+
+def _safe_run_one(args: tuple[dict[str, Any], str]) -> tuple[str, dict[str, Any] | None, str | None]:
+    cfg_dict, out = args
+    try:
+        return out, _run_one(cfg_dict, out), None
+    except Exception:  # report and go on with the other runs
+        return out, None, traceback.format_exc(limit=3)
+
+
+def run_sweep(
+    cfg: SweepConfig, out: Path, workers: int = 2, ray_address: str | None = None
+) -> list[dict[str, Any]]:
+    """Run every run of the grid not finished yet; returns their summaries."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "sweep.yaml").write_text(__import__("yaml").safe_dump(to_dict(cfg), sort_keys=False))
+    jobs = [(to_dict(r), str(out / run_dir_name(r))) for r in cfg.runs()]
+    todo = [j for j in jobs if status(Path(j[1])) != "finished"]
+    print(
+        f"sweep {cfg.name}: {len(jobs)} runs, {len(jobs) - len(todo)} finished, {len(todo)} to run"
+        + (f" on Ray at {ray_address}" if ray_address else f" with {workers} local worker(s)")
+    )
+    results = _run_ray(todo, ray_address) if ray_address else _run_local(todo, workers)
+    failed = [r for r in results if r[2] is not None]
+    for path, _, err in failed:
+        print(f"FAILED {path}:\n{err}", file=sys.stderr)
+    return [r[1] for r in results if r[1] is not None]
+
+
+def _report(path: str, summary: dict[str, Any] | None, done: int, total: int, start: float) -> None:
+    if summary is None:
+        return
+    print(
+        f"[{done}/{total}] {Path(path).name}: T_adapt={summary['T_adapt']} success={summary['success_post']:.2f} "
+        f"converged={summary['converged']} ({time.perf_counter() - start:.0f} s)",
+        flush=True,
+    )
+
+
+def _run_local(jobs: list[tuple[dict, str]], workers: int) -> list[tuple[str, dict | None, str | None]]:
+    if workers < 1:
+        raise ValidationError(f"--workers must be >= 1, got {workers}")
+    results = []
+    start = time.perf_counter()
+    if workers == 1:
+        for i, job in enumerate(jobs, 1):
+            results.append(_safe_run_one(job))
+            _report(results[-1][0], results[-1][1], i, len(jobs), start)
+        return results
+    ctx = mp.get_context("spawn")
+    with ctx.Pool(workers, maxtasksperchild=1) as pool:
+        for i, res in enumerate(pool.imap_unordered(_safe_run_one, jobs), 1):
+            results.append(res)
+            _report(res[0], res[1], i, len(jobs), start)
+    return results
+
+
+def _run_ray(jobs: list[tuple[dict, str]], address: str) -> list[tuple[str, dict | None, str | None]]:
+    try:
+        import ray
+    except ImportError:
+        raise MissingDependencyError("Ray", "ray") from None
+    ray.init(address=address, ignore_reinit_error=True, log_to_driver=False, include_dashboard=False)
+    remote = ray.remote(num_cpus=1, max_retries=5)(_run_one)
+    pending = {remote.remote(cfg, path): path for cfg, path in jobs}
+    results = []
+    start = time.perf_counter()
+    try:
+        while pending:
+            ready, _ = ray.wait(list(pending), num_returns=1)
+            ref = ready[0]
+            path = pending.pop(ref)
+            try:
+                summary = ray.get(ref)
+                results.append((path, summary, None))
+            except Exception as e:  # a task that failed for good (retries spent, or its own error)
+                results.append((path, None, f"{type(e).__name__}: {e}"))
+            _report(path, results[-1][1], len(results), len(jobs), start)
+    finally:
+        ray.shutdown()
+    return results

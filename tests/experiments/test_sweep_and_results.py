@@ -1,0 +1,161 @@
+"""Sweep files, Table I and learning curves on fixture run directories, and a sweep on Ray."""
+
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from surmount.errors import ConfigError, ValidationError
+from surmount.experiments.results import load_runs, plot, table
+from surmount.experiments.sweep import load_sweep
+
+REPO = Path(__file__).parents[2]
+
+
+def write(path: Path, text: str) -> Path:
+    path.write_text(text)
+    return path
+
+
+def test_sweep_files_in_the_repo_load():
+    for f in sorted((REPO / "sweeps").glob("*.yaml")):
+        cfg = load_sweep(f)
+        assert cfg.runs(), f
+
+
+def test_sweep_loader_is_strict(tmp_path):
+    with pytest.raises(ConfigError, match="unknown key 'novelty'; did you mean 'novelties'"):
+        load_sweep(write(tmp_path / "a.yaml", "agents: [sac]\nnovelty: [Door]\n"))
+    with pytest.raises(ConfigError, match="max_steps: expected an integer"):
+        load_sweep(write(tmp_path / "b.yaml", "max_steps: lots\n"))
+    with pytest.raises(ConfigError, match="unknown key 'agent_params.gama'; did you mean 'gamma'"):
+        load_sweep(write(tmp_path / "c.yaml", "agent_params: {gama: 0.9}\n"))
+    from surmount.errors import UnknownNameError
+
+    with pytest.raises(UnknownNameError, match="did you mean 'Door'"):
+        load_sweep(write(tmp_path / "d.yaml", "novelties: [Dor]\n"))
+    with pytest.raises(ValidationError, match="at least one agent, one novelty and one seed"):
+        load_sweep(write(tmp_path / "e.yaml", "seeds: []\n"))
+    with pytest.raises(ConfigError, match="not in agents"):
+        load_sweep(write(tmp_path / "f.yaml", "agents: [sac]\nagent_overrides: {hygoal: {gamma: 0.9}}\n"))
+
+
+def fixture_runs(root: Path) -> Path:
+    """Run directories as the harness writes them, with made-up curves."""
+    curves = {
+        ("sac", "Door", 0): [0.0, 0.1, 0.5, 0.85],
+        ("sac", "Door", 1): [0.0, 0.2, 0.6, 0.7],
+        ("hygoal", "Door", 0): [0.0, 0.9],
+        ("hygoal", "Door", 1): [0.0, 0.5, 0.95],
+        ("sac", "Elevated", 0): [0.0, 0.0, 0.0, 0.0],
+    }
+    for (agent, novelty, seed), curve in curves.items():
+        d = root / f"{agent}__{novelty}__seed{seed}"
+        d.mkdir(parents=True)
+        cfg = {"agent": agent, "novelty": novelty, "seed": seed, "max_steps": 3000, "threshold": 0.8}
+        (d / "config.yaml").write_text(yaml.safe_dump(cfg))
+        lines = ["steps,success_rate,operator_success_rate,mean_reward,mean_episode_length,wall_s"]
+        lines += [f"{i * 1000},{v},{v},0,0,0" for i, v in enumerate(curve)]
+        (d / "results.csv").write_text("\n".join(lines) + "\n")
+        first = next((i * 1000 for i, v in enumerate(curve) if v >= 0.8), None)
+        summary = {
+            "T_adapt": first if first is not None else 3000,
+            "success_post": next((v for v in curve if v >= 0.8), curve[-1]),
+        }
+        (d / "summary.json").write_text(json.dumps(summary))
+    return root
+
+
+def test_table_from_run_directories(tmp_path):
+    text = table(fixture_runs(tmp_path / "sweep"))
+    assert "| agent | Elevated | Door |" in text
+    # Door: hygoal converges at 1000 and 2000 steps (mean 1.5k) beats sac (3000, cap 3000): bold
+    assert "**1.5 ± 6.4** (n=2)" in text
+    assert "| sac | **0.00 ± 0.00** (n=1) | 0.77 ± 0.95 (n=2) |" in text
+    assert "| hygoal | – | **0.93 ± 0.32** (n=2) |" in text
+
+
+def test_plot_from_run_directories(tmp_path):
+    out = plot(fixture_runs(tmp_path / "sweep"), tmp_path / "curves.png")
+    assert out.exists() and out.stat().st_size > 10_000
+    with pytest.raises(ValidationError, match="must be a .png"):
+        plot(tmp_path / "sweep", tmp_path / "curves.jpg")
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(ValidationError, match="no run directories"):
+        load_runs(tmp_path / "empty")
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.mark.integration
+def test_ray_sweep_survives_a_killed_worker(tmp_path):
+    pytest.importorskip("ray")
+    ray_bin = Path(sys.executable).parent / "ray"
+    port = _free_port()
+    env = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0", "OMP_NUM_THREADS": "1"}
+    subprocess.run(
+        [
+            str(ray_bin),
+            "start",
+            "--head",
+            "--node-ip-address=127.0.0.1",
+            f"--port={port}",
+            "--num-cpus=2",
+            "--include-dashboard=false",
+            "--disable-usage-stats",
+        ],
+        check=True,
+        env=env,
+        capture_output=True,
+        timeout=120,
+    )
+    try:
+        sweep = write(
+            tmp_path / "s.yaml",
+            "name: ray-test\nagents: [sac]\nnovelties: [Elevated]\nseeds: [0, 1]\nmax_steps: 160\neval_every: 80\neval_episodes: 1\n"
+            "agent_params: {learning_starts: 40, net_arch: [16, 16], buffer_size: 2000, batch_size: 16, max_episode_steps: 40}\n",
+        )
+        out = tmp_path / "out"
+        proc = subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "surmount.cli",
+                "sweep",
+                str(sweep),
+                "--out",
+                str(out),
+                "--ray-address",
+                f"127.0.0.1:{port}",
+            ],
+            env=env,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+        )
+        pid_file = out / "sac__Elevated__seed0" / "worker.pid"
+        deadline = time.time() + 180
+        while (
+            not (out / "sac__Elevated__seed0" / "checkpoints" / "latest").exists() and time.time() < deadline
+        ):
+            time.sleep(0.2)
+        os.kill(int(pid_file.read_text()), signal.SIGKILL)  # the Ray worker running that task dies
+        stdout, _ = proc.communicate(timeout=600)
+        assert proc.returncode == 0, stdout
+        for seed in (0, 1):
+            summary = json.loads((out / f"sac__Elevated__seed{seed}" / "summary.json").read_text())
+            assert summary["steps"] == 160
+        assert "2/2 runs finished" in stdout
+    finally:
+        subprocess.run([str(ray_bin), "stop", "--force"], env=env, capture_output=True, timeout=120)
