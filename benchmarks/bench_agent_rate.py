@@ -1,8 +1,11 @@
 """The agent's env steps/s (detector + monitor + planner + executors) against bare robosuite.
 
 In one process, alternating rounds: the agent runs scripted episodes (its actions are recorded),
-then the stock robosuite PickPlaceCan (same robot and controller, hard_reset=False) replays the same
-actions with nothing on top. Usage: python benchmarks/bench_agent_rate.py [--rounds 3 --episodes 8]
+then two bare robosuite environments replay the same actions with nothing on top: the stock
+PickPlaceCan (same robot and controller, hard_reset=False) and Surmount's scene (the same task with
+the novelty props in the model) stepped through robosuite directly. The second isolates the cost of
+the detector, monitor, planner and executors. Usage:
+    python benchmarks/bench_agent_rate.py [--rounds 3 --episodes 8]
 """
 
 from __future__ import annotations
@@ -43,7 +46,10 @@ def main() -> None:
     agent = PlanningAgent(world, scripted_library(), make_planner())
     kw = _robosuite_kwargs(PickPlaceConfig(), seed=0)
     bare = suite.make("PickPlaceCan", **kw)
-    agent_rates, bare_rates, successes = [], [], 0
+    from surmount.envs.pickplace.scene import SurmountPickPlace
+
+    scene = SurmountPickPlace(**kw)
+    agent_rates, bare_rates, scene_rates, successes = [], [], [], 0
     for r in range(args.rounds):
         recorded.clear()
         t = time.perf_counter()
@@ -53,18 +59,21 @@ def main() -> None:
             n_steps += res.steps
             successes += res.success
         agent_rates.append(n_steps / (time.perf_counter() - t))
-        bare.reset()
-        t = time.perf_counter()
-        for i, a in enumerate(recorded):
-            bare.step(a)
-            if (i + 1) % 200 == 0:
-                bare.reset()
-        bare_rates.append(len(recorded) / (time.perf_counter() - t))
-        print(f"round {r}: agent {agent_rates[-1]:.1f} steps/s, bare robosuite {bare_rates[-1]:.1f} steps/s")
+        for env, rates in ((bare, bare_rates), (scene, scene_rates)):
+            env.reset()
+            t = time.perf_counter()
+            for i, a in enumerate(recorded):
+                env.step(a)
+                if (i + 1) % 200 == 0:
+                    env.reset()
+            rates.append(len(recorded) / (time.perf_counter() - t))
+        print(f"round {r}: agent {agent_rates[-1]:.1f} steps/s, stock robosuite {bare_rates[-1]:.1f}, Surmount scene raw {scene_rates[-1]:.1f}")
     result = {
         "agent_steps_per_s": round(statistics.median(agent_rates), 1),
         "bare_steps_per_s": round(statistics.median(bare_rates), 1),
+        "scene_steps_per_s": round(statistics.median(scene_rates), 1),
         "ratio": round(statistics.median(a / b for a, b in zip(agent_rates, bare_rates, strict=True)), 3),
+        "ratio_same_scene": round(statistics.median(a / b for a, b in zip(agent_rates, scene_rates, strict=True)), 3),
         "rounds": args.rounds,
         "episodes_per_round": args.episodes,
         "agent_success": successes / (args.rounds * args.episodes),

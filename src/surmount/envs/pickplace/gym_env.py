@@ -40,6 +40,7 @@ class PickPlaceEnv(gym.Env):
         operator: str | None = None,
         goal_conditioned: bool = False,
         novelty: str | None = None,
+        novelty_seed: int = 0,
         config: dict | None = None,
         max_episode_steps: int | None = None,
         augment_detector: bool = False,
@@ -79,7 +80,9 @@ class PickPlaceEnv(gym.Env):
         if novelty:
             from surmount.novelties import apply_novelties
 
-            self.novelties = apply_novelties(self.world, novelty)
+            # The novelty's random draws (its objects' jitter) are seeded: the same scene in every
+            # process, and the same as the harness's evaluation world for the same seed.
+            self.novelties = apply_novelties(self.world, novelty, seed=novelty_seed)
         self.operator_name = operator
         if operator is not None:
             self.world.task.domain.operator(operator)  # unknown operator: a clear error

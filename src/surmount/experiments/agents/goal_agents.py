@@ -177,6 +177,7 @@ class HyGOALAgent(_GoalAgent):
             operator=self.context.operator.name,
             goal_conditioned=True,
             novelty=self.context.novelty,
+            novelty_seed=self.context.seed,
             config=self.context.world_config,
             max_episode_steps=self.config.max_episode_steps,
             goal_mode=self.config.goal_mode,
@@ -285,6 +286,7 @@ class HERAgent(_GoalAgent):
         env = make_env(
             operator=self.context.operator.name,
             novelty=self.context.novelty,
+            novelty_seed=self.context.seed,
             config=self.context.world_config,
             max_episode_steps=self.config.max_episode_steps,
             reward_success=self.config.reward_success,

@@ -90,6 +90,7 @@ class SB3Agent(AdaptationAgent):
             operator=self.context.operator.name,
             goal_conditioned=self.goal_conditioned,
             novelty=self.context.novelty,
+            novelty_seed=self.context.seed,
             config=self.context.world_config,
             max_episode_steps=self.config.max_episode_steps,
             augment_detector=self.augment_detector,
