@@ -67,13 +67,17 @@ def main() -> None:
                 if (i + 1) % 200 == 0:
                     env.reset()
             rates.append(len(recorded) / (time.perf_counter() - t))
-        print(f"round {r}: agent {agent_rates[-1]:.1f} steps/s, stock robosuite {bare_rates[-1]:.1f}, Surmount scene raw {scene_rates[-1]:.1f}")
+        print(
+            f"round {r}: agent {agent_rates[-1]:.1f} steps/s, stock robosuite {bare_rates[-1]:.1f}, Surmount scene raw {scene_rates[-1]:.1f}"
+        )
     result = {
         "agent_steps_per_s": round(statistics.median(agent_rates), 1),
         "bare_steps_per_s": round(statistics.median(bare_rates), 1),
         "scene_steps_per_s": round(statistics.median(scene_rates), 1),
         "ratio": round(statistics.median(a / b for a, b in zip(agent_rates, bare_rates, strict=True)), 3),
-        "ratio_same_scene": round(statistics.median(a / b for a, b in zip(agent_rates, scene_rates, strict=True)), 3),
+        "ratio_same_scene": round(
+            statistics.median(a / b for a, b in zip(agent_rates, scene_rates, strict=True)), 3
+        ),
         "rounds": args.rounds,
         "episodes_per_round": args.episodes,
         "agent_success": successes / (args.rounds * args.episodes),

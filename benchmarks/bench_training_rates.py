@@ -27,7 +27,17 @@ def context(novelty: str, seed: int, out: Path):
     apply_novelties(world, novelty, seed=seed)
     op = world.task.ground_operator("move", "pick", "drop", "gripper")
     world.reset(seed)
-    return AdaptContext("PickPlaceCan", novelty, op, world.task.init, initiation_from_failure(world.task.init), seed, out, {}, world.task)
+    return AdaptContext(
+        "PickPlaceCan",
+        novelty,
+        op,
+        world.task.init,
+        initiation_from_failure(world.task.init),
+        seed,
+        out,
+        {},
+        world.task,
+    )
 
 
 def rate_of(fn, steps: int) -> float:
@@ -81,9 +91,15 @@ def main() -> None:
         results[name] = entry
         print(name, json.dumps(entry), flush=True)
     if "hygoal" in results and "sac" in results:
-        results["hygoal_vs_sac"] = round(results["hygoal"]["framework_steps_per_s"] / results["sac"]["framework_steps_per_s"], 3)
+        results["hygoal_vs_sac"] = round(
+            results["hygoal"]["framework_steps_per_s"] / results["sac"]["framework_steps_per_s"], 3
+        )
     if "hygoal" in results and "hygoal_nogrow" in results:
-        results["hygoal_planner_overhead"] = round(1 - results["hygoal"]["framework_steps_per_s"] / results["hygoal_nogrow"]["framework_steps_per_s"], 3)
+        results["hygoal_planner_overhead"] = round(
+            1
+            - results["hygoal"]["framework_steps_per_s"] / results["hygoal_nogrow"]["framework_steps_per_s"],
+            3,
+        )
     results["settings"] = {"steps": args.steps, "novelty": args.novelty, **PARAMS}
     Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
     print(json.dumps(results))

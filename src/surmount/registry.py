@@ -28,11 +28,14 @@ class Registry(Generic[T]):
         self._descriptions[key] = description
         return entry
 
-    def decorator(self, name: str, description: str = "") -> Callable[[T], T]:
-        """Class/function decorator form of :meth:`register`."""
+    def class_decorator(self, name: str, description: str = "") -> Callable[[T], T]:
+        """Class decorator: register the class under ``name`` and set its ``name`` and
+        ``description`` (default: the first line of its docstring)."""
 
-        def wrap(entry: T) -> T:
-            return self.register(name, entry, description)
+        def wrap(cls: T) -> T:
+            cls.name = name  # type: ignore[attr-defined]
+            cls.description = description or ((cls.__doc__ or "").strip().splitlines() or [""])[0]  # type: ignore[attr-defined]
+            return self.register(name, cls, cls.description)  # type: ignore[attr-defined]
 
         return wrap
 

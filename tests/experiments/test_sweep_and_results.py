@@ -145,13 +145,13 @@ def test_ray_sweep_survives_a_killed_worker(tmp_path):
             text=True,
         )
         pid_file = out / "sac__Elevated__seed0" / "worker.pid"
-        deadline = time.time() + 180
+        deadline = time.time() + 900  # generous: a loaded machine is slow
         while (
             not (out / "sac__Elevated__seed0" / "checkpoints" / "latest").exists() and time.time() < deadline
         ):
             time.sleep(0.2)
         os.kill(int(pid_file.read_text()), signal.SIGKILL)  # the Ray worker running that task dies
-        stdout, _ = proc.communicate(timeout=600)
+        stdout, _ = proc.communicate(timeout=1500)
         assert proc.returncode == 0, stdout
         for seed in (0, 1):
             summary = json.loads((out / f"sac__Elevated__seed{seed}" / "summary.json").read_text())

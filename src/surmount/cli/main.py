@@ -38,6 +38,13 @@ def build_parser() -> argparse.ArgumentParser:
         description="Break task impasses quickly: neuro-symbolic planning and learning for open-world robotics.",
     )
     parser.add_argument("--version", action="version", version=_version())
+    parser.add_argument(
+        "--plugin",
+        action="append",
+        default=[],
+        metavar="MODULE",
+        help="import MODULE first (it may register novelties, agents, planners); also $SURMOUNT_PLUGINS, comma-separated",
+    )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     import importlib
 
@@ -57,6 +64,12 @@ def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     argv = sys.argv[1:] if argv is None else argv
     parser = build_parser()
+    plugins, argv = _split_plugins(argv)
+    try:
+        _load_plugins(plugins)
+    except SurmountError as e:
+        print(f"surmount: error: {e}", file=sys.stderr)
+        return 2
     if argv and not argv[0].startswith("-") and argv[0] not in parser._subparsers._group_actions[0].choices:  # type: ignore[union-attr]
         from surmount.errors import did_you_mean
 
@@ -83,6 +96,28 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("interrupted; rerun the same command to resume", file=sys.stderr)
         return 130
+
+
+def _split_plugins(argv: list[str]) -> tuple[list[str], list[str]]:
+    """Leading ``--plugin MODULE`` options, and the rest of the command line."""
+    plugins = [p for p in os.environ.get("SURMOUNT_PLUGINS", "").split(",") if p.strip()]
+    rest = list(argv)
+    while len(rest) >= 2 and rest[0] == "--plugin":
+        plugins.append(rest[1])
+        rest = rest[2:]
+    return plugins, rest
+
+
+def _load_plugins(modules: list[str]) -> None:
+    import importlib
+
+    from surmount.errors import ValidationError
+
+    for name in modules:
+        try:
+            importlib.import_module(name.strip())
+        except ImportError as e:
+            raise ValidationError(f"cannot import plugin module {name.strip()!r}: {e}") from None
 
 
 if __name__ == "__main__":

@@ -91,13 +91,7 @@ NOVELTIES: Registry[type[Novelty]] = Registry("novelty")
 def register_novelty(name: str, description: str = ""):
     """Class decorator: register a :class:`Novelty` subclass under ``name``."""
 
-    def wrap(cls: type[Novelty]) -> type[Novelty]:
-        cls.name = name
-        cls.description = description or (cls.__doc__ or "").strip().splitlines()[0]
-        NOVELTIES.register(name, cls, cls.description)
-        return cls
-
-    return wrap
+    return NOVELTIES.class_decorator(name, description)
 
 
 def parse_novelty_spec(spec: str) -> list[type[Novelty]]:

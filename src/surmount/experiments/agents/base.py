@@ -93,10 +93,4 @@ AGENTS: Registry[type[AdaptationAgent]] = Registry("agent")
 def register_agent(name: str, description: str = ""):
     """Class decorator: register an :class:`AdaptationAgent` under ``name``."""
 
-    def wrap(cls: type[AdaptationAgent]) -> type[AdaptationAgent]:
-        cls.name = name
-        cls.description = description or (cls.__doc__ or "").strip().splitlines()[0]
-        AGENTS.register(name, cls, cls.description)
-        return cls
-
-    return wrap
+    return AGENTS.class_decorator(name, description)

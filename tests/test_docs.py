@@ -1,0 +1,59 @@
+"""The Python blocks of the docs run as written (README and docs/novelties.md)."""
+
+import re
+from pathlib import Path
+
+import pytest
+
+from surmount.novelties import NOVELTIES
+
+ROOT = Path(__file__).parents[1]
+
+
+def python_blocks(path: Path) -> list[str]:
+    return re.findall(r"```python\n(.*?)```", path.read_text(), re.S)
+
+
+@pytest.fixture
+def cleanup_registry():
+    before = set(NOVELTIES._entries)
+    yield
+    for key in set(NOVELTIES._entries) - before:
+        NOVELTIES._entries.pop(key)
+
+
+def test_readme_novelty_example_registers(cleanup_registry):
+    for block in python_blocks(ROOT / "README.md"):
+        exec(compile(block, "README.md", "exec"), {})
+    assert "Narrow" in NOVELTIES
+
+
+@pytest.mark.integration
+def test_novelty_doc_examples_apply_and_revert(cleanup_registry, clean_world):
+    import numpy as np
+
+    blocks = python_blocks(ROOT / "docs" / "novelties.md")
+    scope: dict = {}
+    for block in blocks[1:]:  # the user novelties (the first block builds its own world)
+        exec(compile(block, "docs/novelties.md", "exec"), scope)
+    from surmount.novelties import apply_novelties, revert_novelties
+
+    m = clean_world.env.sim.model
+    friction, bins = np.array(m.geom_friction), np.array(m.body_pos)
+    applied = apply_novelties(clean_world, "Narrow+Slippery", seed=0)
+    clean_world.reset(1)
+    assert not np.array_equal(m.geom_friction, friction) and not np.array_equal(m.body_pos, bins)
+    revert_novelties(clean_world, applied)
+    np.testing.assert_array_equal(m.geom_friction, friction)
+    np.testing.assert_array_equal(m.body_pos, bins)
+
+
+def test_plugin_option_loads_a_module(tmp_path, monkeypatch, capsys, cleanup_registry):
+    (tmp_path / "myplugin.py").write_text(python_blocks(ROOT / "README.md")[0])
+    monkeypatch.syspath_prepend(str(tmp_path))
+    from surmount.cli.main import main
+
+    assert main(["--plugin", "myplugin", "novelties"]) == 0
+    assert "Narrow" in capsys.readouterr().out
+    assert main(["--plugin", "nosuchmodule", "novelties"]) == 2
+    assert "cannot import plugin module 'nosuchmodule'" in capsys.readouterr().err
