@@ -242,3 +242,39 @@ def test_hygoal_learns_an_easy_symbolic_goal():
     model.learn(4000, callback=Every())
     assert random_rate <= 0.15
     assert max(rates) >= 0.6, (rates, random_rate)
+
+
+@pytest.mark.integration
+def test_novelty_sequence_writes_phases_and_forgetting(tmp_path, capsys):
+    import csv
+
+    from surmount.cli.main import main
+
+    tiny = ["--set", "learning_starts=30", "--set", "net_arch=[16,16]", "--set", "buffer_size=2000", "--set", "batch_size=16", "--set", "max_episode_steps=30"]
+    argv = ["sequence", "--agent", "sac", "--novelties", "Elevated,Door", "--max-steps", "30", "--eval-every", "30", "--eval-episodes", "1", "--out", str(tmp_path / "seq"), "--quiet", *tiny]
+    assert main(argv) == 0
+    with open(tmp_path / "seq" / "sequence.csv") as f:
+        rows = list(csv.DictReader(f))
+    phases = [(r["novelty"], r["phase"], r["evaluated_on"]) for r in rows]
+    assert phases == [
+        ("Elevated", "pre_novelty", "none"),
+        ("Elevated", "post_injection", "Elevated"),
+        ("Elevated", "post_training", "Elevated"),
+        ("Door", "pre_novelty", "none"),
+        ("Door", "post_injection", "Door"),
+        ("Door", "post_training", "Door"),
+        ("Door", "forgetting", "Elevated"),
+    ]
+    assert float(rows[0]["success_rate"]) == 1.0  # before any novelty the scripted agent succeeds
+    # the second adaptation starts with the first one's executor in its library
+    import yaml
+
+    cfg = yaml.safe_load((tmp_path / "seq" / "02_Door" / "config.yaml").read_text())
+    assert cfg["prior_executors"] == [str(tmp_path / "seq" / "01_Elevated" / "executor")]
+    # the run directories are what `table` reads
+    assert main(["table", str(tmp_path / "seq")]) == 0
+    assert "Elevated" in capsys.readouterr().out
+    # rerunning resumes: nothing is evaluated again
+    assert main(argv) == 0
+    with open(tmp_path / "seq" / "sequence.csv") as f:
+        assert len(list(csv.DictReader(f))) == len(rows)
