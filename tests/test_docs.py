@@ -46,6 +46,15 @@ def test_novelty_doc_examples_apply_and_revert(cleanup_registry, clean_world):
     revert_novelties(clean_world, applied)
     np.testing.assert_array_equal(m.geom_friction, friction)
     np.testing.assert_array_equal(m.body_pos, bins)
+    # an MJCF-level novelty: the crate is in the recompiled model, and gone after the revert
+    nbody = clean_world.env.sim.model.nbody
+    applied = apply_novelties(clean_world, "Crate", seed=0)
+    assert clean_world.env.sim.model.nbody == nbody + 1
+    assert "(at can pick)" in clean_world.detect().literals()  # the detector is bound to the new model
+    revert_novelties(clean_world, applied)
+    m = clean_world.env.sim.model
+    assert m.nbody == nbody
+    np.testing.assert_array_equal(m.body_pos, bins)
 
 
 def test_plugin_option_loads_a_module(tmp_path, monkeypatch, capsys, cleanup_registry):

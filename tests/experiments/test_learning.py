@@ -250,8 +250,35 @@ def test_novelty_sequence_writes_phases_and_forgetting(tmp_path, capsys):
 
     from surmount.cli.main import main
 
-    tiny = ["--set", "learning_starts=30", "--set", "net_arch=[16,16]", "--set", "buffer_size=2000", "--set", "batch_size=16", "--set", "max_episode_steps=30"]
-    argv = ["sequence", "--agent", "sac", "--novelties", "Elevated,Door", "--max-steps", "30", "--eval-every", "30", "--eval-episodes", "1", "--out", str(tmp_path / "seq"), "--quiet", *tiny]
+    tiny = [
+        "--set",
+        "learning_starts=30",
+        "--set",
+        "net_arch=[16,16]",
+        "--set",
+        "buffer_size=2000",
+        "--set",
+        "batch_size=16",
+        "--set",
+        "max_episode_steps=30",
+    ]
+    argv = [
+        "sequence",
+        "--agent",
+        "sac",
+        "--novelties",
+        "Elevated,Door",
+        "--max-steps",
+        "30",
+        "--eval-every",
+        "30",
+        "--eval-episodes",
+        "1",
+        "--out",
+        str(tmp_path / "seq"),
+        "--quiet",
+        *tiny,
+    ]
     assert main(argv) == 0
     with open(tmp_path / "seq" / "sequence.csv") as f:
         rows = list(csv.DictReader(f))
@@ -278,3 +305,50 @@ def test_novelty_sequence_writes_phases_and_forgetting(tmp_path, capsys):
     assert main(argv) == 0
     with open(tmp_path / "seq" / "sequence.csv") as f:
         assert len(list(csv.DictReader(f))) == len(rows)
+
+
+@pytest.mark.integration
+def test_transfer_warm_starts_from_the_closest_prior_executor(tmp_path):
+    import json
+
+    import torch
+
+    from surmount.experiments.harness import AdaptConfig, run_adaptation
+
+    tiny = {
+        "learning_starts": 30,
+        "net_arch": [16, 16],
+        "buffer_size": 2000,
+        "batch_size": 16,
+        "max_episode_steps": 30,
+    }
+    first = AdaptConfig(
+        novelty="Elevated",
+        agent="sac",
+        seed=0,
+        max_steps=30,
+        eval_every=30,
+        eval_episodes=1,
+        agent_params=tiny,
+    )
+    run_adaptation(first, tmp_path / "a", progress=False)
+    prior = str(tmp_path / "a" / "executor")
+    second = AdaptConfig(
+        novelty="Elevated+Lightoff",
+        agent="sac",
+        seed=1,
+        max_steps=30,
+        eval_every=30,
+        eval_episodes=1,
+        agent_params={**tiny, "learning_starts": 1000},
+        prior_executors=(prior,),
+        transfer=True,
+    )
+    run_adaptation(second, tmp_path / "b", progress=False)
+    events = [json.loads(line) for line in (tmp_path / "b" / "events.jsonl").read_text().splitlines()]
+    warm = [e for e in events if e["event"] == "warm_start"]
+    assert warm and warm[0]["novelty_pattern"] == ["Elevated"]
+    # no update happened in the second run (learning_starts > steps): its policy is the prior one
+    a = torch.load(tmp_path / "a" / "executor" / "policy.pth", weights_only=False)["state_dict"]
+    b = torch.load(tmp_path / "b" / "executor" / "policy.pth", weights_only=False)["state_dict"]
+    assert all(torch.equal(a[k], b[k]) for k in a)

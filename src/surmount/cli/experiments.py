@@ -40,6 +40,18 @@ def add_adapt_parser(sub) -> None:
         metavar="KEY=VALUE",
         help="hyper-parameter override, e.g. --set net_arch=[256,256] (repeatable)",
     )
+    p.add_argument(
+        "--prior",
+        action="append",
+        default=[],
+        metavar="DIR",
+        help="a saved executor (a run's executor/ folder) already in the library (repeatable)",
+    )
+    p.add_argument(
+        "--transfer",
+        action="store_true",
+        help="warm start from the closest --prior executor of the same operator",
+    )
     p.add_argument("--out", default=None, help="run directory (default runs/AGENT__NOVELTY__seedS)")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=adapt)
@@ -76,6 +88,8 @@ def adapt(args: argparse.Namespace) -> int:
             "eval_episodes": args.eval_episodes,
             "threshold": args.threshold,
             "agent_params": params,
+            "prior_executors": list(args.prior),
+            "transfer": args.transfer,
         },
     )
     cfg.validate()
@@ -211,6 +225,7 @@ def sequence(args: argparse.Namespace) -> int:
             "eval_every": args.eval_every,
             "eval_episodes": args.eval_episodes,
             "agent_params": _overrides(args.set),
+            "transfer": args.transfer,
         },
     )
     rows = run_sequence(cfg, Path(args.out), progress=not args.quiet)

@@ -56,6 +56,9 @@ class AdaptConfig:
     """Simulator settings of the environment family."""
     prior_executors: tuple[str, ...] = ()
     """Saved executors (``executor/`` of earlier runs) already in the library (novelty sequences)."""
+    transfer: bool = False
+    """Warm start from the closest prior executor of the same operator (the paper's -T flag, §5.3):
+    the one whose novelty pattern overlaps the current one most."""
 
     def __post_init__(self) -> None:
         for name in ("max_steps", "eval_every", "eval_episodes"):
@@ -79,6 +82,11 @@ class AdaptConfig:
         from_dict(fam.config_cls, self.world, where="world")
         parse_novelty_spec(self.novelty)
         self.agent_config()
+        for p in self.prior_executors:
+            if not (Path(p) / "executor.json").exists():
+                raise ValidationError(
+                    f"prior executor {p}: no executor.json there (expected a finished run's executor/ folder)"
+                )
 
 
 @dataclass
@@ -168,6 +176,13 @@ class _Run:
         )
         agent = AGENTS.get(cfg.agent)(cfg.agent_config(), context)
         agent.setup()
+        if cfg.transfer:
+            source = self._closest_prior(op.name)
+            if source is not None:
+                agent.warm_start(source)
+                self.events.emit(
+                    "warm_start", executor=source.name, novelty_pattern=sorted(source.novelty_pattern)
+                )
         self._resume(agent)
         start = time.perf_counter()
         bar = self._bar(agent.steps)
@@ -198,7 +213,8 @@ class _Run:
         )
         self.events.emit("meet_novelty", novelty=self.cfg.novelty)
         result = agent.run_episode(-1, seed=self.cfg.seed)
-        return result.impasses[0] if result.impasses else None
+        # An impasse that the restricted re-plan got around needs no new executor (§5.3).
+        return result.impasses[0] if result.impasses and not result.success else None
 
     def library(self):
         """The pre-novelty executors and any prior learned ones (loaded once)."""
@@ -208,6 +224,15 @@ class _Run:
         for x in self._prior:
             library.add(x)
         return library
+
+    def _closest_prior(self, operator: str):
+        """The prior executor of ``operator`` whose pattern overlaps the current novelty most."""
+        self.library()
+        current = frozenset(self.cfg.novelty.split("+"))
+        same = [x for x in self._prior if x.operator == operator]
+        if not same:
+            return None
+        return max(same, key=lambda x: (len(x.novelty_pattern & current), -len(x.novelty_pattern), -x.order))
 
     def _no_impasse(self) -> dict[str, Any]:
         ev = self._evaluate_executor(None, 0, time.perf_counter())

@@ -43,6 +43,8 @@ class SequenceConfig:
     threshold: float = 0.8
     agent_params: dict[str, Any] = field(default_factory=dict)
     env: str = "PickPlaceCan"
+    transfer: bool = False
+    """Warm start each new executor from the closest earlier one (Q3 of §12: default from scratch)."""
 
 
 def run_sequence(cfg: SequenceConfig, out: Path, progress: bool = True) -> list[dict[str, Any]]:
@@ -67,6 +69,7 @@ def run_sequence(cfg: SequenceConfig, out: Path, progress: bool = True) -> list[
             threshold=cfg.threshold,
             agent_params=dict(cfg.agent_params),
             prior_executors=tuple(prior),
+            transfer=cfg.transfer,
         )
         run_cfg.validate()
         run_dir = out / f"{i + 1:02d}_{novelty}"

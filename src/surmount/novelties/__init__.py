@@ -4,6 +4,7 @@ from surmount.novelties import pickplace as _pickplace  # noqa: F401  (registers
 from surmount.novelties.base import (
     NOVELTIES,
     LayoutNovelty,
+    MJCFNovelty,
     Novelty,
     apply_novelties,
     make_novelties,
@@ -16,6 +17,7 @@ from surmount.novelties.schedule import NoveltySchedule, ScheduledWorld
 __all__ = [
     "NOVELTIES",
     "LayoutNovelty",
+    "MJCFNovelty",
     "Novelty",
     "NoveltySchedule",
     "ScheduledWorld",

@@ -85,6 +85,22 @@ class LayoutNovelty(Novelty):
         world.env.set_layout(self._saved)
 
 
+class MJCFNovelty(Novelty):
+    """A novelty that edits the MJCF model (adds or changes objects): :meth:`edit` receives the
+    robosuite task model before compilation; applying and reverting recompile the simulator."""
+
+    def edit(self, model) -> None:  # pragma: no cover - abstract in spirit
+        raise NotImplementedError
+
+    def _apply(self, world) -> None:
+        world.env.model_editors.append(self.edit)
+        world.rebuild()
+
+    def _revert(self, world) -> None:
+        world.env.model_editors.remove(self.edit)
+        world.rebuild()
+
+
 NOVELTIES: Registry[type[Novelty]] = Registry("novelty")
 
 

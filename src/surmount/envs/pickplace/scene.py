@@ -37,6 +37,8 @@ class SurmountPickPlace(PickPlace):
     """``PickPlace`` with one can, the novelty props, the two areas and their mechanics."""
 
     def __init__(self, layout: SceneLayout | None = None, **kwargs):
+        self.model_editors: list = []
+        """Callables that edit the MJCF task model after it is built (MJCF-level novelties)."""
         self.layout = layout or SceneLayout()
         self.light_on = self.layout.light_on
         self.door_locked = self.layout.door_locked
@@ -78,6 +80,8 @@ class SurmountPickPlace(PickPlace):
                 group="1",
             )
         )
+        for edit in self.model_editors:
+            edit(self.model)
 
     @staticmethod
     def _remove_bin2_dividers(arena) -> None:
@@ -158,6 +162,14 @@ class SurmountPickPlace(PickPlace):
         self.sim.model.light_diffuse[:] = diffuse * scale
         self.sim.model.light_ambient[:] = ambient * scale
         self.sim.model.vis.headlight.diffuse[:] = head * scale
+
+    def rebuild(self) -> dict:
+        """Recompile the model (after ``model_editors`` changed) and reset; returns the observation."""
+        hard, self.hard_reset = self.hard_reset, True
+        try:
+            return self.reset()
+        finally:
+            self.hard_reset = hard
 
     def _reset_internal(self):
         super()._reset_internal()

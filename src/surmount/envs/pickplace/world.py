@@ -146,6 +146,12 @@ class PickPlaceWorld:
     def detect(self) -> State:
         return self.detector.detect()
 
+    def rebuild(self) -> None:
+        """Recompile the simulator model (MJCF-level novelties) and start a new episode."""
+        self._obs = self.env.rebuild()
+        self.detector.bind()
+        self._steps = 0
+
     def detect_vector(self) -> np.ndarray:
         return self.detector.vector()
 

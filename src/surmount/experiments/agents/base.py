@@ -75,6 +75,9 @@ class AdaptationAgent(ABC):
     def load(self, path: Path) -> None:
         """Restore what :meth:`save` wrote (after :meth:`setup`)."""
 
+    def warm_start(self, executor) -> None:  # noqa: B027 - optional hook
+        """Start from ``executor``'s policy (transfer); agents that cannot simply ignore it."""
+
     @abstractmethod
     def save_executor(self, path: Path) -> None:
         """Save the final executor (its policy and a JSON sidecar); ``load_executor`` reads it."""

@@ -235,6 +235,18 @@ class HyGOALAgent(_GoalAgent):
         )
 
 
+@dataclass(frozen=True)
+class HyGOALIndex0Config(HyGOALConfig):
+    goal_mode: str = "index0"
+
+
+@register_agent("hygoal_index0", "HyGOAL with the original reward: only at(can,drop), index 0 (§11 quirk 2)")
+class HyGOALIndex0Agent(HyGOALAgent):
+    """The faithful variant of HyGOAL's reward, kept to measure against the masked one."""
+
+    Config = HyGOALIndex0Config
+
+
 class RawGoalWrapper(gym.Wrapper):
     """Raw-state goals for the ``her`` baseline: achieved = can position, desired = area centre."""
 

@@ -134,6 +134,24 @@ class SB3Agent(AdaptationAgent):
         )
         self.gym_env.reset(seed=self.context.seed)
 
+    def warm_start(self, executor) -> None:
+        """Copy the weights of a prior executor's policy when the architectures match."""
+        source = getattr(executor.policy, "model", None)
+        state = getattr(source, "state_dict", None)
+        if state is None:
+            return
+        mine = self.model.policy.state_dict()
+        theirs = source.state_dict()
+        if set(mine) != set(theirs) or any(mine[k].shape != theirs[k].shape for k in mine):
+            from surmount.errors import ValidationError
+
+            raise ValidationError(
+                f"cannot warm start from {executor.name!r}: its policy has another architecture"
+            )
+        self.model.policy.load_state_dict(theirs)
+        # The target critic starts from the transferred critic, as after a fresh initialisation.
+        self.model.critic_target.load_state_dict(self.model.critic.state_dict())
+
     # ------------------------------------------------------------------ learning
 
     @property
