@@ -49,7 +49,8 @@ class Type:
 
     def ancestors(self) -> tuple[Type, ...]:
         """This type and its ancestors, nearest first."""
-        out, t = [], self
+        out: list[Type] = []
+        t: Type | None = self
         while t is not None:
             out.append(t)
             t = t.parent
