@@ -136,7 +136,7 @@ def sweep(args: argparse.Namespace) -> int:
 
 def add_table_parser(sub) -> None:
     p = sub.add_parser("table", help="print Table I (Markdown) from run directories")
-    p.add_argument("dir", help="a sweep directory or any directory holding run directories")
+    p.add_argument("dir", nargs="+", help="sweep directories, or any directories holding run directories")
     p.set_defaults(func=table)
 
 
@@ -149,7 +149,7 @@ def table(args: argparse.Namespace) -> int:
 
 def add_plot_parser(sub) -> None:
     p = sub.add_parser("plot", help="plot learning curves from run directories")
-    p.add_argument("dir")
+    p.add_argument("dir", nargs="+")
     p.add_argument("--out", required=True, help="output PNG")
     p.set_defaults(func=plot)
 

@@ -44,15 +44,17 @@ class Run:
         return first if first is not None else (self.curve[-1][1] if self.curve else 0.0)
 
 
-def load_runs(root: str | Path) -> list[Run]:
-    """Every run directory under ``root`` (a run dir holds ``config.yaml`` and ``results.csv``)."""
+def load_runs(root: str | Path | list) -> list[Run]:
+    """Every run directory under ``root`` (one directory or several; a run dir holds
+    ``config.yaml`` and ``results.csv``)."""
     import yaml
 
-    root = Path(root)
-    if not root.is_dir():
-        raise ValidationError(f"no such directory: {root}")
+    roots = [Path(r) for r in root] if isinstance(root, list | tuple) else [Path(root)]
+    for r in roots:
+        if not r.is_dir():
+            raise ValidationError(f"no such directory: {r}")
     runs = []
-    for cfg_path in sorted(root.rglob("config.yaml")):
+    for cfg_path in sorted(p for r in roots for p in r.rglob("config.yaml")):
         d = cfg_path.parent
         if not (d / "results.csv").exists():
             continue
@@ -75,7 +77,9 @@ def load_runs(root: str | Path) -> list[Run]:
             )
         )
     if not runs:
-        raise ValidationError(f"no run directories (config.yaml + results.csv) under {root}")
+        raise ValidationError(
+            f"no run directories (config.yaml + results.csv) under {', '.join(map(str, roots))}"
+        )
     return runs
 
 
@@ -95,7 +99,7 @@ def _order(novelties) -> list[str]:
     return sorted(novelties, key=lambda n: (NOVELTY_ORDER.index(n) if n in NOVELTY_ORDER else 99, n))
 
 
-def table(root: str | Path) -> str:
+def table(root) -> str:
     """Table I: success rate and T_adapt (×10³ steps), mean ± 95% CI over seeds, best in bold."""
     runs = load_runs(root)
     groups: dict[tuple[str, str], list[Run]] = defaultdict(list)
@@ -145,7 +149,7 @@ def table(root: str | Path) -> str:
     return "\n".join(lines)
 
 
-def plot(root: str | Path, out: str | Path) -> Path:
+def plot(root, out: str | Path) -> Path:
     """Learning curves: success vs training steps, mean and 95% CI band over seeds, a panel per novelty."""
     import matplotlib
 
