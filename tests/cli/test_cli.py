@@ -130,3 +130,22 @@ def test_run_writes_summary_and_resumes(capsys, tmp_path):
 def test_console_script_entry_point():
     r = subprocess.run([sys.executable, "-m", "surmount.cli", "--version"], capture_output=True, text=True)
     assert r.returncode == 0 and r.stdout.startswith("surmount ")
+
+
+@pytest.mark.integration
+def test_render_writes_an_image(tmp_path):
+    import ctypes.util
+    import os
+
+    if ctypes.util.find_library("OSMesa") is None:
+        pytest.skip("OSMesa is not installed (Debian: libosmesa6); scripts/setup.sh installs it when it can")
+    out = tmp_path / "hole.png"
+    env = {**os.environ, "MUJOCO_GL": "osmesa"}
+    r = subprocess.run([sys.executable, "-m", "surmount.cli", "render", "--novelty", "Hole", "--size", "160", "120", "--out", str(out)], capture_output=True, text=True, env=env, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    import matplotlib.pyplot as plt
+
+    img = plt.imread(out)
+    assert img.shape[:2] == (120, 160) and img[..., :3].std() > 0.05  # a picture, not a blank
+    bad = subprocess.run([sys.executable, "-m", "surmount.cli", "render", "--out", str(tmp_path / "x.jpg")], capture_output=True, text=True, env=env)
+    assert bad.returncode == 2 and "must be a .png" in bad.stderr
