@@ -207,6 +207,12 @@ def add_sequence_parser(sub) -> None:
         metavar="KEY=VALUE",
         help="hyper-parameter override (repeatable)",
     )
+    p.add_argument("--threshold", type=float, default=0.8, help="convergence success rate (default 0.8)")
+    p.add_argument(
+        "--transfer",
+        action="store_true",
+        help="warm start each new executor from the closest earlier one (default: from scratch)",
+    )
     p.add_argument("--out", required=True)
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=sequence)
@@ -224,6 +230,7 @@ def sequence(args: argparse.Namespace) -> int:
             "max_steps": args.max_steps,
             "eval_every": args.eval_every,
             "eval_episodes": args.eval_episodes,
+            "threshold": args.threshold,
             "agent_params": _overrides(args.set),
             "transfer": args.transfer,
         },
