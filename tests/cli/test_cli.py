@@ -141,11 +141,34 @@ def test_render_writes_an_image(tmp_path):
         pytest.skip("OSMesa is not installed (Debian: libosmesa6); scripts/setup.sh installs it when it can")
     out = tmp_path / "hole.png"
     env = {**os.environ, "MUJOCO_GL": "osmesa"}
-    r = subprocess.run([sys.executable, "-m", "surmount.cli", "render", "--novelty", "Hole", "--size", "160", "120", "--out", str(out)], capture_output=True, text=True, env=env, timeout=300)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "surmount.cli",
+            "render",
+            "--novelty",
+            "Hole",
+            "--size",
+            "160",
+            "120",
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+    )
     assert r.returncode == 0, r.stderr[-2000:]
     import matplotlib.pyplot as plt
 
     img = plt.imread(out)
     assert img.shape[:2] == (120, 160) and img[..., :3].std() > 0.05  # a picture, not a blank
-    bad = subprocess.run([sys.executable, "-m", "surmount.cli", "render", "--out", str(tmp_path / "x.jpg")], capture_output=True, text=True, env=env)
+    bad = subprocess.run(
+        [sys.executable, "-m", "surmount.cli", "render", "--out", str(tmp_path / "x.jpg")],
+        capture_output=True,
+        text=True,
+        env=env,
+    )
     assert bad.returncode == 2 and "must be a .png" in bad.stderr

@@ -145,3 +145,26 @@ def test_bad_configs_are_rejected_before_anything_is_written(tmp_path):
             AdaptConfig(agent="hygoal", agent_params={"learning_starts": 100}), tmp_path / "x", progress=False
         )
     assert not (tmp_path / "x").exists()
+
+
+def test_a_run_saved_before_a_config_field_existed_still_resumes(tmp_path):
+    # A field added to AdaptConfig after a run started (``transfer`` was) takes its default, so the
+    # old run directory resumes instead of being refused as "a different config".
+    import yaml
+
+    from surmount.config import to_dict
+
+    cfg = AdaptConfig(novelty="Door", agent="sac", seed=1, max_steps=80, eval_every=80, eval_episodes=1)
+    out = tmp_path / "old"
+    out.mkdir()
+    saved = to_dict(cfg)
+    del saved["transfer"]
+    (out / "config.yaml").write_text(yaml.safe_dump(saved))
+    summary = {"T_adapt": 80, "success_post": 0.0, "converged": False}
+    (out / "summary.json").write_text(json.dumps(summary))
+    assert run_adaptation(cfg, out, progress=False) == summary
+    # a real difference is still refused
+    saved["seed"] = 2
+    (out / "config.yaml").write_text(yaml.safe_dump(saved))
+    with pytest.raises(ConfigError, match="seed: 2 there, 1 now"):
+        run_adaptation(cfg, out, progress=False)

@@ -73,6 +73,17 @@ def fixture_runs(root: Path) -> Path:
     return root
 
 
+def test_a_failed_run_is_reported_when_it_fails(tmp_path, capsys):
+    from surmount.experiments.sweep import _run_local
+
+    # an invalid agent name fails inside the worker; the other run goes on
+    bad = {"agent": "no_such_agent"}
+    results = _run_local([(bad, str(tmp_path / "bad_run"))], workers=1)
+    assert results[0][1] is None and "no_such_agent" in results[0][2]
+    out = capsys.readouterr().out
+    assert "[1/1] bad_run: FAILED:" in out and "no_such_agent" in out
+
+
 def test_table_from_run_directories(tmp_path):
     text = table(fixture_runs(tmp_path / "sweep"))
     assert "| agent | Elevated | Door |" in text

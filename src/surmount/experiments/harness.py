@@ -121,7 +121,8 @@ def run_adaptation(cfg: AdaptConfig, out: Path, progress: bool = True) -> dict[s
     out = Path(out)
     saved = out / "config.yaml"
     if saved.exists():
-        old = load_yaml(saved)
+        # Through the dataclass, so that a field added since the run started takes its default.
+        old = to_dict(from_dict(AdaptConfig, load_yaml(saved)))
         if old != to_dict(cfg):
             diff = next(k for k in sorted(set(old) | set(to_dict(cfg))) if old.get(k) != to_dict(cfg).get(k))
             raise ConfigError(

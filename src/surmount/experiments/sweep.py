@@ -123,8 +123,12 @@ def run_sweep(
     return [r[1] for r in results if r[1] is not None]
 
 
-def _report(path: str, summary: dict[str, Any] | None, done: int, total: int, start: float) -> None:
-    if summary is None:
+def _report(
+    path: str, summary: dict[str, Any] | None, done: int, total: int, start: float, err: str | None = None
+) -> None:
+    if summary is None:  # say so now, not hours later when the sweep ends
+        last = (err or "").strip().splitlines()[-1:] or ["unknown error"]
+        print(f"[{done}/{total}] {Path(path).name}: FAILED: {last[0]}", flush=True)
         return
     print(
         f"[{done}/{total}] {Path(path).name}: T_adapt={summary['T_adapt']} success={summary['success_post']:.2f} "
@@ -141,13 +145,14 @@ def _run_local(jobs: list[tuple[dict, str]], workers: int) -> list[tuple[str, di
     if workers == 1:
         for i, job in enumerate(jobs, 1):
             results.append(_safe_run_one(job))
-            _report(results[-1][0], results[-1][1], i, len(jobs), start)
+            path, summary, err = results[-1]
+            _report(path, summary, i, len(jobs), start, err)
         return results
     ctx = mp.get_context("spawn")
     with ctx.Pool(workers, maxtasksperchild=1) as pool:
         for i, res in enumerate(pool.imap_unordered(_safe_run_one, jobs), 1):
             results.append(res)
-            _report(res[0], res[1], i, len(jobs), start)
+            _report(res[0], res[1], i, len(jobs), start, res[2])
     return results
 
 
@@ -171,7 +176,7 @@ def _run_ray(jobs: list[tuple[dict, str]], address: str) -> list[tuple[str, dict
                 results.append((path, summary, None))
             except Exception as e:  # a task that failed for good (retries spent, or its own error)
                 results.append((path, None, f"{type(e).__name__}: {e}"))
-            _report(path, results[-1][1], len(results), len(jobs), start)
+            _report(path, results[-1][1], len(results), len(jobs), start, results[-1][2])
     finally:
         ray.shutdown()
     return results
