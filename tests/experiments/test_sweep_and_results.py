@@ -30,6 +30,27 @@ def test_sweep_files_in_the_repo_load():
         assert cfg.runs(), f
 
 
+def test_the_grid_runs_seed_by_seed_with_per_agent_overrides():
+    from surmount.experiments.sweep import SweepConfig
+
+    cfg = SweepConfig(
+        agents=("hygoal", "sac"),
+        novelties=("Door", "Elevated"),
+        seeds=(0, 1),
+        agent_params={"learning_starts": 10},
+        agent_overrides={"sac": {"learning_starts": 20}},
+    )
+    runs = cfg.runs()
+    assert [(r.seed, r.novelty, r.agent) for r in runs[:4]] == [
+        (0, "Door", "hygoal"),
+        (0, "Door", "sac"),
+        (0, "Elevated", "hygoal"),
+        (0, "Elevated", "sac"),
+    ]
+    assert len(runs) == 8 and {r.seed for r in runs[4:]} == {1}
+    assert {r.agent: r.agent_params["learning_starts"] for r in runs} == {"hygoal": 10, "sac": 20}
+
+
 def test_sweep_loader_is_strict(tmp_path):
     with pytest.raises(ConfigError, match="unknown key 'novelty'; did you mean 'novelties'"):
         load_sweep(write(tmp_path / "a.yaml", "agents: [sac]\nnovelty: [Door]\n"))

@@ -52,11 +52,12 @@ class SweepConfig:
             )
 
     def runs(self) -> list[AdaptConfig]:
+        """The grid, seed by seed: a sweep cut short has covered every (agent, novelty) cell first."""
         out = []
-        for agent in self.agents:
-            params = {**self.agent_params, **self.agent_overrides.get(agent, {})}
+        for seed in self.seeds:
             for novelty in self.novelties:
-                for seed in self.seeds:
+                for agent in self.agents:
+                    params = {**self.agent_params, **self.agent_overrides.get(agent, {})}
                     out.append(
                         AdaptConfig(
                             env=self.env,
