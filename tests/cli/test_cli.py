@@ -78,10 +78,19 @@ def test_plan_malformed_file_exits_2(capsys, tmp_path):
         (["runn"], "did you mean 'run'"),
         (["render", "--camera", "topview", "--out", "x.png"], "unknown camera 'topview'"),
         (["run", "--inject-at", "3"], "--inject-at needs --novelty"),
+        (["adapt", "--novelty", "Dor"], "did you mean 'Door'"),
+        (["adapt", "--novelty", "Door", "--set", "net_arch"], "--set takes KEY=VALUE"),
+        (["adapt", "--novelty", "Door", "--set", "learning_start=5"], "did you mean 'learning_starts'"),
+        (["adapt", "--novelty", "Door", "--eval-every", "-1"], "eval_every must be > 0"),
+        (["sequence", "--agent", "hygol"], "did you mean 'hygoal'"),
+        (["sequence", "--novelties", "Hole,Elevatd", "--transfer"], "did you mean 'Elevated'"),
+        (["sequence", "--max-steps", "0"], "max_steps must be > 0"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(capsys, tmp_path, argv, message):
-    code, _, err = run_cli(capsys, *argv, *(["--out", str(tmp_path / "o")] if argv[0] == "run" else []))
+    code, _, err = run_cli(
+        capsys, *argv, *(["--out", str(tmp_path / "o")] if argv[0] in ("run", "adapt", "sequence") else [])
+    )
     assert code == 2
     assert message in err and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1

@@ -8,6 +8,27 @@ from pathlib import Path
 from surmount.config import from_dict, load_yaml
 
 
+def _add_protocol_args(p: argparse.ArgumentParser, transfer_help: str) -> None:
+    """The protocol's options, shared by ``adapt`` and ``sequence`` (defaults: the paper's)."""
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--max-steps", type=int, default=500_000, help="training-step cap (default 500000)")
+    p.add_argument(
+        "--eval-every", type=int, default=20_000, help="training steps between evaluations (default 20000)"
+    )
+    p.add_argument(
+        "--eval-episodes", type=int, default=20, help="full-task episodes per evaluation (default 20)"
+    )
+    p.add_argument("--threshold", type=float, default=0.8, help="convergence success rate (default 0.8)")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="hyper-parameter override, e.g. --set net_arch=[256,256] (repeatable)",
+    )
+    p.add_argument("--transfer", action="store_true", help=transfer_help)
+
+
 def add_adapt_parser(sub) -> None:
     p = sub.add_parser(
         "adapt",
@@ -19,26 +40,11 @@ def add_adapt_parser(sub) -> None:
         "--novelty", required=True, help="novelty name(s) joined with + (see `surmount novelties`)"
     )
     p.add_argument("--agent", default="sac", help="adaptation agent (see `surmount agents`; default sac)")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--max-steps", type=int, default=500_000, help="training-step cap (default 500000)")
-    p.add_argument(
-        "--eval-every", type=int, default=20_000, help="training steps between evaluations (default 20000)"
-    )
-    p.add_argument(
-        "--eval-episodes", type=int, default=20, help="full-task episodes per evaluation (default 20)"
-    )
-    p.add_argument("--threshold", type=float, default=0.8, help="convergence success rate (default 0.8)")
+    _add_protocol_args(p, transfer_help="warm start from the closest --prior executor of the same operator")
     p.add_argument(
         "--agent-config",
         default=None,
         help="YAML file of the agent's hyper-parameters (see `surmount agents -v`)",
-    )
-    p.add_argument(
-        "--set",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="hyper-parameter override, e.g. --set net_arch=[256,256] (repeatable)",
     )
     p.add_argument(
         "--prior",
@@ -46,11 +52,6 @@ def add_adapt_parser(sub) -> None:
         default=[],
         metavar="DIR",
         help="a saved executor (a run's executor/ folder) already in the library (repeatable)",
-    )
-    p.add_argument(
-        "--transfer",
-        action="store_true",
-        help="warm start from the closest --prior executor of the same operator",
     )
     p.add_argument("--out", default=None, help="run directory (default runs/AGENT__NOVELTY__seedS)")
     p.add_argument("--quiet", action="store_true")
@@ -190,28 +191,16 @@ def add_sequence_parser(sub) -> None:
         help="the paper's novelty sequence (Hole → Elevated → Obstacle → Door → Light-off)",
         description="Adapt to each novelty in order, evaluating before it, right after it, after training, and every earlier novelty again (forgetting). Writes DIR/sequence.csv and one run directory per novelty; rerun to resume.",
     )
-    p.add_argument("--agent", default="hygoal")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--agent", default="hygoal", help="adaptation agent (see `surmount agents`; default hygoal)"
+    )
     p.add_argument(
         "--novelties",
         default=",".join(("Hole", "Elevated", "Obstacle", "Door", "Lightoff")),
         help="comma-separated order (default the paper's)",
     )
-    p.add_argument("--max-steps", type=int, default=500_000)
-    p.add_argument("--eval-every", type=int, default=20_000)
-    p.add_argument("--eval-episodes", type=int, default=20)
-    p.add_argument(
-        "--set",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="hyper-parameter override (repeatable)",
-    )
-    p.add_argument("--threshold", type=float, default=0.8, help="convergence success rate (default 0.8)")
-    p.add_argument(
-        "--transfer",
-        action="store_true",
-        help="warm start each new executor from the closest earlier one (default: from scratch)",
+    _add_protocol_args(
+        p, transfer_help="warm start each new executor from the closest earlier one (default: from scratch)"
     )
     p.add_argument("--out", required=True)
     p.add_argument("--quiet", action="store_true")

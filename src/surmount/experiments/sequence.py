@@ -49,6 +49,17 @@ class SequenceConfig:
 
 def run_sequence(cfg: SequenceConfig, out: Path, progress: bool = True) -> list[dict[str, Any]]:
     out = Path(out)
+    for novelty in cfg.novelties:  # every name and value checked before anything is written
+        AdaptConfig(
+            env=cfg.env,
+            novelty=novelty,
+            agent=cfg.agent,
+            max_steps=cfg.max_steps,
+            eval_every=cfg.eval_every,
+            eval_episodes=cfg.eval_episodes,
+            threshold=cfg.threshold,
+            agent_params=dict(cfg.agent_params),
+        ).validate()
     saved = out / "sequence.yaml"
     if saved.exists() and load_yaml(saved) != to_dict(cfg):
         raise ConfigError(f"{out} holds a sequence with a different config; use another --out")
