@@ -69,12 +69,17 @@ def test_sigkill_and_resume_gives_the_same_evaluations(tmp_path):
 
 
 @pytest.mark.integration
-def test_outputs_of_a_run(tmp_path):
+def test_outputs_of_a_run(tmp_path, monkeypatch):
+    from surmount.experiments import harness
+
+    monkeypatch.setattr(harness, "PROGRESS_EVERY_STEPS", 50)
     cfg = AdaptConfig(
         novelty="Door", agent="rapid", seed=1, max_steps=80, eval_every=80, eval_episodes=1, agent_params=TINY
     )
     summary = run_adaptation(cfg, tmp_path / "r", progress=False)
     out = tmp_path / "r"
+    progress = json.loads((out / "progress.json").read_text())
+    assert progress["steps"] == 50 and progress["max_steps"] == 80 and progress["last_success"] == 0.0
     for name in (
         "results.csv",
         "summary.json",

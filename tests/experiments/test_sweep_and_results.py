@@ -105,6 +105,26 @@ def test_a_failed_run_is_reported_when_it_fails(tmp_path, capsys):
     assert "[1/1] bad_run: FAILED:" in out and "no_such_agent" in out
 
 
+def test_progress_line_shows_the_running_runs(tmp_path):
+    import time as _time
+
+    from surmount.experiments.sweep import PROGRESS_EVERY_S, progress_line
+
+    running, finished, stale, queued = (tmp_path / n for n in ("running", "finished", "stale", "queued"))
+    for d in (running, finished, stale):
+        d.mkdir()
+        (d / "progress.json").write_text(
+            json.dumps({"steps": 1500, "max_steps": 50000, "steps_per_s": 17.4, "last_success": 0.2})
+        )
+    (finished / "summary.json").write_text("{}")
+    old = _time.time() - 3 * PROGRESS_EVERY_S
+    os.utime(stale / "progress.json", (old, old))
+    line = progress_line([str(p) for p in (running, finished, stale, queued)], 1, 4, _time.perf_counter())
+    assert line.startswith("[1/4 done, 0 min] ")
+    assert "running 1500/50000 (17 steps/s, eval success 0.20)" in line
+    assert "finished" not in line and "stale" not in line and "queued" not in line
+
+
 def test_table_from_run_directories(tmp_path):
     text = table(fixture_runs(tmp_path / "sweep"))
     assert "| agent | Elevated | Door |" in text

@@ -102,6 +102,10 @@ class Evaluation:
         return {k: getattr(self, k) for k in CSV_COLUMNS}
 
 
+PROGRESS_EVERY_STEPS = 500
+"""How often (training steps, a multiple of 50) a run rewrites its ``progress.json``."""
+
+
 def run_dir_name(cfg: AdaptConfig) -> str:
     return f"{cfg.agent}__{cfg.novelty.replace('+', '-')}__seed{cfg.seed}"
 
@@ -366,11 +370,17 @@ class _Run:
 
         def cb(steps: int, metrics: dict) -> bool:
             count[0] += 1
-            if bar is not None and count[0] % 50 == 0:
-                bar.update(steps - bar.n)
+            if count[0] % 50 == 0:
                 sps = count[0] / max(time.perf_counter() - t0, 1e-9)
-                last = self.evaluations[-1].success_rate if self.evaluations else float("nan")
-                bar.set_postfix_str(f"steps/s={sps:.0f} eval success={last:.2f}")
+                last = self.evaluations[-1].success_rate if self.evaluations else None
+                if bar is not None:
+                    bar.update(steps - bar.n)
+                    bar.set_postfix_str(
+                        f"steps/s={sps:.0f} eval success={last if last is not None else float('nan'):.2f}"
+                    )
+                if count[0] % PROGRESS_EVERY_STEPS == 0:  # `surmount sweep` shows its runs' progress
+                    progress = {"steps": steps, "max_steps": self.cfg.max_steps, "steps_per_s": round(sps, 1)}
+                    atomic_write_json(self.out / "progress.json", {**progress, "last_success": last})
             return True
 
         return cb

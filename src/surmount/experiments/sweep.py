@@ -151,10 +151,44 @@ def _run_local(jobs: list[tuple[dict, str]], workers: int) -> list[tuple[str, di
         return results
     ctx = mp.get_context("spawn")
     with ctx.Pool(workers, maxtasksperchild=1) as pool:
-        for i, res in enumerate(pool.imap_unordered(_safe_run_one, jobs), 1):
+        it = pool.imap_unordered(_safe_run_one, jobs)
+        while len(results) < len(jobs):
+            try:
+                res = it.next(timeout=PROGRESS_EVERY_S)
+            except mp.TimeoutError:
+                print(progress_line([j[1] for j in jobs], len(results), len(jobs), start), flush=True)
+                continue
             results.append(res)
-            _report(res[0], res[1], i, len(jobs), start, res[2])
+            _report(res[0], res[1], len(results), len(jobs), start, res[2])
     return results
+
+
+PROGRESS_EVERY_S = 300.0
+"""How often a local or Ray sweep prints the progress of its running runs."""
+
+
+def progress_line(paths: list[str], done: int, total: int, start: float) -> str:
+    """One line: runs done, and steps, steps/s and last evaluated success of each running run."""
+    import json
+
+    running = []
+    for path in paths:
+        p = Path(path)
+        if (p / "summary.json").exists() or not (p / "progress.json").exists():
+            continue
+        try:
+            prog = json.loads((p / "progress.json").read_text())
+        except (OSError, ValueError):
+            continue
+        if time.time() - (p / "progress.json").stat().st_mtime > 2 * PROGRESS_EVERY_S:
+            continue  # not running now (killed earlier, or waiting in the queue)
+        last = prog.get("last_success")
+        running.append(
+            f"{p.name} {prog['steps']}/{prog['max_steps']} ({prog['steps_per_s']:.0f} steps/s, "
+            f"eval success {'-' if last is None else f'{last:.2f}'})"
+        )
+    elapsed = time.perf_counter() - start
+    return f"[{done}/{total} done, {elapsed / 60:.0f} min] " + ("; ".join(running) or "starting")
 
 
 def _run_ray(jobs: list[tuple[dict, str]], address: str) -> list[tuple[str, dict | None, str | None]]:
@@ -169,7 +203,10 @@ def _run_ray(jobs: list[tuple[dict, str]], address: str) -> list[tuple[str, dict
     start = time.perf_counter()
     try:
         while pending:
-            ready, _ = ray.wait(list(pending), num_returns=1)
+            ready, _ = ray.wait(list(pending), num_returns=1, timeout=PROGRESS_EVERY_S)
+            if not ready:
+                print(progress_line([j[1] for j in jobs], len(results), len(jobs), start), flush=True)
+                continue
             ref = ready[0]
             path = pending.pop(ref)
             try:
