@@ -132,6 +132,10 @@ def test_table_from_run_directories(tmp_path):
     assert "**1.5 ± 6.4** (n=2)" in text
     assert "| sac | **0.00 ± 0.00** (n=1) | 0.77 ± 0.95 (n=2) |" in text
     assert "| hygoal | – | **0.93 ± 0.32** (n=2) |" in text
+    # peak: sac Door seeds reach 0.85 and 0.7 (mean 0.775); hygoal 0.9 and 0.95
+    peak = text.split("**Peak evaluated success")[1]
+    assert "| sac | **0.00 ± 0.00** (n=1) | 0.77 ± 0.95 (n=2) |" in peak
+    assert "| hygoal | – | **0.93 ± 0.32** (n=2) |" in peak
 
 
 def test_plot_from_run_directories(tmp_path):

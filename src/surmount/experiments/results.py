@@ -100,7 +100,8 @@ def _order(novelties) -> list[str]:
 
 
 def table(root) -> str:
-    """Table I: success rate and T_adapt (×10³ steps), mean ± 95% CI over seeds, best in bold."""
+    """Table I: success rate and T_adapt (×10³ steps), then each run's peak evaluated success; mean
+    ± 95% CI over seeds, best in bold."""
     runs = load_runs(root)
     groups: dict[tuple[str, str], list[Run]] = defaultdict(list)
     for r in runs:
@@ -115,6 +116,14 @@ def table(root) -> str:
             lambda r: r.t_adapt / 1000.0,
             False,
             "{:.1f} ± {:.1f}" if max(r.max_steps for r in runs) < 100_000 else "{:.0f} ± {:.0f}",
+        ),
+        # Not in the paper's table: SAC's evaluations swing from one interval to the next, and
+        # under a reduced cap the best evaluation says what a run reached at all.
+        (
+            "Peak evaluated success (best evaluation of each run)",
+            lambda r: max((v for _, v in r.curve), default=0.0),
+            True,
+            "{:.2f} ± {:.2f}",
         ),
     ):
         stats = {k: mean_ci([metric(r) for r in v]) for k, v in groups.items()}
