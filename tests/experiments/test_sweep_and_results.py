@@ -138,6 +138,19 @@ def test_table_from_run_directories(tmp_path):
     assert "| hygoal | – | **0.93 ± 0.32** (n=2) |" in peak
 
 
+def test_a_curve_ends_where_its_run_stopped_unless_it_converged():
+    import math
+
+    from surmount.experiments.results import Run, _value
+
+    def run(summary):
+        return Run(Path("r"), "sac", "Door", 0, [(0, 0.0), (1000, 0.9)], summary, 3000, 0.8)
+
+    converged, capped, unfinished = run({"converged": True}), run({"converged": False}), run(None)
+    assert _value(converged, 3000) == 0.9 and _value(unfinished, 1000) == 0.9
+    assert math.isnan(_value(unfinished, 2000)) and math.isnan(_value(capped, 2000))
+
+
 def test_plot_from_run_directories(tmp_path):
     out = plot(fixture_runs(tmp_path / "sweep"), tmp_path / "curves.png")
     assert out.exists() and out.stat().st_size > 10_000

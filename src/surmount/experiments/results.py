@@ -163,6 +163,8 @@ def plot(root, out: str | Path) -> Path:
     import matplotlib
 
     matplotlib.use("Agg")
+    import warnings
+
     import matplotlib.pyplot as plt
     import numpy as np
 
@@ -182,30 +184,45 @@ def plot(root, out: str | Path) -> Path:
             if not group:
                 continue
             grid = sorted({s for r in group for s, _ in r.curve})
-            # a converged run stopped training: its success is carried forward (the protocol's value)
-            ys = np.array([[_at(r.curve, s) for s in grid] for r in group])
-            mean = ys.mean(axis=0)
+            ys = np.array([[_value(r, s) for s in grid] for r in group])
             x = np.array(grid) / 1000.0
-            ax.plot(x, mean, color=colors[agent], label=f"{agent} (n={len(group)})")
+            n = (~np.isnan(ys)).sum(axis=0)
+            with warnings.catch_warnings():  # a step no run reached yet is NaN, not a warning
+                warnings.simplefilter("ignore", RuntimeWarning)
+                mean = np.nanmean(ys, axis=0)
+            for y in ys:  # each seed, thin: with few seeds the band alone hides what happened
+                ax.plot(x, y, color=colors[agent], alpha=0.35, linewidth=0.8)
+            ax.plot(x, mean, color=colors[agent], linewidth=2, label=f"{agent} (n={len(group)})")
             if len(group) > 1:
                 from scipy import stats
 
-                half = stats.t.ppf(0.975, len(group) - 1) * ys.std(axis=0, ddof=1) / np.sqrt(len(group))
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", RuntimeWarning)
+                    sd = np.nanstd(ys, axis=0, ddof=1)
+                    half = np.where(n > 1, stats.t.ppf(0.975, np.maximum(n - 1, 1)) * sd / np.sqrt(n), np.nan)
                 ax.fill_between(
-                    x, np.clip(mean - half, 0, 1), np.clip(mean + half, 0, 1), color=colors[agent], alpha=0.2
+                    x, np.clip(mean - half, 0, 1), np.clip(mean + half, 0, 1), color=colors[agent], alpha=0.15
                 )
+        ax.legend(loc="upper left", fontsize=8)
         ax.axhline(0.8, color="grey", linestyle="--", linewidth=1)
         ax.set_title(novelty)
         ax.set_xlabel("training steps (×10³)")
         ax.set_ylim(-0.02, 1.02)
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("success rate (full task)")
-    axes[0][-1].legend(loc="lower right", fontsize=8)
     fig.tight_layout()
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=120)
     plt.close(fig)
     return out
+
+
+def _value(run: Run, step: int) -> float:
+    """A run's success at ``step``: a converged run stopped training and its success is carried
+    forward (the protocol's value); an unfinished or capped run has no value past its last evaluation."""
+    if step > run.curve[-1][0] and not (run.summary or {}).get("converged"):
+        return float("nan")
+    return _at(run.curve, step)
 
 
 def _at(curve: list[tuple[int, float]], step: int) -> float:
