@@ -46,22 +46,30 @@ class SequenceConfig:
     transfer: bool = False
     """Warm start each new executor from the closest earlier one (Q3 of §12: default from scratch)."""
 
+    def run_config(self, novelty: str, prior: tuple[str, ...]) -> AdaptConfig:
+        """The adaptation run for one novelty of the sequence, with the executors learned before it."""
+        return AdaptConfig(
+            env=self.env,
+            novelty=novelty,
+            agent=self.agent,
+            seed=self.seed,
+            max_steps=self.max_steps,
+            eval_every=self.eval_every,
+            eval_episodes=self.eval_episodes,
+            threshold=self.threshold,
+            agent_params=dict(self.agent_params),
+            prior_executors=prior,
+            transfer=self.transfer,
+        )
+
 
 def run_sequence(cfg: SequenceConfig, out: Path, progress: bool = True) -> list[dict[str, Any]]:
     out = Path(out)
     for novelty in cfg.novelties:  # every name and value checked before anything is written
-        AdaptConfig(
-            env=cfg.env,
-            novelty=novelty,
-            agent=cfg.agent,
-            max_steps=cfg.max_steps,
-            eval_every=cfg.eval_every,
-            eval_episodes=cfg.eval_episodes,
-            threshold=cfg.threshold,
-            agent_params=dict(cfg.agent_params),
-        ).validate()
+        cfg.run_config(novelty, ()).validate()
     saved = out / "sequence.yaml"
-    if saved.exists() and load_yaml(saved) != to_dict(cfg):
+    # through the dataclass: a field added since the sequence started takes its default
+    if saved.exists() and to_dict(from_dict(SequenceConfig, load_yaml(saved))) != to_dict(cfg):
         raise ConfigError(f"{out} holds a sequence with a different config; use another --out")
     out.mkdir(parents=True, exist_ok=True)
     dump_yaml(cfg, saved)
@@ -69,19 +77,7 @@ def run_sequence(cfg: SequenceConfig, out: Path, progress: bool = True) -> list[
     done = {(r["index"], r["phase"], r["evaluated_on"]) for r in rows}
     prior: list[str] = []
     for i, novelty in enumerate(cfg.novelties):
-        run_cfg = AdaptConfig(
-            env=cfg.env,
-            novelty=novelty,
-            agent=cfg.agent,
-            seed=cfg.seed,
-            max_steps=cfg.max_steps,
-            eval_every=cfg.eval_every,
-            eval_episodes=cfg.eval_episodes,
-            threshold=cfg.threshold,
-            agent_params=dict(cfg.agent_params),
-            prior_executors=tuple(prior),
-            transfer=cfg.transfer,
-        )
+        run_cfg = cfg.run_config(novelty, tuple(prior))
         run_cfg.validate()
         run_dir = out / f"{i + 1:02d}_{novelty}"
         if (i, "pre_novelty", "none") not in done:
