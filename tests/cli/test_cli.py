@@ -78,6 +78,7 @@ def test_plan_malformed_file_exits_2(capsys, tmp_path):
         (["runn"], "did you mean 'run'"),
         (["render", "--camera", "topview", "--out", "x.png"], "unknown camera 'topview'"),
         (["run", "--inject-at", "3"], "--inject-at needs --novelty"),
+        (["run", "--executor", "/nonexistent"], "no executor.json there"),
         (["adapt", "--novelty", "Dor"], "did you mean 'Door'"),
         (["adapt", "--novelty", "Door", "--set", "net_arch"], "--set takes KEY=VALUE"),
         (["adapt", "--novelty", "Door", "--set", "learning_start=5"], "did you mean 'learning_starts'"),

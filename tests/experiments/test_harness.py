@@ -117,6 +117,15 @@ def test_outputs_of_a_run(tmp_path, monkeypatch):
     # a finished run is not re-run
     t = time.time()
     assert run_adaptation(cfg, out, progress=False) == summary and time.time() - t < 5
+    # `surmount run --executor` puts the learned executor in the library, ahead of the scripted one
+    from surmount.cli.main import main
+
+    argv = ["run", "--novelty", "Door", "--executor", str(out / "executor"), "--episodes", "1"]
+    assert main([*argv, "--out", str(tmp_path / "replay"), "--quiet"]) == 0
+    events = [json.loads(line) for line in (tmp_path / "replay" / "events.jsonl").read_text().splitlines()]
+    moves = [e for e in events if e["event"] == "operator_start" and e["operator"].startswith("(move")]
+    assert moves[0]["candidates"][0] == "move/rapid/Door"
+    assert any(e["event"] == "executor" and e["executor"] == "move/rapid/Door" for e in events)
     # another config in the same directory is refused
     with pytest.raises(ConfigError, match="different config"):
         run_adaptation(

@@ -36,6 +36,8 @@ class RunConfig:
     agent: AgentConfig = field(default_factory=AgentConfig)
     world: dict[str, Any] = field(default_factory=dict)
     """Simulator settings of the environment family (e.g. robot, horizon)."""
+    executors: tuple[str, ...] = ()
+    """Learned executors (a run's ``executor/`` folder) added to the library, e.g. from ``adapt``."""
 
     def __post_init__(self) -> None:
         if self.episodes <= 0:
@@ -60,6 +62,13 @@ def add_parser(sub) -> None:
     p.add_argument("--novelty", default=None, help="novelty name(s) joined with + (see `surmount novelties`)")
     p.add_argument(
         "--inject-at", type=int, default=0, help="episode at which the novelty is injected (default 0)"
+    )
+    p.add_argument(
+        "--executor",
+        action="append",
+        default=[],
+        metavar="DIR",
+        help="a learned executor (an adaptation run's executor/ folder) added to the library; the agent is then told the --novelty's name so that it picks the executor learned for it (repeatable)",
     )
     p.add_argument("--planner", default=None, help="pyperplan (default) or fast-downward")
     p.add_argument("--robot", default=None, help="RoboSuite robot (default Kinova3)")
@@ -87,6 +96,8 @@ def resolve_config(args: argparse.Namespace) -> RunConfig:
         data.setdefault("agent", {})["planner"] = args.planner
     if args.robot:
         data.setdefault("world", {})["robot"] = args.robot
+    if args.executor:
+        data["executors"] = [str(Path(d)) for d in args.executor]
     cfg = from_dict(RunConfig, data)
     _validate_names(cfg)
     return cfg
@@ -103,6 +114,11 @@ def _validate_names(cfg: RunConfig) -> None:
         from surmount.novelties import parse_novelty_spec
 
         parse_novelty_spec(cfg.novelty)
+    for d in cfg.executors:
+        if not (Path(d) / "executor.json").exists():
+            raise ValidationError(
+                f"--executor {d}: no executor.json there (expected an adaptation run's executor/ folder)"
+            )
 
 
 def default_out(cfg: RunConfig) -> Path:
@@ -133,7 +149,8 @@ def _prepare_out(out: Path, cfg: RunConfig, overwrite: bool) -> list[dict]:
         raise ValidationError(f"--out {out} exists and is not a directory")
     saved = out / "config.yaml"
     if saved.exists() and not overwrite:
-        old = load_yaml(saved)
+        # through the dataclass: a field added since the run started takes its default
+        old = to_dict(from_dict(RunConfig, load_yaml(saved)))
         new = to_dict(cfg)
         diff = _first_difference(old, new, ignore={"episodes"})
         if diff:
@@ -175,7 +192,14 @@ def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True) 
     world = fam.make_world(from_dict(fam.config_cls, cfg.world, where="world"))
     events = EventLog(out / "events.jsonl", run=out.name)
     planner = make_planner(cfg.agent.planner, timeout_s=cfg.agent.planner_timeout_s)
-    agent = PlanningAgent(world, fam.make_library(), planner, cfg.agent, events)
+    library = fam.make_library()
+    if cfg.executors:
+        from surmount.experiments.harness import load_executor
+
+        for d in cfg.executors:
+            library.add(load_executor(d, world.task))
+            events.emit("executor_loaded", path=d)
+    agent = PlanningAgent(world, library, planner, cfg.agent, events)
     novelty_on = False
     start_wall = time.perf_counter()
     prior_wall = sum(e.get("wall_s", 0.0) for e in done)
@@ -189,7 +213,10 @@ def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True) 
                 from surmount.novelties import apply_novelties
 
                 applied = apply_novelties(world, cfg.novelty, seed=cfg.seed)
-                agent.novelty_patterns = frozenset()  # the agent is not told (it meets an impasse)
+                # Without learned executors the agent is not told (it meets the impasse); with them it
+                # is told the novelty's name, as in the harness's evaluations (Q7: a supplied label),
+                # so that §5.2 picks the executor learned for it before the scripted one.
+                agent.novelty_patterns = frozenset(n.name for n in applied) if cfg.executors else frozenset()
                 events.emit("novelty_injected", episode=ep, novelties=[n.name for n in applied])
                 novelty_on = True
             result = agent.run_episode(ep, seed=cfg.seed + ep)
