@@ -9,6 +9,15 @@ from surmount.experiments.agents.goal_agents import GoalSetWrapper
 from surmount.planning import make_planner
 from surmount.symbolic import State, restrict
 
+# Hyper-parameters small enough for a run of a few dozen steps.
+TINY = {
+    "learning_starts": 30,
+    "net_arch": [16, 16],
+    "buffer_size": 2000,
+    "batch_size": 16,
+    "max_episode_steps": 30,
+}
+
 
 class FakeCore:
     """Just what GoalSetWrapper reads: a world whose detect() we script, and a goal API."""
@@ -144,13 +153,6 @@ def test_learned_executor_is_selected_under_its_novelty(pickplace_task):
 def test_adaptation_adds_a_learned_executor_that_the_agent_selects(tmp_path):
     from surmount.experiments.harness import AdaptConfig, load_executor, run_adaptation
 
-    tiny = {
-        "learning_starts": 30,
-        "net_arch": [16, 16],
-        "buffer_size": 2000,
-        "batch_size": 16,
-        "max_episode_steps": 30,
-    }
     run_adaptation(
         AdaptConfig(
             novelty="Door",
@@ -159,7 +161,7 @@ def test_adaptation_adds_a_learned_executor_that_the_agent_selects(tmp_path):
             max_steps=60,
             eval_every=60,
             eval_episodes=1,
-            agent_params=tiny,
+            agent_params=TINY,
         ),
         tmp_path / "r",
         progress=False,
@@ -315,13 +317,6 @@ def test_transfer_warm_starts_from_the_closest_prior_executor(tmp_path):
 
     from surmount.experiments.harness import AdaptConfig, run_adaptation
 
-    tiny = {
-        "learning_starts": 30,
-        "net_arch": [16, 16],
-        "buffer_size": 2000,
-        "batch_size": 16,
-        "max_episode_steps": 30,
-    }
     first = AdaptConfig(
         novelty="Elevated",
         agent="sac",
@@ -329,7 +324,7 @@ def test_transfer_warm_starts_from_the_closest_prior_executor(tmp_path):
         max_steps=30,
         eval_every=30,
         eval_episodes=1,
-        agent_params=tiny,
+        agent_params=TINY,
     )
     run_adaptation(first, tmp_path / "a", progress=False)
     prior = str(tmp_path / "a" / "executor")
@@ -340,7 +335,7 @@ def test_transfer_warm_starts_from_the_closest_prior_executor(tmp_path):
         max_steps=30,
         eval_every=30,
         eval_episodes=1,
-        agent_params={**tiny, "learning_starts": 1000},
+        agent_params={**TINY, "learning_starts": 1000},
         prior_executors=(prior,),
         transfer=True,
     )
