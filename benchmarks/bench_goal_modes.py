@@ -21,10 +21,12 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def collect(novelty: str, episodes: int, steps: int, seed: int) -> list[np.ndarray]:
-    from surmount.envs.pickplace.gym_env import PickPlaceGoalEnv
+    from surmount.envs.operator_mdp import make_env
 
-    env = PickPlaceGoalEnv(
-        operator="move",
+    env = make_env(
+        "PickPlaceCan",
+        "move",
+        goals="symbolic",
         novelty=novelty,
         novelty_seed=seed,
         max_episode_steps=steps,

@@ -19,24 +19,24 @@ PARAMS = {"net_arch": [256, 256], "learning_starts": 600, "buffer_size": 50_000,
 
 
 def context(novelty: str, seed: int, out: Path):
-    from surmount.envs.pickplace.world import PickPlaceWorld, initiation_from_failure
-    from surmount.experiments.agents import AdaptContext
-    from surmount.novelties import apply_novelties
+    from surmount.envs import family
+    from surmount.experiments.evaluator import WorldSpec
+    from surmount.learning.agents import AdaptContext
 
-    world = PickPlaceWorld(seed=seed)
-    apply_novelties(world, novelty, seed=seed)
-    op = world.task.ground_operator("move", "pick", "drop", "gripper")
-    world.reset(seed)
+    fam = family("PickPlaceCan")
+    spec = WorldSpec("PickPlaceCan", {}, novelty, seed)
+    task = fam.world().task
+    op = task.ground_operator("move", "pick", "drop", "gripper")
     return AdaptContext(
-        "PickPlaceCan",
-        novelty,
-        op,
-        world.task.init,
-        initiation_from_failure(world.task.init),
-        seed,
-        out,
-        {},
-        world.task,
+        family=fam,
+        operator=op,
+        failure_state=task.init,
+        initiation=fam.initiation(task.init),
+        seed=seed,
+        out=out,
+        make_world=spec.build,
+        task=task,
+        novelty_label=novelty,
     )
 
 
@@ -59,7 +59,7 @@ def main() -> None:
     from stable_baselines3 import SAC
 
     from surmount.config import from_dict
-    from surmount.experiments.agents import AGENTS
+    from surmount.learning.agents import AGENTS
 
     torch.set_num_threads(1)
     results = {}

@@ -40,12 +40,16 @@ def test_novelty_doc_examples_apply_and_revert(cleanup_registry, clean_world):
 
     m = clean_world.env.sim.model
     friction, bins = np.array(m.geom_friction), np.array(m.body_pos)
+    priority, mass = np.array(m.geom_priority), np.array(m.body_mass)
     applied = apply_novelties(clean_world, "Narrow+Slippery", seed=0)
     clean_world.reset(1)
     assert not np.array_equal(m.geom_friction, friction) and not np.array_equal(m.body_pos, bins)
+    assert not np.array_equal(m.geom_priority, priority) and not np.array_equal(m.body_mass, mass)
     revert_novelties(clean_world, applied)
     np.testing.assert_array_equal(m.geom_friction, friction)
     np.testing.assert_array_equal(m.body_pos, bins)
+    np.testing.assert_array_equal(m.geom_priority, priority)
+    np.testing.assert_array_equal(m.body_mass, mass)
     # an MJCF-level novelty: the crate is in the recompiled model, and gone after the revert
     nbody = clean_world.env.sim.model.nbody
     applied = apply_novelties(clean_world, "Crate", seed=0)
@@ -55,6 +59,35 @@ def test_novelty_doc_examples_apply_and_revert(cleanup_registry, clean_world):
     m = clean_world.env.sim.model
     assert m.nbody == nbody
     np.testing.assert_array_equal(m.body_pos, bins)
+
+
+@pytest.mark.integration
+@pytest.mark.parametrize(
+    "novelty,success,impasses",
+    [
+        ("Slippery", False, ["pick"]),  # "a slippery can that breaks *pick*"
+        ("Narrow", True, []),  # "the agent still succeeds with its scripted executors"
+    ],
+)
+def test_novelty_doc_examples_do_what_the_doc_says(
+    tmp_path, capsys, cleanup_registry, novelty, success, impasses
+):
+    """Run through the agent, as the doc's command line does: the impasse each example describes."""
+    import json
+    import sys
+
+    from surmount.cli.main import main
+
+    plugin = tmp_path / f"doc_novelties_{novelty.lower()}.py"
+    plugin.write_text("\n".join(python_blocks(ROOT / "docs" / "novelties.md")[1:]))
+    out = tmp_path / "run"
+    try:
+        argv = ["run", "--plugin", str(plugin), "--novelty", novelty, "--episodes", "1", "--out", str(out)]
+        assert main([*argv, "--quiet"]) == 0, capsys.readouterr().err
+    finally:
+        sys.modules.pop(plugin.stem, None)
+    (episode,) = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]
+    assert (episode["success"], episode["impasses"]) == (success, impasses), episode
 
 
 def test_plugin_option_loads_a_module(tmp_path, monkeypatch, capsys, cleanup_registry):

@@ -14,13 +14,15 @@ How a specified predicate is compared: a boolean by equality; a predicate with a
 distance, ``|achieved - desired| < threshold`` (as the original compared ``at(can,drop)``, §5.4).
 For a goal "at the area" (desired 0) that is the predicate's truth; for a relabelled goal it asks
 for the distance the agent reached, which is what gives HER its curriculum; a goal "not at area X"
-names the distance it means (e.g. that of the area the goal is at, as the original did). ``mode="index0"`` reproduces the original HyGOAL reward
-(§11 quirk 2): only predicate 0, ``at(can,drop)``, counts.
+names the distance it means (e.g. that of the area the goal is at, as the original did).
+``mode="index0"`` reproduces the original HyGOAL reward (§11 quirk 2): only the first predicate of
+the family's table counts (the original's sorted keys put ``at(can,drop)`` there; a family orders
+its :class:`~surmount.detection.PredicateTable` so that its main goal predicate comes first).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -139,15 +141,3 @@ class GoalEncoding:
             for k, t, m in zip(self.keys, truth, desired[self.n :] > 0.5, strict=True)
             if m
         ]
-
-
-def encoding_from(
-    keys: Sequence[str],
-    thresholds: Sequence[float],
-    below: Sequence[bool],
-    has_distance: Sequence[bool],
-    **kw,
-) -> GoalEncoding:
-    return GoalEncoding(
-        tuple(PredicateSpec(*t) for t in zip(keys, thresholds, below, has_distance, strict=True)), **kw
-    )

@@ -42,8 +42,43 @@ class World(Protocol):
         """Primitive steps taken in this episode."""
 
     @property
+    def horizon(self) -> int:
+        """Primitive steps per episode."""
+
+    @property
     def time_up(self) -> bool:
         """True once the episode's step budget (horizon) is spent."""
 
     def info(self) -> dict[str, Any]:
         """Diagnostics for logs (e.g. the simulator's own success flag)."""
+
+    @property
+    def action_dim(self) -> int:
+        """Size of a primitive action (a Box in [-1, 1]^n)."""
+
+    @property
+    def observation_dim(self) -> int:
+        """Size of :meth:`observation`."""
+
+    def goal_vector(self) -> np.ndarray:
+        """The detector's vector of the current state, in its table's order (goal-conditioned RL)."""
+
+    def goal_literals(self, conjunction: Conjunction[Atom]) -> dict[str, bool | float]:
+        """A conjunction as ``{predicate key: truth or value}`` for :mod:`surmount.goals`."""
+
+    def render(self) -> np.ndarray:
+        """An RGB image (H, W, 3) of the scene."""
+
+    def close(self) -> None:
+        """Release the simulator."""
+
+
+@runtime_checkable
+class RestorableWorld(World, Protocol):
+    """A world that can save and restore its simulator state (an impasse's start, for learners)."""
+
+    def save_state(self) -> Any:
+        """A snapshot of the simulator and of the novelty-relevant scene state."""
+
+    def restore_state(self, snapshot: Any) -> None:
+        """Continue from ``snapshot`` (step counter included)."""

@@ -1,4 +1,5 @@
-"""Every registered Gymnasium environment passes Gymnasium's and SB3's checkers."""
+"""Every registered Gymnasium environment passes Gymnasium's and SB3's checkers, reward terms
+included (SB3 checks that ``compute_reward`` gives the reward ``step`` gave)."""
 
 import gymnasium as gym
 import numpy as np
@@ -6,8 +7,16 @@ import pytest
 
 import surmount  # noqa: F401  (registers the environments)
 from surmount.envs import environment_ids
+from surmount.envs.rewards import RewardTerm, terms
 
 pytestmark = pytest.mark.integration
+
+
+def _reward_stack(env):
+    """The outermost reward-term wrapper under gym.make's own wrappers."""
+    while not isinstance(env, RewardTerm):
+        env = env.env
+    return env
 
 
 @pytest.mark.parametrize("env_id", environment_ids())
@@ -18,36 +27,30 @@ def test_check_env(env_id):
     env = gym.make(env_id)
     try:
         check_env(env.unwrapped, skip_render_check=True)
-        sb3_check_env(env.unwrapped, warn=False)
+        sb3_check_env(_reward_stack(env), warn=False)
     finally:
         env.close()
 
 
 def test_goal_env_semantics():
-    env = gym.make("surmount/PickPlaceCanGoal-Move-v0").unwrapped
+    env = _reward_stack(gym.make("surmount/PickPlaceCanGoal-Move-v0"))
+    core = env.unwrapped
     obs, _ = env.reset(seed=0)
-    assert env.encoding.describe(obs["desired_goal"]) == [
+    assert terms(env) == ["task/sparse"]
+    assert core.encoding.describe(obs["desired_goal"]) == [
         "at_gripper(gripper,drop)",
         "not at_gripper(gripper,pick)",
     ]
     assert obs["observation"].dtype == np.float32 and obs["achieved_goal"].shape == (32,)
     # the move MDP starts with the can grasped and lifted (the scripted pick ran in reset)
-    assert {"(grasped can)", "(picked_up can)"} <= set(env.world.detect().literals())
+    assert {"(grasped can)", "(picked_up can)"} <= set(core.world.detect().literals())
     # batched compute_reward equals the per-sample one
     ach = np.stack([obs["achieved_goal"]] * 5)
-    des = np.stack(
-        [
-            obs["desired_goal"],
-            obs["achieved_goal"],
-            obs["desired_goal"],
-            obs["achieved_goal"],
-            obs["desired_goal"],
-        ]
-    )
+    des = np.stack([obs["desired_goal"], obs["achieved_goal"]] * 2 + [obs["desired_goal"]])
     batched = env.compute_reward(ach, des, [{}] * 5)
     assert (
         list(batched)
-        == [env.compute_reward(a, d, {}) for a, d in zip(ach, des, strict=True)]
+        == [float(env.compute_reward(a[None], d[None], [{}])[0]) for a, d in zip(ach, des, strict=True)]
         == [-1, 1000, -1, 1000, -1]
     )
     env.close()
@@ -59,4 +62,5 @@ def test_truncation_is_not_termination():
     for _ in range(5):
         _, r, terminated, truncated, info = env.step(np.zeros(4, dtype=np.float32))
     assert (terminated, truncated, r, info["is_success"]) == (False, True, -1.0, False)
+    assert info["rewards"] == {"task/sparse": -1.0}
     env.close()

@@ -182,3 +182,160 @@ def test_a_run_saved_before_a_config_field_existed_still_resumes(tmp_path):
     (out / "config.yaml").write_text(yaml.safe_dump(saved))
     with pytest.raises(ConfigError, match="seed: 2 there, 1 now"):
         run_adaptation(cfg, out, progress=False)
+
+
+# ---------------------------------------------------------------------- the harness's parts
+
+
+def test_the_protocol_is_embedded_in_every_config_and_passed_on_whole():
+    import dataclasses
+
+    from surmount.experiments.protocol import ProtocolConfig
+    from surmount.experiments.sequence import SequenceConfig
+    from surmount.experiments.sweep import SweepConfig
+
+    protocol = ProtocolConfig(
+        max_steps=900, eval_every=300, eval_episodes=3, threshold=0.5, stop_at_convergence=False, eval_seed=7
+    )
+    names = {f.name for f in dataclasses.fields(ProtocolConfig)}
+    for cls in (AdaptConfig, SweepConfig, SequenceConfig):
+        assert issubclass(cls, ProtocolConfig) and names <= {f.name for f in dataclasses.fields(cls)}
+    sweep = SweepConfig(**protocol.protocol_fields(), agents=("sac", "hygoal"), seeds=(0, 1))
+    sequence = SequenceConfig(**protocol.protocol_fields(), novelties=("Hole", "Door"))
+    runs = [*sweep.runs(), sequence.run_config("Door", ())]
+    assert len(runs) == 5 and all(r.protocol == protocol for r in runs)
+    with pytest.raises(ValidationError, match="eval_episodes must be > 0"):
+        SweepConfig(eval_episodes=0)
+
+
+def test_a_sequence_follows_the_family_novelty_order_and_resumes_across_added_fields(tmp_path):
+    import yaml
+
+    from surmount.config import to_dict
+    from surmount.envs.family import family
+    from surmount.experiments.rundir import check_saved_config
+    from surmount.experiments.sequence import SequenceConfig
+
+    cfg = SequenceConfig()
+    assert cfg.novelties == tuple(family(cfg.env).novelty_order) and cfg.novelties
+    saved = to_dict(cfg)
+    del saved["world"], saved["eval_seed"]  # fields a sequence started before them lacks
+    (tmp_path / "sequence.yaml").write_text(yaml.safe_dump(saved))
+    check_saved_config(tmp_path / "sequence.yaml", cfg, what="sequence")
+    with pytest.raises(ConfigError, match="holds a sequence with a different config .agent: 'hygoal' there"):
+        check_saved_config(tmp_path / "sequence.yaml", SequenceConfig(agent="sac"), what="sequence")
+
+
+def test_sequence_uses_only_public_names_of_the_harness():
+    import ast
+
+    import surmount.experiments.sequence as sequence
+
+    tree = ast.parse(Path(sequence.__file__).read_text())
+    imported = [a.name for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) for a in node.names]
+    assert imported and not [n for n in imported if n.startswith("_")]
+    private = [
+        node.attr
+        for node in ast.walk(tree)
+        if isinstance(node, ast.Attribute) and node.attr.startswith("_") and not node.attr.startswith("__")
+    ]
+    assert private == []
+
+
+def test_scores_use_the_family_reward_constants():
+    from surmount.experiments.evaluator import EpisodeOutcome, Evaluation, Scores
+
+    class Rewards:
+        success, step = 10.0, -0.5
+
+    outcomes = [
+        EpisodeOutcome(True, True, 4),
+        EpisodeOutcome(False, True, 6),
+        EpisodeOutcome(False, False, 3),
+    ]
+    scores = Scores.of(outcomes, Rewards())
+    # returns: 10 - 0.5 * 3, -0.5 * 6, -0.5 * 3
+    assert scores == Scores(0.3333, 0.6667, round((8.5 - 3.0 - 1.5) / 3, 2), 4.3)
+    assert Evaluation.at(80, scores, 12.345).row() == {
+        "steps": 80,
+        "success_rate": 0.3333,
+        "operator_success_rate": 0.6667,
+        "mean_reward": 1.33,
+        "mean_episode_length": 4.3,
+        "wall_s": 12.3,
+    }
+
+
+def test_a_checkpoint_survives_a_kill_between_its_two_renames(tmp_path):
+    from surmount.experiments.checkpointer import Checkpointer
+
+    ckpt = Checkpointer(tmp_path / "checkpoints")
+    assert ckpt.latest() is None and ckpt.restore(lambda p: None) is None
+
+    def write(text):
+        return lambda folder: (folder.mkdir(parents=True), (folder / "policy.txt").write_text(text))
+
+    ckpt.save(write("one"), {"steps": 1})
+    ckpt.save(write("two"), {"steps": 2})
+    assert sorted(p.name for p in (tmp_path / "checkpoints").iterdir()) == ["latest"]
+    # killed after "latest -> old", before "tmp -> latest"; and a half-written tmp of a later one
+    (tmp_path / "checkpoints" / "latest").rename(tmp_path / "checkpoints" / "old")
+    (tmp_path / "checkpoints" / "tmp").mkdir()
+    read = []
+    state = ckpt.restore(lambda folder: read.append((folder / "policy.txt").read_text()))
+    assert state == {"steps": 2} and read == ["two"]
+    ckpt.save(write("three"), {"steps": 3})
+    assert ckpt.restore(lambda folder: None) == {"steps": 3}
+    assert sorted(p.name for p in (tmp_path / "checkpoints").iterdir()) == ["latest"]
+
+
+def test_a_run_directory_claims_refuses_and_reports(tmp_path):
+    from surmount.experiments.evaluator import Evaluation
+    from surmount.experiments.rundir import RunDir, status
+
+    cfg = AdaptConfig(max_steps=80, eval_every=80, eval_episodes=1)
+    run = RunDir(tmp_path / "r")
+    assert run.status() == "new"
+    assert run.open(cfg) is None and run.status() == "partial"
+    assert {"config.yaml", "meta.json"} <= {p.name for p in run.path.iterdir()}
+    with pytest.raises(ConfigError, match="different config .max_steps: 80 there, 160 now"):
+        run.open(AdaptConfig(max_steps=160, eval_every=80, eval_episodes=1))
+    run.write_results([Evaluation(0, 0.0, 0.0, -40.0, 40.0, 1.0), Evaluation(80, 0.5, 1.0, 480.0, 30.0, 9.0)])
+    assert rows(run.path) == [
+        {
+            "steps": "0",
+            "success_rate": "0.0",
+            "operator_success_rate": "0.0",
+            "mean_reward": "-40.0",
+            "mean_episode_length": "40.0",
+        },
+        {
+            "steps": "80",
+            "success_rate": "0.5",
+            "operator_success_rate": "1.0",
+            "mean_reward": "480.0",
+            "mean_episode_length": "30.0",
+        },
+    ]
+    run.write_summary({"T_adapt": 80})
+    assert status(run.path) == "finished" and run.open(cfg) == {"T_adapt": 80}
+
+
+def test_progress_is_written_every_n_steps_of_a_training_slice(tmp_path):
+    from surmount.experiments.progress import Progress
+
+    progress = Progress(tmp_path / "progress.json", 1000, "test", every_steps=100, bar=False)
+    callback = progress.callback()
+    for step in range(1, 100):
+        assert callback(step, {}) is True
+    assert not (tmp_path / "progress.json").exists()
+    callback(100, {})
+    first = json.loads((tmp_path / "progress.json").read_text())
+    assert first["steps"] == 100 and first["max_steps"] == 1000 and first["last_success"] is None
+    progress.evaluated(0.25)
+    callback = progress.callback()  # the next slice counts from zero again
+    for step in range(101, 201):
+        callback(step, {})
+    second = json.loads((tmp_path / "progress.json").read_text())
+    assert second["steps"] == 200 and second["last_success"] == 0.25
+    progress.close()

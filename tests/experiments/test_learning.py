@@ -5,7 +5,7 @@ import pytest
 
 from surmount.envs.pickplace.world import base_task, initiation_from_failure
 from surmount.executors import ExecutorLibrary
-from surmount.experiments.agents.goal_agents import GoalSetWrapper
+from surmount.learning.agents.hygoal import GoalSetWrapper
 from surmount.planning import make_planner
 from surmount.symbolic import State, restrict
 
@@ -23,11 +23,12 @@ class FakeCore:
     """Just what GoalSetWrapper reads: a world whose detect() we script, and a goal API."""
 
     def __init__(self, task):
-        from surmount.envs.pickplace.detector import KEYS, PREDICATES, goal_encoding
+        from surmount.envs.pickplace.detector import TABLE, goal_encoding
 
         self.encoding = goal_encoding()
         self.state = task.init
-        atoms = [task.atom(n, *a) for n, a, _ in PREDICATES]
+        atoms = TABLE.atoms(task)
+        KEYS = TABLE.keys
         self.world = type(
             "W",
             (),
@@ -45,12 +46,16 @@ class FakeCore:
     def set_goals(self, goals):
         self.goals = list(goals)
 
-    def _obs(self):
+    def set_desired(self, goal):
+        self.desired = goal
+
+    def observation(self):
         return {"desired_goal": self.goals[0] if self.goals else None}
 
     def goal_from_current_state(self, keys):
-        from surmount.envs.pickplace.detector import SPECS
+        from surmount.envs.pickplace.detector import TABLE
 
+        SPECS = TABLE.specs()
         # the state's truth as goal values (enough for this test: which states enter the set)
         index = {s.key: i for i, s in enumerate(SPECS)}
         lits = {}
@@ -89,7 +94,9 @@ def test_goal_set_grows_only_with_plannable_states():
     core = FakeCore(task)
     env = FakeEnv(core)
     # gym.Wrapper needs a real Env to wrap; the fake one is swapped in after construction.
-    wrapper = GoalSetWrapper(gym.make("Pendulum-v1"), restricted, make_planner())
+    from surmount.envs.pickplace.detector import TABLE
+
+    wrapper = GoalSetWrapper(gym.make("Pendulum-v1"), restricted, make_planner(), TABLE.goal_keys())
     wrapper.env = env
     wrapper.reset()
     assert len(wrapper.goals) == 1
@@ -199,20 +206,22 @@ def test_hygoal_learns_an_easy_symbolic_goal():
     from stable_baselines3 import SAC, HerReplayBuffer
     from stable_baselines3.common.callbacks import BaseCallback
 
-    from surmount.envs.pickplace.gym_env import PickPlaceGoalEnv
+    from surmount.envs.operator_mdp import make_env
 
     torch.set_num_threads(1)
     goal = {"at_gripper(gripper,activate)": True}
-    env, eval_env = (PickPlaceGoalEnv(operator="move", max_episode_steps=50) for _ in range(2))
+    env, eval_env = (
+        make_env("PickPlaceCan", "move", goals="symbolic", max_episode_steps=50) for _ in range(2)
+    )
     for e in (env, eval_env):
         e.reset(seed=0)
-        e.set_goals([e.encoding.goal(goal)])
+        e.unwrapped.set_goals([e.unwrapped.encoding.goal(goal)])
 
     def success_rate(policy, episodes=8):
         ok = 0
         for ep in range(episodes):
             obs, _ = eval_env.reset(seed=1000 + ep)
-            for _ in range(eval_env.max_episode_steps):
+            for _ in range(eval_env.unwrapped.max_episode_steps):
                 obs, _, term, trunc, info = eval_env.step(policy(obs))
                 if term or trunc:
                     break

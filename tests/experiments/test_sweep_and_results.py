@@ -99,7 +99,7 @@ def test_a_failed_run_is_reported_when_it_fails(tmp_path, capsys):
 
     # an invalid agent name fails inside the worker; the other run goes on
     bad = {"agent": "no_such_agent"}
-    results = _run_local([(bad, str(tmp_path / "bad_run"))], workers=1)
+    results = _run_local([(bad, str(tmp_path / "bad_run"), ())], workers=1)
     assert results[0][1] is None and "no_such_agent" in results[0][2]
     out = capsys.readouterr().out
     assert "[1/1] bad_run: FAILED:" in out and "no_such_agent" in out

@@ -1,13 +1,12 @@
 import numpy as np
 import pytest
 
+from surmount.envs.pickplace.novelties import LayoutNovelty
 from surmount.errors import UnknownNameError, ValidationError
 from surmount.novelties import (
     NOVELTIES,
-    LayoutNovelty,
-    NoveltySchedule,
-    ScheduledWorld,
     apply_novelties,
+    family_novelties,
     make_novelties,
     parse_novelty_spec,
     register_novelty,
@@ -96,19 +95,8 @@ def test_composition_changes_both(clean_world):
     assert not lay.light_on and abs(lay.cylinder_pos[0] - 0.03) < 0.002
 
 
-@pytest.mark.integration
-def test_schedule_injects_at_episode_and_step(clean_world):
-    sw = ScheduledWorld(
-        clean_world, NoveltySchedule(seed=0).at("Lightoff", episode=1).at("Obstacle", episode=2, step=5)
-    )
-    sw.reset(0)
-    assert sw.active == [] and clean_world.env.light_on
-    sw.reset(1)
-    assert sw.active == ["Lightoff"] and not clean_world.env.light_on
-    sw.reset(2)
-    for _ in range(4):
-        sw.step(np.zeros(4))
-    assert sw.active == ["Lightoff"]
-    sw.step(np.zeros(4))
-    assert sw.active == ["Lightoff", "Obstacle"]
-    revert_novelties(clean_world, sw.applied)
+def test_registry_is_keyed_by_family():
+    assert family_novelties("PickPlaceCan") == FIVE
+    assert all(NOVELTIES.get(n).family == "PickPlaceCan" for n in FIVE)
+    with pytest.raises(ValidationError, match="of the PickPlaceCan family"):
+        parse_novelty_spec("Door", family="Driving")

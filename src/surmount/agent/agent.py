@@ -12,13 +12,15 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 from surmount.agent.events import EventLog
+from surmount.agent.transitions import Transition, TransitionLog
 from surmount.executors.base import ExecutorLibrary, ExecutorResult
 from surmount.planning.base import Planner, PlanResult
-from surmount.symbolic.structs import GroundOperator, State, Task
-from surmount.symbolic.transforms import restrict
-from surmount.world import World
+from surmount.symbolic.structs import Domain, GroundOperator, State, Task
+from surmount.symbolic.transforms import restrict, restrict_ground
+from surmount.world import RestorableWorld, World
 
 
 @dataclass(frozen=True)
@@ -33,6 +35,20 @@ class AgentConfig:
     use_prior_facts: bool = True
     """Plan the first step from the problem's initial facts joined with what the detector sees
     (as the original did): prior knowledge of the scene survives a blinded detector."""
+    snapshots: bool = False
+    """Save the world's state before each operator, so that an impasse carries where its
+    operator started (for worlds that can restore one: :class:`~surmount.world.RestorableWorld`)."""
+    restriction: str = "first_argument"
+    """After an impasse, forbid the failed operator with its first argument (the original's rule,
+    §5.3: ``first_argument``) or only the failed ground operator (``ground``)."""
+
+    def __post_init__(self) -> None:
+        if self.restriction not in ("first_argument", "ground"):
+            from surmount.errors import ValidationError
+
+            raise ValidationError(
+                f"restriction must be 'first_argument' or 'ground', got {self.restriction!r}"
+            )
 
 
 @dataclass(frozen=True)
@@ -44,6 +60,8 @@ class Impasse:
     state_after: State
     tried: tuple[ExecutorResult, ...]
     step: int
+    snapshot: Any = None
+    """The world's saved state where the operator started, where the world can save one."""
 
     def to_json(self) -> dict:
         return {
@@ -92,6 +110,8 @@ class PlanningAgent:
         events: EventLog | None = None,
         novelty_patterns: frozenset[str] = frozenset(),
         on_impasse: ImpasseHandler | None = None,
+        task: Task | None = None,
+        transitions: TransitionLog | None = None,
     ):
         self.world = world
         self.library = library
@@ -100,6 +120,20 @@ class PlanningAgent:
         self.events = events or EventLog(None)
         self.novelty_patterns = novelty_patterns
         self.on_impasse = on_impasse
+        self.task = task if task is not None else world.task
+        """The agent's own model: the task it plans on (its domain can be replaced by a learned one)."""
+        self.transitions = transitions if transitions is not None else TransitionLog()
+        """Every executor run: (state before, ground operator, state after, steps, executor)."""
+        self._stop_at: str | None = None
+        self._reached: GroundOperator | None = None
+        self._snapshots = self.config.snapshots and isinstance(world, RestorableWorld)
+
+    # ------------------------------------------------------------------ the model
+
+    def replace_domain(self, domain: Domain) -> None:
+        """Plan from now on with ``domain`` (e.g. one with learned operators), same objects and goal."""
+        self.task = self.task.with_domain(domain)
+        self.events.emit("domain", operators=[o.name for o in domain.operators])
 
     # ------------------------------------------------------------------ episode
 
@@ -110,11 +144,8 @@ class PlanningAgent:
         self.events.context(episode=episode)
         self.events.emit("episode_start", seed=seed, novelty_patterns=sorted(self.novelty_patterns))
         result = EpisodeResult(episode, seed, False, 0, 0.0)
-        state = self.world.detect()
-        if self.config.use_prior_facts:
-            state = state.union(self.world.task.init.atoms)
-        result.reason = self._pursue(self.world.task, state, result)
-        result.success = self.world.task.goal_reached(self.world.detect())
+        result.reason = self._pursue(self.task, self._start_state(), result)
+        result.success = self.task.goal_reached(self.world.detect())
         result.steps = self.world.steps
         result.wall_s = time.perf_counter() - start
         self.events.emit(
@@ -127,6 +158,27 @@ class PlanningAgent:
         )
         return result
 
+    def reach(self, operator: str, episode: int = 0) -> tuple[GroundOperator | None, EpisodeResult]:
+        """Act from the world's current state until the plan's next operator is ``operator``.
+
+        The operator MDPs start this way (the plan prefix, run by this same loop); returns the
+        ground operator reached (None if the prefix failed or the plan has no such operator).
+        """
+        result = EpisodeResult(episode, None, False, 0, 0.0)
+        self._stop_at, self._reached = operator, None
+        try:
+            result.reason = self._pursue(self.task, self._start_state(), result)
+        finally:
+            self._stop_at = None
+        result.steps = self.world.steps
+        return self._reached, result
+
+    def _start_state(self) -> State:
+        state = self.world.detect()
+        if self.config.use_prior_facts:
+            state = state.union(self.task.init.atoms)
+        return state
+
     def _pursue(self, task: Task, state: State, result: EpisodeResult) -> str:
         replans = 0
         while True:
@@ -134,7 +186,9 @@ class PlanningAgent:
             if not plan.solved:
                 return f"no plan ({plan.status.value})"
             impasse = self._execute(plan.plan, task, result)
-            if self.world.task.goal_reached(self.world.detect()):
+            if self._reached is not None:
+                return f"reached {self._reached}"
+            if self.task.goal_reached(self.world.detect()):
                 return "goal reached"
             if self.world.time_up:
                 return "episode time limit"
@@ -142,12 +196,17 @@ class PlanningAgent:
                 return "re-plan budget spent"
             replans += 1
             if impasse is not None:
-                op = impasse.operator
-                task = restrict(task, op.name, op.objects[0].name) if op.objects else task
-                self.events.emit(
-                    "restrict", operator=op.name, first_argument=op.objects[0].name if op.objects else None
-                )
+                task = self._restrict(task, impasse.operator)
             state = self.world.detect()
+
+    def _restrict(self, task: Task, op: GroundOperator) -> Task:
+        if self.config.restriction == "ground":
+            self.events.emit("restrict", operator=op.name, ground=str(op))
+            return restrict_ground(task, op)
+        self.events.emit(
+            "restrict", operator=op.name, first_argument=op.objects[0].name if op.objects else None
+        )
+        return restrict(task, op.name, op.objects[0].name) if op.objects else task
 
     def _plan(self, task: Task, result: EpisodeResult, why: str) -> PlanResult:
         plan = self.planner.solve(task, self.config.planner_timeout_s)
@@ -168,8 +227,12 @@ class PlanningAgent:
     def _execute(self, plan: tuple[GroundOperator, ...], task: Task, result: EpisodeResult) -> Impasse | None:
         """Execute ``plan``; return the impasse that stopped it, if any."""
         for planned in plan:
-            # Plans of a restricted task name re-typed objects; act with the base task's operator.
-            op = self.world.task.ground_operator(planned.name, *(o.name for o in planned.objects))
+            # Plans of a restricted task name re-typed objects; act with the agent's own operator.
+            op = self.task.ground_operator(planned.name, *(o.name for o in planned.objects))
+            if self._stop_at is not None and op.name == self._stop_at:
+                self._reached = op
+                return None
+            snapshot = self.world.save_state() if self._snapshots else None  # type: ignore[attr-defined]
             before = self.world.detect()
             beta = self.world.expected_effects(op)
             tried: list[ExecutorResult] = []
@@ -184,12 +247,17 @@ class PlanningAgent:
                 r = executor.execute(self.world, op, beta)
                 tried.append(r)
                 result.executed.append(r)
+                self.transitions.record(
+                    Transition(
+                        r.state_before, op, r.state_after, r.steps, r.executor, r.succeeded, result.episode
+                    )
+                )
                 self.events.emit("executor", **r.to_json(), step=self.world.steps)
                 if r.succeeded or self.world.time_up:
                     break
             if tried and tried[-1].succeeded:
                 continue
-            impasse = Impasse(op, before, self.world.detect(), tuple(tried), self.world.steps)
+            impasse = Impasse(op, before, self.world.detect(), tuple(tried), self.world.steps, snapshot)
             result.impasses.append(impasse)
             self.events.emit("impasse", **impasse.to_json())
             if self.on_impasse is not None:

@@ -21,10 +21,11 @@ def _add_protocol_args(p: argparse.ArgumentParser, transfer_help: str) -> None:
     p.add_argument("--threshold", type=float, default=0.8, help="convergence success rate (default 0.8)")
     p.add_argument(
         "--set",
-        action="append",
+        action="extend",
+        nargs="+",
         default=[],
         metavar="KEY=VALUE",
-        help="hyper-parameter override, e.g. --set net_arch=[256,256] (repeatable)",
+        help="hyper-parameter overrides, e.g. --set net_arch=[256,256] gamma=0.95 (one or more; repeatable)",
     )
     p.add_argument("--transfer", action="store_true", help=transfer_help)
 
@@ -94,7 +95,7 @@ def adapt(args: argparse.Namespace) -> int:
         },
     )
     cfg.validate()
-    out = Path(args.out) if args.out else Path("runs") / run_dir_name(cfg)
+    out = _out_dir(args.out) if args.out else Path("runs") / run_dir_name(cfg)
     summary = run_adaptation(cfg, out, progress=not args.quiet)
     print(
         f"{out}: T_adapt={summary['T_adapt']} success_post={summary['success_post']:.2f} converged={summary['converged']} "
@@ -123,7 +124,18 @@ def sweep(args: argparse.Namespace) -> int:
 
     cfg = load_sweep(args.config)
     total = len(cfg.runs())
-    summaries = run_sweep(cfg, Path(args.out), workers=args.workers, ray_address=args.ray_address)
+    _out_dir(args.out)
+    if args.workers < 1:
+        from surmount.errors import ValidationError
+
+        raise ValidationError(f"--workers must be >= 1, got {args.workers}")
+    summaries = run_sweep(
+        cfg,
+        Path(args.out),
+        workers=args.workers,
+        ray_address=args.ray_address,
+        plugins=getattr(args, "plugin", ()),
+    )
     from surmount.experiments.harness import status
 
     finished = sum(
@@ -133,6 +145,16 @@ def sweep(args: argparse.Namespace) -> int:
         f"sweep {cfg.name}: {finished}/{total} runs finished ({len(summaries)} this time); `surmount table {args.out}` for Table I"
     )
     return 0 if finished >= total else 1
+
+
+def _out_dir(path: str) -> Path:
+    """``--out`` as a directory: one that exists must be a directory (checked before anything runs)."""
+    from surmount.errors import ValidationError
+
+    out = Path(path)
+    if out.exists() and not out.is_dir():
+        raise ValidationError(f"--out {out} exists and is not a directory")
+    return out
 
 
 def add_table_parser(sub) -> None:

@@ -13,14 +13,14 @@ def add_envs_parser(sub) -> None:
 
 
 def envs(args) -> int:
-    from surmount.envs import ENVIRONMENTS
+    from surmount.envs import environments
     from surmount.envs.families import FAMILIES
 
     print("Agent environments (surmount run --env NAME):")
     for name in FAMILIES.names():
         print(f"  {name:<34} {FAMILIES.description(name)}")
     print("\nGymnasium environments (gymnasium.make(ID) after `import surmount`):")
-    for env_id, (_, desc) in ENVIRONMENTS.items():
+    for env_id, (_, desc) in environments().items():
         print(f"  {env_id:<34} {desc}")
     return 0
 

@@ -11,6 +11,7 @@ import os
 import sys
 
 from surmount.errors import SurmountError
+from surmount.plugins import load_plugins
 
 COMMANDS = {
     "run": "surmount.cli.run:add_parser",
@@ -24,6 +25,7 @@ COMMANDS = {
     "plot": "surmount.cli.experiments:add_plot_parser",
     "agents": "surmount.cli.experiments:add_agents_parser",
     "sequence": "surmount.cli.experiments:add_sequence_parser",
+    "learn-operators": "surmount.cli.learn_operators:add_parser",
 }
 
 
@@ -38,20 +40,27 @@ def build_parser() -> argparse.ArgumentParser:
         description="Break task impasses quickly: neuro-symbolic planning and learning for open-world robotics.",
     )
     parser.add_argument("--version", action="version", version=_version())
-    parser.add_argument(
-        "--plugin",
-        action="append",
-        default=[],
-        metavar="MODULE",
-        help="import MODULE first (it may register novelties, agents, planners); also $SURMOUNT_PLUGINS, comma-separated",
-    )
+    _add_plugin_option(parser)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     import importlib
 
     for spec in COMMANDS.values():
         module, fn = spec.split(":")
         getattr(importlib.import_module(module), fn)(sub)
+    for command in sub.choices.values():  # listed in every command's --help; read by _split_plugins
+        _add_plugin_option(command)
     return parser
+
+
+def _add_plugin_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--plugin",
+        action="append",
+        default=[],
+        metavar="MODULE|FILE.py",
+        help="import a module (by name, or a path to a .py file) first: it may register novelties, agents, "
+        "planners; before or after the command, repeatable; also $SURMOUNT_PLUGINS, comma-separated",
+    )
 
 
 def _version() -> str:
@@ -64,9 +73,9 @@ def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     argv = sys.argv[1:] if argv is None else argv
     parser = build_parser()
-    plugins, argv = _split_plugins(argv)
     try:
-        _load_plugins(plugins)
+        plugins, argv = _split_plugins(argv)
+        loaded = load_plugins(plugins)
     except SurmountError as e:
         print(f"surmount: error: {e}", file=sys.stderr)
         return 2
@@ -86,6 +95,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.command is None:
         parser.print_help()
         return 2
+    args.plugin = list(loaded)  # resolved: a sweep imports the same modules in every worker
     try:
         return int(args.func(args) or 0)
     except SurmountError as e:
@@ -99,25 +109,29 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _split_plugins(argv: list[str]) -> tuple[list[str], list[str]]:
-    """Leading ``--plugin MODULE`` options, and the rest of the command line."""
+    """The ``--plugin X`` / ``--plugin=X`` options, wherever they are, and the rest of the line.
+
+    Plug-ins are imported before the command line is parsed, so that the names they register
+    (novelties, agents) are known to the commands, whether ``--plugin`` comes before or after the
+    command.
+    """
     plugins = [p for p in os.environ.get("SURMOUNT_PLUGINS", "").split(",") if p.strip()]
-    rest = list(argv)
-    while len(rest) >= 2 and rest[0] == "--plugin":
-        plugins.append(rest[1])
-        rest = rest[2:]
+    rest: list[str] = []
+    it = iter(argv)
+    for arg in it:
+        if arg == "--":  # everything after it is positional
+            rest += [arg, *it]
+            break
+        if arg == "--plugin":
+            value = next(it, None)
+            if value is None:
+                raise SurmountError("--plugin needs a module name or a path to a .py file")
+            plugins.append(value)
+        elif arg.startswith("--plugin="):
+            plugins.append(arg.partition("=")[2])
+        else:
+            rest.append(arg)
     return plugins, rest
-
-
-def _load_plugins(modules: list[str]) -> None:
-    import importlib
-
-    from surmount.errors import ValidationError
-
-    for name in modules:
-        try:
-            importlib.import_module(name.strip())
-        except ImportError as e:
-            raise ValidationError(f"cannot import plugin module {name.strip()!r}: {e}") from None
 
 
 if __name__ == "__main__":

@@ -46,6 +46,11 @@ class RunConfig:
             raise ValidationError(f"--inject-at must be >= 0, got {self.inject_at}")
         if self.inject_at and not self.novelty:
             raise ValidationError("--inject-at needs --novelty")
+        if self.inject_at >= self.episodes:
+            raise ValidationError(
+                f"--inject-at {self.inject_at} is at or past the last episode (episodes 0..{self.episodes - 1}); "
+                f"inject at an episode below --episodes {self.episodes}"
+            )
 
 
 def add_parser(sub) -> None:
@@ -128,41 +133,56 @@ def default_out(cfg: RunConfig) -> Path:
 def run(args: argparse.Namespace) -> int:
     cfg = resolve_config(args)
     out = Path(args.out) if args.out else default_out(cfg)
-    done = _prepare_out(out, cfg, args.overwrite)
-    if len(done) >= cfg.episodes:
+    resumed = _resumed(out, cfg, args.overwrite)
+    if resumed is not None and len(resumed) >= cfg.episodes:
         summary = (
             json.loads((out / "summary.json").read_text())
             if (out / "summary.json").exists()
-            else summarise(cfg, done, 0.0)
+            else summarise(cfg, resumed, 0.0)
         )
         print(f"{out} already holds a finished run of this config; not re-run.")
         print_summary(summary, out)
         return 0
-    summary = execute(cfg, out, done, progress=not args.quiet)
+    # Built before anything is written: a robot whose gripper cannot work is refused here.
+    world = _make_world(cfg)
+    done = resumed if resumed is not None else _start_out(out, cfg, args.overwrite)
+    summary = execute(cfg, out, done, progress=not args.quiet, world=world)
     print_summary(summary, out)
     return 0
 
 
-def _prepare_out(out: Path, cfg: RunConfig, overwrite: bool) -> list[dict]:
-    """Validate ``out`` and return the episodes already finished there (resume)."""
+def _make_world(cfg: RunConfig):
+    from surmount.envs.families import family
+
+    fam = family(cfg.env)
+    return fam.make_world(from_dict(fam.config_cls, cfg.world, where="world"))
+
+
+def _resumed(out: Path, cfg: RunConfig, overwrite: bool) -> list[dict] | None:
+    """The episodes already finished in ``out`` by a run of the same config (``None``: a new run).
+    Validates ``out`` and writes nothing."""
     if out.exists() and not out.is_dir():
         raise ValidationError(f"--out {out} exists and is not a directory")
     saved = out / "config.yaml"
-    if saved.exists() and not overwrite:
-        # through the dataclass: a field added since the run started takes its default
-        old = to_dict(from_dict(RunConfig, load_yaml(saved)))
-        new = to_dict(cfg)
-        diff = _first_difference(old, new, ignore={"episodes"})
-        if diff:
-            raise ConfigError(
-                f"{out} holds a run with a different config ({diff}); use another --out or --overwrite"
-            )
-        return read_jsonl(out / "episodes.jsonl") if (out / "episodes.jsonl").exists() else []
+    if not saved.exists() or overwrite:
+        return None
+    # through the dataclass: a field added since the run started takes its default
+    old = to_dict(from_dict(RunConfig, load_yaml(saved)))
+    diff = _first_difference(old, to_dict(cfg), ignore={"episodes"})
+    if diff:
+        raise ConfigError(
+            f"{out} holds a run with a different config ({diff}); use another --out or --overwrite"
+        )
+    return read_jsonl(out / "episodes.jsonl") if (out / "episodes.jsonl").exists() else []
+
+
+def _start_out(out: Path, cfg: RunConfig, overwrite: bool) -> list[dict]:
+    """Start a new run in ``out``: its resolved config, and no episodes yet."""
     if overwrite and out.exists():
         for name in ("config.yaml", "events.jsonl", "episodes.jsonl", "summary.json"):
             (out / name).unlink(missing_ok=True)
     out.mkdir(parents=True, exist_ok=True)
-    dump_yaml(cfg, saved)
+    dump_yaml(cfg, out / "config.yaml")
     return []
 
 
@@ -180,8 +200,9 @@ def _first_difference(old: Any, new: Any, ignore: set[str], path: str = "") -> s
     return "" if old == new else f"{path}: {old!r} there, {new!r} now"
 
 
-def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True) -> dict:
-    """Run the remaining episodes of ``cfg`` into ``out`` and write the summary."""
+def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True, world=None) -> dict:
+    """Run the remaining episodes of ``cfg`` into ``out`` (in ``world``, else a new one) and write
+    the summary."""
     import torch  # noqa: F401  (learned executors run in-process; keep one thread)
 
     torch.set_num_threads(1)
@@ -189,7 +210,7 @@ def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True) 
     from surmount.planning import make_planner
 
     fam = family(cfg.env)
-    world = fam.make_world(from_dict(fam.config_cls, cfg.world, where="world"))
+    world = world if world is not None else _make_world(cfg)
     events = EventLog(out / "events.jsonl", run=out.name)
     planner = make_planner(cfg.agent.planner, timeout_s=cfg.agent.planner_timeout_s)
     library = fam.make_library()
@@ -313,8 +334,9 @@ def print_summary(summary: dict, out: Path) -> None:
         f"episodes      {summary['episodes']}",
         f"successes     {summary['successes']}  (success rate {summary['success_rate']:.2f})",
     ]
-    if summary.get("success_rate_pre") is not None:
-        lines.append(f"before/after  {summary['success_rate_pre']:.2f} / {summary['success_rate_post']:.2f}")
+    if summary.get("success_rate_pre") is not None or summary.get("success_rate_post") is not None:
+        pre, post = (summary.get(k) for k in ("success_rate_pre", "success_rate_post"))
+        lines.append(f"before/after  {_rate(pre)} / {_rate(post)}")
     imp = summary.get("impasses") or {}
     lines.append(
         "impasses      "
@@ -330,3 +352,7 @@ def print_summary(summary: dict, out: Path) -> None:
     lines.append(f"wall time     {summary['wall_s']} s")
     lines.append(f"written to    {out}/summary.json, events.jsonl, episodes.jsonl, config.yaml")
     print("\n".join(lines))
+
+
+def _rate(value: float | None) -> str:
+    return "-" if value is None else f"{value:.2f}"

@@ -1,5 +1,5 @@
 """Executors ⟨I, π, β⟩, their statuses, and the executor library."""
 
-from surmount.executors.base import Executor, ExecutorLibrary, ExecutorResult, ExecutorStatus, Policy
+from surmount.executors.base import Executor, ExecutorLibrary, ExecutorResult, ExecutorStatus, Option, Policy
 
-__all__ = ["Executor", "ExecutorLibrary", "ExecutorResult", "ExecutorStatus", "Policy"]
+__all__ = ["Executor", "ExecutorLibrary", "ExecutorResult", "ExecutorStatus", "Option", "Policy"]

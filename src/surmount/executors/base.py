@@ -3,6 +3,11 @@
 An executor runs its policy π from a state where its initiation condition I holds and stops as
 soon as β, the operator's expected effects, holds (quirk 1 of §11: the original never stopped on
 β), or when its step cap or the episode runs out. Failing is a status, not an exception.
+
+Executors are options (seed §IV-A, the nested hierarchy): a *control* executor's policy returns
+primitive actions; a *skill* executor's policy returns an :class:`Option` (hand over to a
+sub-executor for a ground operator until that one's β holds or it stops), and its result nests the
+results of its children.
 """
 
 from __future__ import annotations
@@ -11,7 +16,7 @@ import enum
 import itertools
 from collections.abc import Iterable
 from dataclasses import dataclass, field
-from typing import Protocol, runtime_checkable
+from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -38,13 +43,15 @@ class ExecutorResult:
     state_before: State
     state_after: State
     reason: str = ""
+    children: tuple[ExecutorResult, ...] = ()
+    """The results of the sub-executors a skill executor handed over to, in order."""
 
     @property
     def succeeded(self) -> bool:
         return self.status is ExecutorStatus.SUCCEEDED
 
     def to_json(self) -> dict:
-        return {
+        out: dict[str, Any] = {
             "executor": self.executor,
             "operator": self.operator,
             "status": self.status.value,
@@ -53,17 +60,31 @@ class ExecutorResult:
             "state_before": self.state_before.literals(),
             "state_after": self.state_after.literals(),
         }
+        if self.children:
+            out["children"] = [c.to_json() for c in self.children]
+        return out
+
+
+@dataclass(frozen=True)
+class Option:
+    """A skill policy's decision: run ``executor`` for ``operator`` (its β is the world's
+    expected effects of ``operator``) for at most ``max_steps`` primitive steps."""
+
+    executor: Executor
+    operator: GroundOperator
+    max_steps: int | None = None
 
 
 @runtime_checkable
 class Policy(Protocol):
-    """π: maps the world's current state to a primitive action."""
+    """π: maps the world's current state to a primitive action (control) or an :class:`Option`
+    (skill)."""
 
     def reset(self, world: World, operator: GroundOperator) -> None:
         """Called once when the executor starts (scripted policies reset their phase here)."""
 
-    def act(self, world: World) -> np.ndarray | None:
-        """The next action, or None to give up (the executor then fails)."""
+    def act(self, world: World) -> np.ndarray | Option | None:
+        """The next action or option, or None to give up (the executor then fails)."""
 
 
 _counter = itertools.count()
@@ -100,49 +121,82 @@ class Executor:
         """I(s)."""
         return self.initiation is None or self.initiation.holds(state)
 
-    def execute(self, world: World, operator: GroundOperator, beta: Conjunction[Atom]) -> ExecutorResult:
-        """Run π until β holds, π gives up, ``max_steps`` pass or the episode ends."""
+    def execute(
+        self,
+        world: World,
+        operator: GroundOperator,
+        beta: Conjunction[Atom],
+        max_steps: int | None = None,
+    ) -> ExecutorResult:
+        """Run π until β holds, π gives up, the step cap passes or the episode ends.
+
+        The cap is ``max_steps`` (given by a parent skill) or the executor's own, whichever is less.
+        """
         before = world.detect()
         if operator.name != self.operator:
             raise ValidationError(f"executor {self.name!r} is for {self.operator!r}, not {operator.name!r}")
         if not self.applicable(before):
-            return ExecutorResult(
-                self.name, str(operator), ExecutorStatus.NOT_APPLICABLE, 0, before, before, "I does not hold"
-            )
+            return self._result(operator, ExecutorStatus.NOT_APPLICABLE, 0, before, before, "I does not hold")
         if beta.holds(before):
-            return ExecutorResult(
-                self.name, str(operator), ExecutorStatus.SUCCEEDED, 0, before, before, "β held already"
-            )
+            return self._result(operator, ExecutorStatus.SUCCEEDED, 0, before, before, "β held already")
+        cap = self.max_steps if max_steps is None else min(self.max_steps, max_steps)
         self.policy.reset(world, operator)
-        state = before
-        for step in range(1, self.max_steps + 1):
+        state, steps = before, 0
+        children: list[ExecutorResult] = []
+        while steps < cap:
             if world.time_up:
-                return ExecutorResult(
-                    self.name,
-                    str(operator),
-                    ExecutorStatus.TIMED_OUT,
-                    step - 1,
-                    before,
-                    state,
-                    "episode time limit",
+                return self._result(
+                    operator, ExecutorStatus.TIMED_OUT, steps, before, state, "episode time limit", children
                 )
-            action = self.policy.act(world)
-            if action is None:
-                return ExecutorResult(
-                    self.name, str(operator), ExecutorStatus.FAILED, step - 1, before, state, "policy gave up"
+            decision = self.policy.act(world)
+            if decision is None:
+                return self._result(
+                    operator, ExecutorStatus.FAILED, steps, before, state, "policy gave up", children
                 )
-            world.step(action)
+            if isinstance(decision, Option):
+                child = self._run_option(world, decision, cap - steps)
+                children.append(child)
+                steps += max(child.steps, 1)  # an option that did nothing still costs a decision
+            else:
+                self._check_kind("control", "a primitive action")
+                world.step(decision)
+                steps += 1
             state = world.detect()
             if beta.holds(state):  # stop as soon as β holds (§11 quirk 1)
-                return ExecutorResult(self.name, str(operator), ExecutorStatus.SUCCEEDED, step, before, state)
-        return ExecutorResult(
-            self.name,
-            str(operator),
+                return self._result(operator, ExecutorStatus.SUCCEEDED, steps, before, state, "", children)
+        return self._result(
+            operator,
             ExecutorStatus.TIMED_OUT,
-            self.max_steps,
+            steps,
             before,
             state,
-            f"β unmet after {self.max_steps} steps: {beta.unsatisfied(state)}",
+            f"β unmet after {cap} steps: {beta.unsatisfied(state)}",
+            children,
+        )
+
+    def _run_option(self, world: World, option: Option, budget: int) -> ExecutorResult:
+        self._check_kind("skill", "an option")
+        cap = budget if option.max_steps is None else min(budget, option.max_steps)
+        return option.executor.execute(world, option.operator, world.expected_effects(option.operator), cap)
+
+    def _check_kind(self, kind: str, what: str) -> None:
+        if self.kind != kind:
+            raise ValidationError(
+                f"executor {self.name!r} is a {self.kind} executor; its policy returned {what}"
+            )
+
+    def _result(
+        self,
+        operator: GroundOperator,
+        status: ExecutorStatus,
+        steps: int,
+        before: State,
+        after: State,
+        reason: str = "",
+        children: list[ExecutorResult] | None = None,
+    ) -> ExecutorResult:
+        return ExecutorResult(
+            self.name, str(operator), status, steps, before, after, reason, tuple(children or ())
         )
 
 

@@ -6,12 +6,11 @@ import csv
 import json
 import math
 from collections import defaultdict
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-from surmount.errors import ValidationError
-
-NOVELTY_ORDER = ["Hole", "Elevated", "Obstacle", "Door", "Lightoff"]
+from surmount.errors import UnknownNameError, ValidationError
 
 
 @dataclass
@@ -24,6 +23,8 @@ class Run:
     summary: dict | None
     max_steps: int
     threshold: float
+    env: str | None = None
+    """The environment family (None: the adaptation default)."""
 
     @property
     def finished(self) -> bool:
@@ -74,6 +75,7 @@ def load_runs(root: str | Path | list) -> list[Run]:
                 summary,
                 int(cfg["max_steps"]),
                 float(cfg.get("threshold", 0.8)),
+                cfg.get("env"),
             )
         )
     if not runs:
@@ -95,8 +97,28 @@ def mean_ci(values: list[float]) -> tuple[float, float]:
     return m, float(stats.t.ppf(0.975, n - 1)) * sd / math.sqrt(n)
 
 
-def _order(novelties) -> list[str]:
-    return sorted(novelties, key=lambda n: (NOVELTY_ORDER.index(n) if n in NOVELTY_ORDER else 99, n))
+def novelty_order(envs: Iterable[str | None]) -> list[str]:
+    """The novelty orders of the families ``envs`` (None: the adaptation default), joined.
+
+    A family not registered in this process (one a test defined) adds nothing.
+    """
+    from surmount.envs.family import family
+    from surmount.experiments.harness import AdaptConfig
+
+    order: list[str] = []
+    for env in sorted({e or AdaptConfig.env for e in envs}):
+        try:
+            order += [n for n in family(env).novelty_order if n not in order]
+        except UnknownNameError:
+            continue
+    return order
+
+
+def _order(runs: list[Run]) -> list[str]:
+    """The runs' novelties in their families' order; compositions and unknown ones after, by name."""
+    order = novelty_order(r.env for r in runs)
+    novelties = {r.novelty for r in runs}
+    return sorted(novelties, key=lambda n: (order.index(n) if n in order else len(order), n))
 
 
 def table(root) -> str:
@@ -107,7 +129,7 @@ def table(root) -> str:
     for r in runs:
         groups[(r.agent, r.novelty)].append(r)
     agents = sorted({r.agent for r in runs})
-    novelties = _order({r.novelty for r in runs})
+    novelties = _order(runs)
     lines = []
     for title, metric, best_is_max, fmt in (
         ("Success rate (post-training)", lambda r: r.success_post, True, "{:.2f} ± {:.2f}"),
@@ -172,7 +194,7 @@ def plot(root, out: str | Path) -> Path:
     if out.suffix.lower() != ".png":
         raise ValidationError(f"--out must be a .png file, got {out}")
     runs = load_runs(root)
-    novelties = _order({r.novelty for r in runs})
+    novelties = _order(runs)
     agents = sorted({r.agent for r in runs})
     fig, axes = plt.subplots(
         1, len(novelties), figsize=(4.2 * len(novelties), 3.6), squeeze=False, sharey=True

@@ -12,30 +12,27 @@ import multiprocessing as mp
 import sys
 import time
 import traceback
-from dataclasses import dataclass, field
+from collections.abc import Sequence
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
 from surmount.config import from_dict, load_yaml, to_dict
 from surmount.errors import ConfigError, MissingDependencyError, ValidationError
 from surmount.experiments.harness import AdaptConfig, run_adaptation, run_dir_name, status
+from surmount.experiments.protocol import ProtocolConfig
+from surmount.plugins import PluginSpec, import_plugins
 
 
 @dataclass(frozen=True)
-class SweepConfig:
-    """A grid of adaptation runs."""
+class SweepConfig(ProtocolConfig):
+    """A grid of adaptation runs: the protocol's fields (:class:`ProtocolConfig`) and the grid."""
 
     name: str = "sweep"
     env: str = "PickPlaceCan"
     agents: tuple[str, ...] = ("sac",)
     novelties: tuple[str, ...] = ("Door",)
     seeds: tuple[int, ...] = (0,)
-    max_steps: int = 500_000
-    eval_every: int = 20_000
-    eval_episodes: int = 20
-    threshold: float = 0.8
-    stop_at_convergence: bool = True
-    eval_seed: int = 100_000
     agent_params: dict[str, Any] = field(default_factory=dict)
     """Hyper-parameter overrides for every agent."""
     agent_overrides: dict[str, dict[str, Any]] = field(default_factory=dict)
@@ -43,6 +40,7 @@ class SweepConfig:
     world: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
+        super().__post_init__()
         if not self.agents or not self.novelties or not self.seeds:
             raise ValidationError("a sweep needs at least one agent, one novelty and one seed")
         unknown = set(self.agent_overrides) - set(self.agents)
@@ -60,16 +58,11 @@ class SweepConfig:
                     params = {**self.agent_params, **self.agent_overrides.get(agent, {})}
                     out.append(
                         AdaptConfig(
+                            **self.protocol_fields(),
                             env=self.env,
                             novelty=novelty,
                             agent=agent,
                             seed=seed,
-                            max_steps=self.max_steps,
-                            eval_every=self.eval_every,
-                            eval_episodes=self.eval_episodes,
-                            threshold=self.threshold,
-                            stop_at_convergence=self.stop_at_convergence,
-                            eval_seed=self.eval_seed,
                             agent_params=params,
                             world=dict(self.world),
                         )
@@ -78,40 +71,60 @@ class SweepConfig:
 
 
 def load_sweep(path: str | Path) -> SweepConfig:
-    """Read and validate a sweep file: every run's names and hyper-parameters are checked."""
-    cfg = from_dict(SweepConfig, load_yaml(path), where="")
+    """Read and validate a sweep file: every run's names and hyper-parameters are checked.
+
+    An empty file is an error, not the paper's full protocol by default.
+    """
+    data = load_yaml(path)
+    if not data:
+        raise ConfigError(
+            f"{path}: the sweep file is empty; give at least agents, novelties and seeds "
+            f"(keys: {', '.join(f.name for f in fields(SweepConfig))}; examples in sweeps/)"
+        )
+    cfg = from_dict(SweepConfig, data, where="")
     for run in cfg.runs():
         run.validate()
     return cfg
 
 
-def _run_one(cfg_dict: dict[str, Any], out: str) -> dict[str, Any]:
-    """Run one adaptation (in a worker process or a Ray task)."""
+def _run_one(cfg_dict: dict[str, Any], out: str, plugins: tuple[PluginSpec, ...] = ()) -> dict[str, Any]:
+    """Run one adaptation (in a worker process or a Ray task), after importing the plug-ins that
+    register the names it uses: a worker starts without the driver's imports."""
     import os
 
     os.environ.setdefault("OMP_NUM_THREADS", "1")
+    import_plugins(plugins)
     cfg = from_dict(AdaptConfig, cfg_dict)
     Path(out).mkdir(parents=True, exist_ok=True)
     (Path(out) / "worker.pid").write_text(str(os.getpid()))
     return run_adaptation(cfg, Path(out), progress=False)
 
 
-def _safe_run_one(args: tuple[dict[str, Any], str]) -> tuple[str, dict[str, Any] | None, str | None]:
-    cfg_dict, out = args
+def _safe_run_one(
+    args: tuple[dict[str, Any], str, tuple[PluginSpec, ...]],
+) -> tuple[str, dict[str, Any] | None, str | None]:
+    cfg_dict, out, plugins = args
     try:
-        return out, _run_one(cfg_dict, out), None
+        return out, _run_one(cfg_dict, out, plugins), None
     except Exception:  # report and go on with the other runs
         return out, None, traceback.format_exc(limit=3)
 
 
 def run_sweep(
-    cfg: SweepConfig, out: Path, workers: int = 2, ray_address: str | None = None
+    cfg: SweepConfig,
+    out: Path,
+    workers: int = 2,
+    ray_address: str | None = None,
+    plugins: Sequence[PluginSpec] = (),
 ) -> list[dict[str, Any]]:
-    """Run every run of the grid not finished yet; returns their summaries."""
+    """Run every run of the grid not finished yet; returns their summaries.
+
+    ``plugins`` (from :func:`surmount.plugins.load_plugins`) are imported in every worker.
+    """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "sweep.yaml").write_text(__import__("yaml").safe_dump(to_dict(cfg), sort_keys=False))
-    jobs = [(to_dict(r), str(out / run_dir_name(r))) for r in cfg.runs()]
+    jobs = [(to_dict(r), str(out / run_dir_name(r)), tuple(plugins)) for r in cfg.runs()]
     todo = [j for j in jobs if status(Path(j[1])) != "finished"]
     print(
         f"sweep {cfg.name}: {len(jobs)} runs, {len(jobs) - len(todo)} finished, {len(todo)} to run"
@@ -138,7 +151,9 @@ def _report(
     )
 
 
-def _run_local(jobs: list[tuple[dict, str]], workers: int) -> list[tuple[str, dict | None, str | None]]:
+def _run_local(
+    jobs: list[tuple[dict, str, tuple[PluginSpec, ...]]], workers: int
+) -> list[tuple[str, dict | None, str | None]]:
     if workers < 1:
         raise ValidationError(f"--workers must be >= 1, got {workers}")
     results = []
@@ -191,14 +206,16 @@ def progress_line(paths: list[str], done: int, total: int, start: float) -> str:
     return f"[{done}/{total} done, {elapsed / 60:.0f} min] " + ("; ".join(running) or "starting")
 
 
-def _run_ray(jobs: list[tuple[dict, str]], address: str) -> list[tuple[str, dict | None, str | None]]:
+def _run_ray(
+    jobs: list[tuple[dict, str, tuple[PluginSpec, ...]]], address: str
+) -> list[tuple[str, dict | None, str | None]]:
     try:
         import ray
     except ImportError:
         raise MissingDependencyError("Ray", "ray") from None
     ray.init(address=address, ignore_reinit_error=True, log_to_driver=False, include_dashboard=False)
     remote = ray.remote(num_cpus=1, max_retries=5)(_run_one)
-    pending = {remote.remote(cfg, path): path for cfg, path in jobs}
+    pending = {remote.remote(cfg, path, plugins): path for cfg, path, plugins in jobs}
     results = []
     start = time.perf_counter()
     try:

@@ -1,27 +1,26 @@
-"""Novelties: named, registered, seeded, reversible changes to a world, and their schedules."""
+"""Novelties: named, registered, seeded, reversible changes to a world, each of one family.
 
-from surmount.novelties import pickplace as _pickplace  # noqa: F401  (registers the five)
+This package is the generic API only; a family's novelties live with the family
+(e.g. :mod:`surmount.envs.pickplace.novelties`) and register themselves when ``surmount.envs`` is
+imported.
+"""
+
 from surmount.novelties.base import (
     NOVELTIES,
-    LayoutNovelty,
-    MJCFNovelty,
     Novelty,
     apply_novelties,
+    family_novelties,
     make_novelties,
     parse_novelty_spec,
     register_novelty,
     revert_novelties,
 )
-from surmount.novelties.schedule import NoveltySchedule, ScheduledWorld
 
 __all__ = [
     "NOVELTIES",
-    "LayoutNovelty",
-    "MJCFNovelty",
     "Novelty",
-    "NoveltySchedule",
-    "ScheduledWorld",
     "apply_novelties",
+    "family_novelties",
     "make_novelties",
     "parse_novelty_spec",
     "register_novelty",

@@ -5,12 +5,15 @@ changes (robosuite's "modders" habit, STYLE.md). Its random draws come from its 
 seeded at construction, so the same seed gives the same scene. Novelties compose
 (``"Obstacle+Lightoff"``): they apply in order and revert in reverse order.
 
-To add one, subclass :class:`Novelty` (or :class:`LayoutNovelty` for Pick&Place props) and
-register it; nothing in Surmount needs editing::
+Each novelty belongs to one environment family (``family``); the registry lists them per family.
+To add one, subclass :class:`Novelty` (or a family's helper class, e.g. Pick&Place's
+:class:`~surmount.envs.pickplace.novelties.LayoutNovelty`) and register it; nothing in Surmount
+needs editing::
 
-    from surmount.novelties import LayoutNovelty, register_novelty
+    from surmount.envs.pickplace.novelties import LayoutNovelty
+    from surmount.novelties import register_novelty
 
-    @register_novelty("Narrow", "the drop bin moved 10 cm toward the robot")
+    @register_novelty("Narrow", "the drop bin moved 10 cm toward the robot", family="PickPlaceCan")
     class Narrow(LayoutNovelty):
         def change(self, layout):
             x, y, z = layout.bin2_pos
@@ -33,8 +36,11 @@ class Novelty(ABC):
 
     name: ClassVar[str] = "novelty"
     description: ClassVar[str] = ""
+    family: ClassVar[str | None] = None
+    """The environment family it changes (None: any family whose world has what it touches)."""
     local: ClassVar[bool] = True
-    """Local (one operator breaks: learn a skill) or global (learn a control), §IV-A; a given label."""
+    """Local (one operator breaks: learn a skill) or global (learn a control), §IV-A; the given
+    label of the paper's faithful dispatch (the unified agent finds the class by itself)."""
     breaks: ClassVar[tuple[str, ...]] = ()
     """Operators this novelty is known to break (documentation and tests)."""
 
@@ -71,53 +77,43 @@ class Novelty(ABC):
         return f"{type(self).__name__}(seed={self.seed})"
 
 
-class LayoutNovelty(Novelty):
-    """A Pick&Place novelty expressed as a change of the scene layout (props, bin, door, light)."""
-
-    def change(self, layout):  # pragma: no cover - abstract in spirit
-        raise NotImplementedError
-
-    def _apply(self, world) -> None:
-        self._saved = world.env.layout
-        world.env.set_layout(self.change(self._saved))
-
-    def _revert(self, world) -> None:
-        world.env.set_layout(self._saved)
-
-
-class MJCFNovelty(Novelty):
-    """A novelty that edits the MJCF model (adds or changes objects): :meth:`edit` receives the
-    robosuite task model before compilation; applying and reverting recompile the simulator."""
-
-    def edit(self, model) -> None:  # pragma: no cover - abstract in spirit
-        raise NotImplementedError
-
-    def _apply(self, world) -> None:
-        world.env.model_editors.append(self.edit)
-        world.rebuild()
-
-    def _revert(self, world) -> None:
-        world.env.model_editors.remove(self.edit)
-        world.rebuild()
-
-
 NOVELTIES: Registry[type[Novelty]] = Registry("novelty")
 
 
-def register_novelty(name: str, description: str = ""):
-    """Class decorator: register a :class:`Novelty` subclass under ``name``."""
+def register_novelty(name: str, description: str = "", family: str | None = None):
+    """Class decorator: register a :class:`Novelty` subclass under ``name`` (of ``family``; by
+    default the class's own ``family`` attribute)."""
 
-    return NOVELTIES.class_decorator(name, description)
+    def wrap(cls):
+        if family is not None:
+            cls.family = family
+        return NOVELTIES.class_decorator(name, description)(cls)
+
+    return wrap
 
 
-def parse_novelty_spec(spec: str) -> list[type[Novelty]]:
-    """``"Obstacle+Lightoff"`` -> the registered classes; unknown names get a suggestion."""
+def family_novelties(family: str) -> list[str]:
+    """The novelties registered for ``family`` (and those for any family), in registration order."""
+    key = family.lower()
+    return [n for n in NOVELTIES.names() if (NOVELTIES.get(n).family or key).lower() == key]
+
+
+def parse_novelty_spec(spec: str, family: str | None = None) -> list[type[Novelty]]:
+    """``"Obstacle+Lightoff"`` -> the registered classes; unknown names get a suggestion, and with
+    ``family`` a novelty of another family is refused."""
     names = [n.strip() for n in spec.split("+")]
     if not spec.strip() or any(not n for n in names):
         raise ValidationError(f"bad novelty spec {spec!r}: names joined with '+', e.g. Obstacle+Lightoff")
     classes = [NOVELTIES.get(n) for n in names]
     if len(set(classes)) != len(classes):
         raise ValidationError(f"novelty spec {spec!r} names a novelty twice")
+    if family is not None:
+        for cls in classes:
+            if cls.family is not None and cls.family.lower() != family.lower():
+                raise ValidationError(
+                    f"novelty {cls.name!r} is of the {cls.family} family, not {family}; "
+                    f"{family}'s novelties: {', '.join(family_novelties(family)) or 'none'}"
+                )
     return classes
 
 

@@ -42,6 +42,9 @@ class PlanResult:
     plan: tuple[GroundOperator, ...] = ()
     stats: PlanStats = field(default_factory=lambda: PlanStats("?", 0.0))
     message: str = ""
+    steps: tuple[str, ...] = ()
+    """The plan as PDDL action lines, when the planner ran on files Surmount did not read (ADL
+    handed to Fast Downward as it is); otherwise empty and ``plan`` holds the operators."""
 
     @property
     def solved(self) -> bool:
@@ -53,7 +56,7 @@ class PlanResult:
 
     def lines(self) -> list[str]:
         """The plan one action per line in PDDL form: ``(move pick drop gripper)``."""
-        return [str(op) for op in self.plan]
+        return [str(op) for op in self.plan] if self.plan else list(self.steps)
 
 
 class Planner(ABC):

@@ -7,6 +7,7 @@ process group. Install with ``pip install 'surmount[fast-downward]'``.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import signal
 import subprocess
@@ -59,63 +60,70 @@ class FastDownwardPlanner(Planner):
 
     def _solve(self, task: Task, timeout_s: float, start: float) -> PlanResult:
         with tempfile.TemporaryDirectory(prefix="surmount-fd-") as tmp:
-            d, p, plan_file = Path(tmp, "domain.pddl"), Path(tmp, "problem.pddl"), Path(tmp, "plan")
+            d, p = Path(tmp, "domain.pddl"), Path(tmp, "problem.pddl")
             d.write_text(domain_to_pddl(task.domain))
             p.write_text(task_to_pddl(task))
-            before, after = ALIASES[self.config]
-            cmd = [
-                sys.executable,
-                str(self.script),
-                *before,
-                "--plan-file",
-                str(plan_file),
-                str(d),
-                str(p),
-                *after,
-            ]
-            proc = subprocess.Popen(
-                cmd,
-                cwd=tmp,
-                stdout=subprocess.PIPE,
-                stderr=subprocess.STDOUT,
-                text=True,
-                start_new_session=True,
-            )
-            try:
-                out, _ = proc.communicate(timeout=max(0.0, timeout_s - (time.perf_counter() - start)))
-            except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
-                proc.communicate()
-                return PlanResult(
-                    PlanStatus.TIMEOUT, (), self._stats(start), f"no plan within {timeout_s:g} s"
-                )
-            stats = self._stats(start, _expanded(out))
-            if proc.returncode == 0 and plan_file.is_file():
-                return PlanResult(PlanStatus.SOLVED, self._read_plan(task, plan_file), stats)
-            if proc.returncode in _UNSOLVABLE:
-                return PlanResult(
-                    PlanStatus.UNSOLVABLE, (), stats, "Fast Downward proved the task unsolvable"
-                )
-            if proc.returncode in _TIMEOUT:
-                return PlanResult(PlanStatus.TIMEOUT, (), stats, "Fast Downward ran out of time")
-            tail = " | ".join(out.strip().splitlines()[-3:])
-            return PlanResult(
-                PlanStatus.ERROR, (), stats, f"Fast Downward exit code {proc.returncode}: {tail}"
-            )
+            result = self._run(d, p, Path(tmp), timeout_s, start)
+        if not result.solved:
+            return result
+        ops = tuple(task.ground_operator(*line.strip("()").split()) for line in result.steps)
+        return dataclasses.replace(result, plan=ops, steps=())
+
+    def solve_files(
+        self, domain: str | Path, problem: str | Path, timeout_s: float | None = None
+    ) -> PlanResult:
+        """Plan for PDDL files as they are, e.g. ADL that Surmount's reader does not take; the plan
+        comes back as PDDL action lines (:attr:`PlanResult.steps`), not as our operators."""
+        limit = self.timeout_s if timeout_s is None else float(timeout_s)
+        start = time.perf_counter()
+        with tempfile.TemporaryDirectory(prefix="surmount-fd-") as tmp:
+            return self._run(Path(domain).resolve(), Path(problem).resolve(), Path(tmp), limit, start)
+
+    def _run(self, domain: Path, problem: Path, tmp: Path, timeout_s: float, start: float) -> PlanResult:
+        plan_file = tmp / "plan"
+        before, after = ALIASES[self.config]
+        cmd = [
+            sys.executable,
+            str(self.script),
+            *before,
+            "--plan-file",
+            str(plan_file),
+            str(domain),
+            str(problem),
+            *after,
+        ]
+        proc = subprocess.Popen(
+            cmd,
+            cwd=tmp,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+            start_new_session=True,
+        )
+        try:
+            out, _ = proc.communicate(timeout=max(0.0, timeout_s - (time.perf_counter() - start)))
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.communicate()
+            return PlanResult(PlanStatus.TIMEOUT, (), self._stats(start), f"no plan within {timeout_s:g} s")
+        stats = self._stats(start, _expanded(out))
+        if proc.returncode == 0 and plan_file.is_file():
+            return PlanResult(PlanStatus.SOLVED, (), stats, steps=_plan_lines(plan_file))
+        if proc.returncode in _UNSOLVABLE:
+            return PlanResult(PlanStatus.UNSOLVABLE, (), stats, "Fast Downward proved the task unsolvable")
+        if proc.returncode in _TIMEOUT:
+            return PlanResult(PlanStatus.TIMEOUT, (), stats, "Fast Downward ran out of time")
+        tail = " | ".join(out.strip().splitlines()[-3:])
+        return PlanResult(PlanStatus.ERROR, (), stats, f"Fast Downward exit code {proc.returncode}: {tail}")
 
     def _stats(self, start: float, expanded: int | None = None) -> PlanStats:
         return PlanStats(self.name, time.perf_counter() - start, expanded)
 
-    @staticmethod
-    def _read_plan(task: Task, plan_file: Path):
-        steps = []
-        for line in plan_file.read_text().splitlines():
-            line = line.strip()
-            if not line or line.startswith(";"):
-                continue
-            name, *args = line.strip("()").split()
-            steps.append(task.ground_operator(name, *args))
-        return tuple(steps)
+
+def _plan_lines(plan_file: Path) -> tuple[str, ...]:
+    """The actions of a Fast Downward plan file, one ``(name arg ...)`` per line, comments left out."""
+    lines = (line.strip() for line in plan_file.read_text().splitlines())
+    return tuple(line for line in lines if line and not line.startswith(";"))
 
 
 def _expanded(output: str) -> int | None:

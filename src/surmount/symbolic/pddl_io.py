@@ -1,8 +1,12 @@
 """Read and write PDDL with the maintained ``pddl`` package (AI-Planning).
 
 Supported: STRIPS with typing, constants, negative preconditions and goals, equality-free
-conjunctive conditions and ``(increase (total-cost) c)`` action costs. Anything else (disjunction,
-quantifiers, conditional effects, numeric fluents) is rejected with the file, line and reason.
+conjunctive conditions and ``(increase (total-cost) c)`` action costs. Anything else is rejected
+with the file, line and reason: ADL (disjunction, implication, quantifiers, conditional effects) as
+:class:`UnsupportedADLError`, which a caller may hand, as the files are, to a planner that takes
+ADL (Fast Downward); temporal PDDL and numeric fluents as :class:`~surmount.errors.PDDLError`.
+A syntax error says what is wrong: an empty file, or a missing ``)`` and where the unclosed ``(``
+opened.
 Parser objects are built once and reused: rebuilding the grammar costs 150 ms per call, reusing
 it 2.5 ms (measured-dependencies §5).
 """
@@ -28,6 +32,14 @@ from surmount.symbolic.structs import (
     Type,
     Variable,
 )
+
+
+class UnsupportedADLError(PDDLError):
+    """Valid ADL (``or``, ``imply``, ``forall``, ``exists``, ``when``) that this reader, and so
+    pyperplan, does not take; Fast Downward plans such files as they are."""
+
+
+_ADL = {"Or", "Imply", "ForallCondition", "ExistsCondition", "When", "Forall"}
 
 
 @functools.cache
@@ -129,23 +141,117 @@ def _parse(text: str, which: int, source: str | None):
     from lark.exceptions import UnexpectedInput
 
     parser = _parsers()[which]
+    _precheck(text, source)
     text = _rename_root_type(text, which)
     try:
         return parser(text)
     except UnexpectedInput as e:
-        token = getattr(e, "token", None)
-        near = f" near {str(token)!r}" if token is not None else ""
-        raise PDDLError(f"syntax error{near}", source, getattr(e, "line", None)) from None
+        raise _syntax_error(text, e, source) from None
     except Exception as e:  # the pddl package raises bare exceptions on semantic errors
         msg = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise PDDLError(msg, source, _line_of(text, msg)) from None
 
 
 def _locate(e: PDDLError, text: str, source: str | None) -> PDDLError:
-    """Fill in the file and line of an error raised without them."""
+    """Fill in the file and line of an error raised without them (keeping its class)."""
     if e.path is not None and e.line is not None:
         return e
-    return PDDLError(e.reason, e.path or source, e.line if e.line is not None else _line_of(text, e.reason))
+    return type(e)(e.reason, e.path or source, e.line if e.line is not None else _line_of(text, e.reason))
+
+
+def _code(text: str) -> str:
+    """``text`` with its comments blanked out (same length, same line numbers)."""
+    return re.sub(r";[^\n]*", lambda m: " " * len(m.group()), text)
+
+
+def _line_at(text: str, offset: int) -> int:
+    return text.count("\n", 0, offset) + 1
+
+
+def _precheck(text: str, source: str | None) -> None:
+    """What the grammar would only call a syntax error: an empty file, temporal PDDL."""
+    code = _code(text)
+    if not code.strip():
+        raise PDDLError("empty file (no PDDL in it)", source)
+    m = re.search(r":durative-actions?(?![\w-])", code, re.IGNORECASE)
+    if m:
+        raise PDDLError(
+            f"temporal PDDL ({m.group()}) is not supported: only classical planning (STRIPS; ADL with Fast Downward)",
+            source,
+            _line_at(text, m.start()),
+        )
+
+
+def _open_parens(code: str, end: int) -> tuple[list[int], int | None]:
+    """Offsets of the ``(`` still open at ``end``, and the offset of the first unmatched ``)``."""
+    stack: list[int] = []
+    for i, ch in enumerate(code[:end]):
+        if ch == "(":
+            stack.append(i)
+        elif ch == ")":
+            if not stack:
+                return stack, i
+            stack.pop()
+    return stack, None
+
+
+def _syntax_error(text: str, e, source: str | None) -> PDDLError:
+    """A parser error as a :class:`PDDLError` that says what is missing, and where it opened."""
+    code = _code(text)
+    token = getattr(e, "token", None)
+    at_end = token is None or getattr(token, "type", None) == "$END" or not str(token)
+    line = getattr(e, "line", None)
+    where = "at the end of the file" if at_end else f"near {str(token)!r}"
+    stack, unmatched = _open_parens(code, len(code))
+    if unmatched is not None:
+        return PDDLError(
+            "syntax error: unmatched ')' (no '(' open to close)", source, _line_at(text, unmatched)
+        )
+    if not stack:
+        return PDDLError(f"syntax error {where}", source, None if at_end else line)
+    if not at_end:  # the innermost '(' open where the parser stopped is the one not closed in time
+        pos = getattr(e, "pos_in_stream", None)
+        inner, _ = _open_parens(code, pos if pos is not None else len(code))
+        opened = inner[-1] if inner else stack[-1]
+        return PDDLError(
+            f"syntax error {where}: a ')' is missing; {_snippet(text, opened)!r} opened at line "
+            f"{_line_at(text, opened)} is not closed before it",
+            source,
+            line,
+        )
+    opened = _suspect(code, stack)
+    return PDDLError(
+        f"syntax error at the end of the file: a ')' is missing; {_snippet(text, opened)!r} opened at "
+        f"line {_line_at(text, opened)} is never closed",
+        source,
+        _line_at(text, opened),
+    )
+
+
+def _suspect(code: str, stack: list[int]) -> int:
+    """Of the ``(`` never closed, the likeliest culprit: a ``(`` that starts a line and is still
+    open when a later line starts at its column or left of it (a sibling or a parent follows);
+    else the innermost one."""
+    match: dict[int, int] = {}
+    opened: list[int] = []
+    for i, ch in enumerate(code):
+        if ch == "(":
+            opened.append(i)
+        elif ch == ")" and opened:
+            match[opened.pop()] = i
+    lines = [(m.start(1), len(m.group(0)) - 1) for m in re.finditer(r"^[ \t]*(\S)", code, re.M)]
+    for k, (first, column) in enumerate(lines):
+        if code[first] != "(":
+            continue
+        closed = match.get(first, len(code))
+        if any(f < closed and c <= column and code[f] != ")" for f, c in lines[k + 1 :]):
+            return first
+    return stack[-1]
+
+
+def _snippet(text: str, offset: int) -> str:
+    m = re.match(r"\(\s*[^\s()]*", text[offset:])
+    return m.group() if m else "("
 
 
 def _line_of(text: str, message: str) -> int | None:
@@ -263,7 +369,8 @@ def _literals(formula, make, where: str) -> tuple[list, list]:
             pos += p
             neg += n
         else:
-            raise PDDLError(f"{where}: unsupported condition {part} (only conjunctions of literals)")
+            error = UnsupportedADLError if type(part).__name__ in _ADL else PDDLError
+            raise error(f"{where}: unsupported condition {part} (only conjunctions of literals)")
     return pos, neg
 
 
@@ -289,7 +396,8 @@ def _effects(formula, make, where: str) -> tuple[list, list, int | None]:
                 raise PDDLError(f"{where}: action costs must be integer constants, got {amount}")
             cost = int(amount.value)
         else:
-            raise PDDLError(f"{where}: unsupported effect {part} (only literals and action costs)")
+            error = UnsupportedADLError if type(part).__name__ in _ADL else PDDLError
+            raise error(f"{where}: unsupported effect {part} (only literals and action costs)")
     return add, dele, cost
 
 
@@ -452,8 +560,9 @@ def _raw_atom(a: Atom | LiftedAtom, typed: bool):
 def _raw_conjunction(c: Conjunction, typed: bool):
     from pddl.logic.base import And, Not
 
-    parts = [_raw_atom(a, typed) for a in sorted(c.positive)] + [
-        Not(_raw_atom(a, typed)) for a in sorted(c.negative)
+    # sorted by text: a learned operator may name one slot with a constant and with a variable
+    parts = [_raw_atom(a, typed) for a in sorted(c.positive, key=str)] + [
+        Not(_raw_atom(a, typed)) for a in sorted(c.negative, key=str)
     ]
     return parts[0] if len(parts) == 1 else And(*parts)
 
@@ -463,13 +572,14 @@ def _raw_action(op: LiftedOperator, typed: bool):
     from pddl.logic.base import And, Not
     from pddl.logic.functions import Increase, NumericFunction, NumericValue
 
-    effects: list = [_raw_atom(a, typed) for a in sorted(op.add_effects)]
-    effects += [Not(_raw_atom(a, typed)) for a in sorted(op.delete_effects)]
+    effects: list = [_raw_atom(a, typed) for a in sorted(op.add_effects, key=str)]
+    effects += [Not(_raw_atom(a, typed)) for a in sorted(op.delete_effects, key=str)]
     if op.cost is not None:
         effects.append(Increase(NumericFunction("total-cost"), NumericValue(op.cost)))
     return Action(
         op.name,
         [_raw_term(p, typed) for p in op.parameters],
-        precondition=_raw_conjunction(op.precondition, typed) if op.precondition else None,
+        # an empty precondition is written "(and)": pddl's writer drops a None precondition
+        precondition=_raw_conjunction(op.precondition, typed),
         effect=And(*effects) if len(effects) != 1 else effects[0],
     )

@@ -494,8 +494,13 @@ class Task:
     init: State
     goal: Conjunction[Atom]
     name: str = "task"
+    static: frozenset[Atom] = frozenset()
+    """Facts no operator changes that every initial state keeps (a restriction's bans):
+    :meth:`with_init` adds them to the state it is given."""
 
     def __post_init__(self) -> None:
+        if not self.static <= self.init.atoms:
+            object.__setattr__(self, "init", State(self.init.atoms | self.static))
         objs = _by_name([*self.objects, *self.domain.constants], "object")
         object.__setattr__(self, "objects", tuple(sorted(set(self.objects) - set(self.domain.constants))))
         for obj in objs.values():
@@ -530,11 +535,16 @@ class Task:
         return self.goal.holds(state)
 
     def with_init(self, state: State) -> Task:
-        return Task(self.domain, self.objects, state, self.goal, self.name)
+        return Task(self.domain, self.objects, state, self.goal, self.name, self.static)
 
     def with_domain(self, domain: Domain, objects: Iterable[Object] | None = None) -> Task:
         return Task(
-            domain, tuple(self.objects if objects is None else objects), self.init, self.goal, self.name
+            domain,
+            tuple(self.objects if objects is None else objects),
+            self.init,
+            self.goal,
+            self.name,
+            self.static,
         )
 
     def ground_operator(self, name: str, *object_names: str) -> GroundOperator:

@@ -3,7 +3,18 @@
 from __future__ import annotations
 
 from surmount.errors import ValidationError
-from surmount.symbolic.structs import Domain, LiftedAtom, LiftedOperator, Object, Task, Type, Variable
+from surmount.symbolic.structs import (
+    Conjunction,
+    Domain,
+    GroundOperator,
+    LiftedAtom,
+    LiftedOperator,
+    Object,
+    Predicate,
+    Task,
+    Type,
+    Variable,
+)
 
 
 def restrict(task: Task, operator: str, first_argument: str) -> Task:
@@ -63,4 +74,36 @@ def restrict(task: Task, operator: str, first_argument: str) -> Task:
         tuple(fix_op(o) for o in task.domain.operators),
         tuple(move(c) for c in task.domain.constants),
     )
-    return Task(domain, tuple(move(o) for o in task.objects), task.init, task.goal, task.name)
+    return Task(domain, tuple(move(o) for o in task.objects), task.init, task.goal, task.name, task.static)
+
+
+def restrict_ground(task: Task, operator: GroundOperator) -> Task:
+    """Forbid exactly one ground operator, e.g. ``(goForward l2 l3 s e)``; everything else stays.
+
+    :func:`restrict` forbids an operator for every binding that shares its first argument (the
+    original's rule, §5.3), which on a road graph would forbid every road out of a junction. Here
+    the operator gains the precondition ``(not (banned_<op> ?params))`` and the task the static
+    fact ``(banned_<op> <objects>)``, which every re-planned initial state keeps. Bans compose.
+    """
+    lifted = task.domain.operator(operator.name)
+    pred_name = f"banned_{lifted.name}"
+    pred = Predicate(pred_name, tuple(p.type for p in lifted.parameters))
+    fact = pred(*(task.object(o.name) for o in operator.objects))
+    if fact in task.static:
+        return task
+    predicates = task.domain.predicates
+    operators = task.domain.operators
+    if pred_name not in {p.name for p in predicates}:
+        predicates = (*predicates, pred)
+        ban = LiftedAtom(pred, tuple(lifted.parameters))
+
+        def add_ban(o: LiftedOperator) -> LiftedOperator:
+            if o.name != lifted.name:
+                return o
+            pre = Conjunction(o.precondition.positive, o.precondition.negative | {ban})
+            return LiftedOperator(o.name, o.parameters, pre, o.add_effects, o.delete_effects, o.cost)
+
+        operators = tuple(add_ban(o) for o in operators)
+    domain = Domain(task.domain.name, task.domain.types, predicates, operators, task.domain.constants)
+    static = task.static | {fact}
+    return Task(domain, task.objects, task.init, task.goal, task.name, static)

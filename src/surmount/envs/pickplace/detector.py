@@ -9,129 +9,100 @@ the light off the detector is blinded: ``at``, ``at_gripper``, ``grasped``, ``ov
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
 
 import numpy as np
 
-from surmount.goals import GoalEncoding, PredicateSpec
-from surmount.symbolic.structs import Atom, State, Task
+from surmount.detection import PredicateRow, PredicateTable, TableDetector
+from surmount.goals import GoalEncoding
+from surmount.symbolic.structs import Task
 
-MAX_DISTANCE = 10.0
 AREA_RADIUS = {"pick": 0.3, "drop": 0.15, "activate": 0.15, "lightswitch": 0.1}
 OVER_XY = 0.02
 GRAB_LEVEL_Z = 0.005
-OPEN_GRIPPER_M = 0.13  # distance between the inner finger bodies
 PICKED_UP_ABOVE_BIN1 = 0.10
 DOOR_OPEN_FRACTION = 0.10
 
-# §3.3: sorted keys; index 0 is at(can,drop). (name, args, has a distance form)
-PREDICATES: tuple[tuple[str, tuple[str, ...], bool], ...] = (
-    ("at", ("can", "drop"), True),
-    ("at", ("can", "pick"), True),
-    ("at_grab_level", ("gripper", "can"), True),
-    ("at_gripper", ("gripper", "activate"), True),
-    ("at_gripper", ("gripper", "drop"), True),
-    ("at_gripper", ("gripper", "lightswitch"), True),
-    ("at_gripper", ("gripper", "pick"), True),
-    ("door_collision", (), False),
-    ("dropped_off", (), False),
-    ("grasped", ("can",), False),
-    ("light_off", (), False),
-    ("locked", ("door",), False),
-    ("open", ("door",), True),
-    ("open", ("gripper",), False),
-    ("over", ("gripper", "can"), True),
-    ("picked_up", ("can",), False),
+
+def _area(name: str, subject: str, area: str) -> PredicateRow:
+    return PredicateRow(
+        name, (subject, area), AREA_RADIUS[area], below=True, has_distance=True, maskable=True
+    )
+
+
+# §3.3: sorted keys; index 0, at(can,drop), is the predicate of the original HyGOAL reward.
+# ``goal``: the plan's vocabulary and the lasting scene conditions; fleeting readings (over,
+# at_grab_level, contacts, dropped_off) are left free. ``maskable``: blinded with the light off.
+TABLE = PredicateTable(
+    (
+        _area("at", "can", "drop"),
+        _area("at", "can", "pick"),
+        PredicateRow(
+            "at_grab_level", ("gripper", "can"), GRAB_LEVEL_Z, below=True, has_distance=True, goal=False
+        ),
+        _area("at_gripper", "gripper", "activate"),
+        _area("at_gripper", "gripper", "drop"),
+        _area("at_gripper", "gripper", "lightswitch"),
+        _area("at_gripper", "gripper", "pick"),
+        PredicateRow("door_collision", goal=False),
+        PredicateRow("dropped_off", goal=False),
+        PredicateRow("grasped", ("can",), maskable=True),
+        PredicateRow("light_off"),
+        PredicateRow("locked", ("door",), maskable=True, masked_truth=True),
+        PredicateRow("open", ("door",), DOOR_OPEN_FRACTION, has_distance=True, maskable=True),
+        PredicateRow("open", ("gripper",)),
+        PredicateRow(
+            "over", ("gripper", "can"), OVER_XY, below=True, has_distance=True, maskable=True, goal=False
+        ),
+        PredicateRow("picked_up", ("can",)),
+    )
 )
-KEYS = tuple(f"{n}({','.join(a)})" if a else n for n, a, _ in PREDICATES)
-# Predicates the light-off masking blinds (§3.2), as indices into PREDICATES.
-MASKED = tuple(
-    i
-    for i, (n, a, _) in enumerate(PREDICATES)
-    if n in ("at", "at_gripper", "grasped", "over") or (n, a) == ("open", ("door",))
-)
-LOCKED_INDEX = KEYS.index("locked(door)")
-
-
-def _spec(name: str, args: tuple[str, ...], has_distance: bool) -> PredicateSpec:
-    key = f"{name}({','.join(args)})" if args else name
-    if name == "at":
-        return PredicateSpec(key, AREA_RADIUS[args[1]], True, True)
-    if name == "at_gripper":
-        return PredicateSpec(key, AREA_RADIUS[args[1]], True, True)
-    if name == "at_grab_level":
-        return PredicateSpec(key, GRAB_LEVEL_Z, True, True)
-    if name == "over":
-        return PredicateSpec(key, OVER_XY, True, True)
-    if (name, args) == ("open", ("door",)):
-        return PredicateSpec(key, DOOR_OPEN_FRACTION, False, True)
-    return PredicateSpec(key, 0.5, False, False)
-
-
-SPECS: tuple[PredicateSpec, ...] = tuple(_spec(*p) for p in PREDICATES)
+KEYS = TABLE.keys
 
 
 def goal_encoding(
     mode: str = "mask", reward_success: float = 1000.0, reward_step: float = -1.0
 ) -> GoalEncoding:
     """The symbolic goal encoding over the 16 predicates (see :mod:`surmount.goals`)."""
-    return GoalEncoding(SPECS, mode=mode, reward_success=reward_success, reward_step=reward_step)
+    return TABLE.goal_encoding(mode, reward_success, reward_step)
 
 
-@dataclass(frozen=True)
-class Readings:
-    """One detection: truth values and the distance-form vector, index-aligned with PREDICATES."""
-
-    truth: tuple[bool, ...]
-    vector: np.ndarray
-
-
-class PickPlaceDetector:
+class PickPlaceDetector(TableDetector):
     """Computes the predicates of §3.2 from a :class:`SurmountPickPlace` simulator."""
+
+    table = TABLE
 
     def __init__(self, env, task: Task):
         self.env = env
-        self.atoms: tuple[Atom, ...] = tuple(task.atom(n, *a) for n, a, _ in PREDICATES)
-        self.key_of: dict[Atom, str] = dict(zip(self.atoms, KEYS, strict=True))
-        self._cache_key: tuple | None = None
-        self._cache: Readings | None = None
+        super().__init__(task)
         self.bind()
 
     def bind(self) -> None:
         """Look up simulator ids once (call again after the model is rebuilt)."""
         env = self.env
         m = env.sim.model
-        gripper = env.robots[0].gripper["right"]
         self.can_body = env.obj_body_id["Can"]
         self.can_geoms = frozenset(env.obj_geom_id["Can"])
-        pads = gripper.important_geoms
-        self.left_pad = frozenset(m.geom_name2id(g) for g in pads["left_fingerpad"])
-        self.right_pad = frozenset(m.geom_name2id(g) for g in pads["right_fingerpad"])
-        prefix = gripper.naming_prefix
-        self.left_finger = m.body_name2id(prefix + "left_inner_finger")
-        self.right_finger = m.body_name2id(prefix + "right_inner_finger")
+        # From robosuite's gripper model (its finger pads and the bodies holding them), so that
+        # every arm with a parallel gripper works, not only Kinova3's Robotiq 85.
+        from surmount.envs.pickplace.gripper import read_fingers
+
+        fingers = read_fingers(env)
+        self.left_pad, self.right_pad = fingers.left_pads, fingers.right_pads
+        self.left_finger, self.right_finger = fingers.left_body, fingers.right_body
+        self.open_gap_m = fingers.open_gap_m
+        """Finger distance above which ``open(gripper)`` holds (0.13 m on Kinova3)."""
         self.door_geoms = frozenset(m.geom_name2id(g) for g in env.door.contact_geoms)
-        self._cache_key = None
+        self.invalidate()
 
     # ----------------------------------------------------------------------------- public
 
-    def detect(self) -> State:
-        """The boolean symbolic state (closed world: the atoms that hold)."""
-        r = self.readings()
-        return State(frozenset(a for a, t in zip(self.atoms, r.truth, strict=True) if t))
-
-    def vector(self) -> np.ndarray:
-        """The 16-dim distance-form vector (float32), in §3.3 order."""
-        return self.readings().vector
-
-    def readings(self) -> Readings:
+    def cache_key(self) -> object:
         env = self.env
-        key = (id(env.sim.data), env.sim.data.time, env.light_on, env.door_locked, env.door_removed)
-        if key != self._cache_key:
-            self._cache = self._compute()
-            self._cache_key = key
-        assert self._cache is not None
-        return self._cache
+        return (id(env.sim.data), env.sim.data.time, env.light_on, env.door_locked, env.door_removed)
+
+    def blinded(self) -> bool:
+        return not self.env.light_on
 
     def goal_literals(self, conj) -> dict[str, bool | float]:
         """A conjunction as goal literals ``{key: truth or distance}`` for :mod:`surmount.goals`.
@@ -167,7 +138,7 @@ class PickPlaceDetector:
 
     # ----------------------------------------------------------------------------- compute
 
-    def _compute(self) -> Readings:
+    def compute(self) -> Mapping[str, tuple[bool, float]]:
         env = self.env
         data = env.sim.data
         can = data.body_xpos[self.can_body]
@@ -175,12 +146,9 @@ class PickPlaceDetector:
         areas = self.area_positions()
         d_can = {k: float(np.linalg.norm(can - p)) for k, p in areas.items() if k in ("pick", "drop")}
         d_eef = {k: float(np.linalg.norm(eef - p)) for k, p in areas.items()}
-        grasped, door_collision = self._contacts(data)
+        grasped, door_collision = self.contacts()
         xy = float(np.linalg.norm(eef[:2] - can[:2]))
         dz = abs(float(eef[2] - can[2]))
-        finger_gap = float(
-            np.linalg.norm(data.body_xpos[self.left_finger] - data.body_xpos[self.right_finger])
-        )
         aperture = env.door_aperture()
         locked = bool(env.door_locked)
         door_open = (not locked) and aperture > DOOR_OPEN_FRACTION
@@ -189,33 +157,34 @@ class PickPlaceDetector:
         floor_z = env.bin2_pos[2] if self._over_bin2(can) else env.bin1_pos[2]
         picked = float(can[2]) > floor_z + PICKED_UP_ABOVE_BIN1
         dropped = self._dropped_off(can, eef)
-        values = [
-            (d_can["drop"] < AREA_RADIUS["drop"], d_can["drop"]),
-            (d_can["pick"] < AREA_RADIUS["pick"], d_can["pick"]),
-            (dz < GRAB_LEVEL_Z, dz),
-            (d_eef["activate"] < AREA_RADIUS["activate"], d_eef["activate"]),
-            (d_eef["drop"] < AREA_RADIUS["drop"], d_eef["drop"]),
-            (d_eef["lightswitch"] < AREA_RADIUS["lightswitch"], d_eef["lightswitch"]),
-            (d_eef["pick"] < AREA_RADIUS["pick"], d_eef["pick"]),
-            (door_collision, float(door_collision)),
-            (dropped, float(dropped)),
-            (grasped, float(grasped)),
-            (not env.light_on, float(not env.light_on)),
-            (locked and not door_open, float(locked and not door_open)),
-            (door_open, aperture),
-            (finger_gap > OPEN_GRIPPER_M, float(finger_gap > OPEN_GRIPPER_M)),
-            (xy < OVER_XY, xy),
-            (picked, float(picked)),
-        ]
-        truth = [t for t, _ in values]
-        vec = np.array([min(v, MAX_DISTANCE) for _, v in values], dtype=np.float32)
-        if not env.light_on:
-            for i in MASKED:
-                truth[i] = False
-                vec[i] = MAX_DISTANCE if SPECS[i].below else 0.0
-            truth[LOCKED_INDEX] = True
-            vec[LOCKED_INDEX] = 1.0
-        return Readings(tuple(truth), vec)
+        gripper_open = self.finger_gap() > self.open_gap_m
+        values: dict[str, tuple[bool, float]] = {
+            f"{p}({s},{a})": (d[a] < AREA_RADIUS[a], d[a])
+            for p, s, d in (("at", "can", d_can), ("at_gripper", "gripper", d_eef))
+            for a in d
+        }
+        return {
+            **values,
+            "at_grab_level(gripper,can)": (dz < GRAB_LEVEL_Z, dz),
+            "door_collision": (door_collision, float(door_collision)),
+            "dropped_off": (dropped, float(dropped)),
+            "grasped(can)": (grasped, float(grasped)),
+            "light_off": (not env.light_on, float(not env.light_on)),
+            "locked(door)": (locked and not door_open, float(locked and not door_open)),
+            "open(door)": (door_open, aperture),
+            "open(gripper)": (gripper_open, float(gripper_open)),
+            "over(gripper,can)": (xy < OVER_XY, xy),
+            "picked_up(can)": (picked, float(picked)),
+        }
+
+    def finger_gap(self) -> float:
+        """Distance between the gripper's fingers (m)."""
+        x = self.env.sim.data.body_xpos
+        return float(np.linalg.norm(x[self.left_finger] - x[self.right_finger]))
+
+    def contacts(self) -> tuple[bool, bool]:
+        """(both finger pads touch the can, a pad touches the door), unmasked."""
+        return self._contacts(self.env.sim.data)
 
     def _contacts(self, data) -> tuple[bool, bool]:
         left = right = door = False

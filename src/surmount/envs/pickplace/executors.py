@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from surmount.envs.family import SkillParameter
 from surmount.executors.base import Executor, ExecutorLibrary
 from surmount.symbolic.structs import GroundOperator
 
@@ -55,7 +56,7 @@ class PickPolicy:
             if (
                 np.linalg.norm(s.eef[:2] - s.can[:2]) < 0.01
                 and abs(s.eef[2] - target[2]) < 0.02
-                and s.finger_gap > 0.13
+                and s.finger_gap > world.detector.open_gap_m
             ):
                 self._next("descend")
             return goto(s.eef, target, OPEN, max_speed=0.8)
@@ -72,18 +73,33 @@ class PickPolicy:
 
 
 class MovePolicy:
-    """Lift to the transport height, go straight to above the target area, descend into it."""
+    """Lift to the transport height, go straight to above the target area, descend into it.
+
+    The skill-parameter search (issue 11) varies ``transport_z``, up to two ``vias`` (x, y points
+    passed at the transport height, in order) and the ``release_offset`` (x, y) of the target; the
+    defaults are the pre-novelty motion, step for step."""
 
     PHASE_LIMIT = 250
 
-    def __init__(self, transport_z: float = TRANSPORT_Z):
+    def __init__(
+        self,
+        transport_z: float = TRANSPORT_Z,
+        vias: tuple[tuple[float, float], ...] = (),
+        release_offset: tuple[float, float] = (0.0, 0.0),
+    ):
         self.transport_z = transport_z
+        self.vias = tuple(vias)
+        self.release_offset = release_offset
 
     def reset(self, world, operator: GroundOperator) -> None:
         to = operator.objects[1].name
-        centre = world.area_position(to)
+        centre = world.area_position(to) + np.array([*self.release_offset, 0.0])
         self.target = centre + np.array([0.0, 0.0, DESCEND_Z[to]]) if to in DESCEND_Z else centre
-        self.gripper = CLOSE if world.sensors().finger_gap < 0.13 else OPEN
+        self._vias = [np.array(v, dtype=float) for v in self.vias]
+        # Holding the can keeps the gripper closed: Sawyer's fingers around the can are nearly as
+        # far apart as when open, so the gap alone cannot tell.
+        s = world.sensors()
+        self.gripper = CLOSE if s.grasped or s.finger_gap < world.detector.open_gap_m else OPEN
         self.phase, self.t = "lift", 0
 
     def act(self, world):
@@ -98,6 +114,12 @@ class MovePolicy:
             return goto(
                 s.eef, np.array([s.eef[0], s.eef[1], self.transport_z]), self.gripper, max_speed=MAX_SPEED
             )
+        if self.phase == "transport" and self._vias:
+            if np.linalg.norm(s.eef[:2] - self._vias[0]) < 0.02:
+                self._vias.pop(0)
+                self.t = 0
+            else:
+                return goto(s.eef, np.array([*self._vias[0], self.transport_z]), self.gripper, max_speed=MAX_SPEED)
         if self.phase == "transport":
             if np.linalg.norm(s.eef[:2] - above[:2]) < 0.01:
                 self.phase, self.t = "descend", 0
@@ -114,6 +136,55 @@ class DropPolicy:
     def act(self, world):
         s = world.sensors()
         return goto(s.eef, self.hold, OPEN, max_speed=0.3)
+
+
+def _grid(name: str, low: float, high: float, via: str) -> SkillParameter:
+    return SkillParameter(name, 0.0, low, high, 0.05, active_if=(via, "grid"))
+
+
+AREAS = ("pick", "drop", "activate", "lightswitch")
+MOVE_PARAMETERS = (
+    SkillParameter("transport_z", TRANSPORT_Z, 0.95, 1.35, 0.01),
+    SkillParameter("via1", "none", choices=("none", "grid", *AREAS)),
+    _grid("via1_x", -0.20, 0.40, "via1"),
+    _grid("via1_y", -0.40, 0.45, "via1"),
+    SkillParameter("via2", "none", choices=("none", "grid", *AREAS)),
+    _grid("via2_x", -0.20, 0.40, "via2"),
+    _grid("via2_y", -0.40, 0.45, "via2"),
+    SkillParameter("release_dx", 0.0, -0.10, 0.10, 0.01),
+    SkillParameter("release_dy", 0.0, -0.10, 0.10, 0.01),
+)
+"""The scripted move's searchable parameters (issue 11 stage 2): the transport height, two
+via-points on the workspace's 0.05 m grid (as the original's numeric grid) or at a known area, and
+the release offset. Areas are resolved when the move starts (their centres come from the world)."""
+
+
+class _AreaVias(MovePolicy):
+    """A :class:`MovePolicy` whose via-points may name areas, resolved against the world."""
+
+    def __init__(self, vias: tuple, **kw):
+        super().__init__(**kw)
+        self._named = vias
+
+    def reset(self, world, operator: GroundOperator) -> None:
+        self.vias = tuple(
+            tuple(world.area_position(v)[:2]) if isinstance(v, str) else tuple(v) for v in self._named
+        )
+        super().reset(world, operator)
+
+
+def parametrised_move(name: str, params) -> Executor:
+    """The scripted move executor for ``params`` (see :data:`MOVE_PARAMETERS`; missing: defaults)."""
+    p = {**{q.name: q.default for q in MOVE_PARAMETERS}, **params}
+    vias: list = []
+    for v in ("via1", "via2"):
+        if p[v] == "grid":
+            vias.append((float(p[f"{v}_x"]), float(p[f"{v}_y"])))
+        elif p[v] != "none":
+            vias.append(str(p[v]))
+    offset = (float(p["release_dx"]), float(p["release_dy"]))
+    policy = _AreaVias(tuple(vias), transport_z=float(p["transport_z"]), release_offset=offset)
+    return Executor(name, "move", policy, max_steps=500)
 
 
 def scripted_library(max_steps: int = 500) -> ExecutorLibrary:

@@ -32,7 +32,9 @@ class SceneLayout:
     door_pos: tuple[float, float, float] = (-9.98, -0.51, 0.9)  # bin1 + (-10.08, -0.26, 0.1): absent
     door_yaw: float = -1.5 * math.pi
     door_locked: bool = False
-    cylinder_pos: tuple[float, float, float] = (0.25, 0.02, 0.9)  # bin1 + (0.15, 0.27, 0.1): out of the path
+    # Parked away like the door and the plate: at bin1 + (0.15, 0.27, 0.1), "out of the path", it
+    # stood between the bins in every scene (docs/gallery/), pre-novelty included.
+    cylinder_pos: tuple[float, float, float] = (-10.0, 0.0, 0.9)
     # Parked away: at bin1 + (-0.4, 0.525, 0.1) (§2.2, "beside the drop bin") the plate reaches over
     # bin 2's near edge in this scene.
     plate_pos: tuple[float, float, float] = (-10.0, 0.5, 0.9)

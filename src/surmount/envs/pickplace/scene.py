@@ -16,6 +16,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
+
+from surmount.envs.pickplace import robosuite_log  # noqa: F401  (before robosuite: quiets its start-up)
+
+# isort: split
 from robosuite.environments.manipulation.pick_place import PickPlace
 from robosuite.models.objects import CylinderObject, DoorObject, PlateWithHoleObject
 from robosuite.utils.mjcf_utils import array_to_string, new_site
@@ -31,6 +35,7 @@ from surmount.envs.pickplace.geometry import (
     LIGHTSWITCH_RADIUS,
     SceneLayout,
 )
+from surmount.envs.pickplace.gripper import check_parallel_gripper
 
 
 class SurmountPickPlace(PickPlace):
@@ -46,6 +51,8 @@ class SurmountPickPlace(PickPlace):
         self._inside = {"activate": False, "lightswitch": False}
         kwargs.setdefault("bin1_pos", BIN1_POS)
         kwargs.setdefault("bin2_pos", self.layout.bin2_pos)
+        if isinstance(kwargs.get("robots"), str):  # before robosuite builds it: one line, no warnings
+            check_parallel_gripper(kwargs["robots"])
         super().__init__(single_object_mode=2, object_type="can", **kwargs)
 
     # ------------------------------------------------------------------------------ model

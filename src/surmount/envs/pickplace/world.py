@@ -7,6 +7,7 @@ Faithful settings (prior-work-notes §2.1): Kinova3 with an OSC_POSITION arm con
 
 from __future__ import annotations
 
+import logging
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,6 +23,7 @@ PACKAGE_DIR = Path(__file__).parent
 DOMAIN_FILE = PACKAGE_DIR / "domain.pddl"
 PROBLEM_FILE = PACKAGE_DIR / "problem.pddl"
 ROBOTS = ("Kinova3", "Panda", "Sawyer", "IIWA", "UR5e", "Jaco")
+STEPPERS = ("robosuite", "fast")
 
 
 @dataclass(frozen=True)
@@ -42,6 +44,9 @@ class PickPlaceConfig:
     """Create the offscreen renderer (needed for images and videos only)."""
     camera: str = "agentview"
     image_size: tuple[int, int] = (512, 512)
+    step: str = "robosuite"
+    """Who steps the physics: ``robosuite`` (its ``env.step``, the reference) or ``fast`` (the same
+    OSC control law in vectorised numpy, :mod:`surmount.envs.pickplace.fast_step`)."""
 
     def __post_init__(self) -> None:
         if self.robot not in ROBOTS:
@@ -50,6 +55,10 @@ class PickPlaceConfig:
             raise UnknownNameError("robot", self.robot, ROBOTS)
         if self.controller not in ("OSC_POSITION", "OSC_POSE"):
             raise ValidationError(f"controller must be OSC_POSITION or OSC_POSE, got {self.controller!r}")
+        if self.step not in STEPPERS:
+            from surmount.errors import UnknownNameError
+
+            raise UnknownNameError("step", self.step, STEPPERS)
         if self.horizon <= 0 or self.control_freq <= 0:
             raise ValidationError(
                 f"horizon and control_freq must be > 0, got {self.horizon}, {self.control_freq}"
@@ -120,27 +129,63 @@ class PickPlaceWorld:
 
         self.config = config or PickPlaceConfig()
         self.task = base_task()
+        # The construction's draws are seeded too: without a seed, one is drawn and recorded.
+        seed = int(np.random.SeedSequence().generate_state(1)[0]) if seed is None else seed
+        self.construction_seed = seed
         self.env = SurmountPickPlace(layout=layout, **_robosuite_kwargs(self.config, seed))
         self.detector = PickPlaceDetector(self.env, self.task)
         self._steps = 0
         self._obs: dict[str, np.ndarray] = {}
         self.reset(seed)
+        self._fast_step = None
+        if self.config.step == "fast":
+            from surmount.envs.pickplace.fast_step import FastOSCStep
+
+            self._fast_step = FastOSCStep(self.env)  # follows env.reset()/rebuild() by itself
 
     # ------------------------------------------------------------------ World protocol
 
     def reset(self, seed: int | None = None) -> None:
+        """Start an episode (seeded: the same seed, the same scene).
+
+        robosuite's placement sampler can give up (``RandomizationError: Cannot place all
+        objects``); the reset then draws again from the same generator (so a seeded episode stays
+        reproducible) and logs it, up to :data:`RESET_ATTEMPTS` draws.
+        """
+        from robosuite.utils.errors import RandomizationError
+
         if seed is not None:
             rng = np.random.default_rng(seed)
             self.env.rng = rng
             for sampler in self.env.placement_initializer.samplers.values():
                 sampler.rng = rng
-        self._obs = self.env.reset()
+        for attempt in range(1, RESET_ATTEMPTS + 1):
+            try:
+                self._obs = self.env.reset()
+                break
+            except RandomizationError as e:
+                if attempt == RESET_ATTEMPTS:
+                    raise ValidationError(
+                        f"robosuite could not place the objects in {RESET_ATTEMPTS} draws ({e}); "
+                        f"the layout leaves no room: {self.env.layout}"
+                    ) from None
+                _LOG.warning(
+                    "reset (seed %s): robosuite could not place the objects (%s); drawing again (%d/%d)",
+                    seed,
+                    e,
+                    attempt + 1,
+                    RESET_ATTEMPTS,
+                )
         self._steps = 0
 
     def step(self, action: np.ndarray) -> None:
         if self.time_up:
             raise ValidationError(f"the episode is over ({self.config.horizon} steps); call reset()")
-        self._obs, _, _, _ = self.env.step(np.asarray(action, dtype=np.float64))
+        action = np.asarray(action, dtype=np.float64)
+        if self._fast_step is not None:
+            self._obs = self._fast_step.step(action)
+        else:
+            self._obs, _, _, _ = self.env.step(action)
         self._steps += 1
 
     def detect(self) -> State:
@@ -152,8 +197,43 @@ class PickPlaceWorld:
         self.detector.bind()
         self._steps = 0
 
-    def detect_vector(self) -> np.ndarray:
+    def save_state(self) -> dict[str, Any]:
+        """A snapshot: MuJoCo's state, the scene's switches (door, light), the step counter."""
+        env = self.env
+        data = env.sim.data
+        return {
+            "qpos": np.array(data.qpos),
+            "qvel": np.array(data.qvel),
+            "act": np.array(data.act),
+            "time": float(data.time),
+            "scene": {k: _copy(getattr(env, k)) for k in _SCENE_STATE},
+            "steps": self._steps,
+            "obs": {k: np.array(v) for k, v in self._obs.items()},
+        }
+
+    def restore_state(self, snapshot: dict[str, Any]) -> None:
+        """Continue from :meth:`save_state`'s snapshot (same model: no rebuild in between)."""
+        env = self.env
+        data = env.sim.data
+        data.qpos[:], data.qvel[:] = snapshot["qpos"], snapshot["qvel"]
+        if data.act is not None and len(snapshot["act"]):
+            data.act[:] = snapshot["act"]
+        data.time = snapshot["time"]
+        for k, v in snapshot["scene"].items():
+            setattr(env, k, _copy(v))
+        env._set_door_lock(env.door_locked)
+        env._set_lights(env.light_on)
+        env.sim.forward()
+        self._obs = {k: np.array(v) for k, v in snapshot["obs"].items()}
+        self._steps = int(snapshot["steps"])
+        self.detector.invalidate()
+
+    def goal_vector(self) -> np.ndarray:
+        """The detector's 16-dim vector (§3.3 order), blinded as the detector is."""
         return self.detector.vector()
+
+    def goal_literals(self, conjunction: Conjunction[Atom]) -> dict[str, bool | float]:
+        return self.detector.goal_literals(conjunction)
 
     def observation(self) -> np.ndarray:
         """Proprioception, the can's state and the six area distances of §2.3 (float32)."""
@@ -170,6 +250,10 @@ class PickPlaceWorld:
         return self._steps
 
     @property
+    def horizon(self) -> int:
+        return self.config.horizon
+
+    @property
     def time_up(self) -> bool:
         return self._steps >= self.config.horizon
 
@@ -184,12 +268,10 @@ class PickPlaceWorld:
 
     def sensors(self) -> Sensors:
         """Privileged readings for scripted controllers (never masked by the light)."""
-        env = self.env
         det = self.detector
-        data = env.sim.data
-        grasped, _ = det._contacts(data)
-        gap = float(np.linalg.norm(data.body_xpos[det.left_finger] - data.body_xpos[det.right_finger]))
-        return Sensors(np.array(env.eef_pos), np.array(data.body_xpos[det.can_body]), grasped, gap)
+        grasped, _ = det.contacts()
+        can = self.env.sim.data.body_xpos[det.can_body]
+        return Sensors(np.array(self.env.eef_pos), np.array(can), grasped, det.finger_gap())
 
     def area_position(self, name: str) -> np.ndarray:
         """Centre of a named area (pick, drop, activate, lightswitch)."""
@@ -239,10 +321,21 @@ class PickPlaceWorld:
         self.env.close()
 
 
+_SCENE_STATE = ("light_on", "door_locked", "door_removed", "_inside")
+"""What a snapshot keeps of the scene besides MuJoCo's state."""
+
+
+def _copy(value: Any) -> Any:
+    return dict(value) if isinstance(value, dict) else value
+
+
+RESET_ATTEMPTS = 20
+"""Draws a reset tries before it gives up on a layout (one failed draw was seen in ~20 resets)."""
+_LOG = logging.getLogger(__name__)
+
+
 def _quiet_robosuite() -> None:
     """robosuite logs every controller config it loads at INFO; keep warnings only."""
-    import logging
-
     for name in ("robosuite_logs", "robosuite"):
         logger = logging.getLogger(name)
         logger.setLevel(logging.WARNING)

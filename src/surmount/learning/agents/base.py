@@ -1,38 +1,50 @@
 """The adaptation-agent plug-in interface.
 
 An adaptation agent learns a new executor for an operator that failed under a novelty. The harness
-gives it an :class:`AdaptContext` (which operator, which novelty, the failure state, the seed, where
-to write), calls :meth:`learn` in slices of environment steps, asks for the :meth:`executor` to
-evaluate, and :meth:`save`/:meth:`load` it at every checkpoint. Register a new agent with
-:func:`register_agent`; the harness needs no edit.
+gives it an :class:`AdaptContext`: the family, the impasse (which operator failed, in which state,
+with a snapshot where the world can save one), a factory for its training world (the novelty
+already in it: an agent never builds a world from a novelty's name), the agent's task, the seed and
+where to write. It calls :meth:`learn` in slices of environment steps, asks for the
+:meth:`executor` to evaluate, and :meth:`save`/:meth:`load` it at every checkpoint. Register a new
+agent with :func:`register_agent`; the harness needs no edit.
 """
 
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, ClassVar
 
 from surmount.registry import Registry
-from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State
+from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
 
 
 @dataclass
 class AdaptContext:
     """What the harness tells an adaptation agent."""
 
-    env: str
-    novelty: str | None
+    family: Any
+    """The :class:`~surmount.envs.family.EnvFamily` of the world."""
     operator: GroundOperator
     failure_state: State
     initiation: Conjunction[Atom] | None
     seed: int
     out: Path
-    world_config: dict[str, Any] = field(default_factory=dict)
-    base_task: Any = None
-    """The base planning task (HyGOAL plans in its restricted domain)."""
+    make_world: Callable[[], Any]
+    """A fresh training world like the one of the impasse (its novelties applied, seeded)."""
+    task: Task
+    """The agent's task (HyGOAL plans in its restricted domain)."""
+    novelty_label: str | None = None
+    """The novelty's label, only to tag the learned executor for the library's selection rule
+    (§5.2); an agent never explores, searches or learns with it."""
+    impasse: Any = None
+    """The :class:`~surmount.agent.Impasse` (with ``snapshot`` where the world saved one)."""
+
+    @property
+    def novelty_pattern(self) -> frozenset[str]:
+        return frozenset((self.novelty_label or "").split("+")) - {""}
 
 
 StepCallback = Callable[[int, dict[str, float]], bool]
@@ -82,9 +94,15 @@ class AdaptationAgent(ABC):
     def save_executor(self, path: Path) -> None:
         """Save the final executor (its policy and a JSON sidecar); ``load_executor`` reads it."""
 
+    @classmethod
+    def load_executor(cls, path: Path, task: Task, family: Any, name: str | None = None):
+        """Rebuild an executor that :meth:`save_executor` wrote."""
+        raise NotImplementedError(f"agent {cls.name!r} cannot load saved executors")
+
     def describe_executor(self) -> dict[str, Any]:
         """The JSON sidecar saved with the final executor (what it was trained for)."""
-        return {"agent": self.name, "operator": str(self.context.operator), "novelty": self.context.novelty}
+        ctx = self.context
+        return {"agent": self.name, "operator": str(ctx.operator), "novelty": ctx.novelty_label}
 
     def close(self) -> None:  # noqa: B027 - optional hook
         """Release environments."""

@@ -1,4 +1,4 @@
-"""The five Pick&Place novelties of the paper (prior-work-notes §2.2 and §4).
+"""The Pick&Place novelty helpers and the five novelties of the paper (prior-work-notes §2.2 and §4).
 
 All five break *move* (transporting the grasped can from bin 1 to bin 2). Positions are world
 coordinates (the notes give them relative to bin 1). As in the original, each novelty draws a small
@@ -10,7 +10,43 @@ from __future__ import annotations
 import math
 
 from surmount.envs.pickplace.geometry import BIN1_POS, BIN2_POS, SceneLayout
-from surmount.novelties.base import LayoutNovelty, register_novelty
+from surmount.novelties.base import Novelty, register_novelty
+
+FAMILY = "PickPlaceCan"
+
+
+class LayoutNovelty(Novelty):
+    """A Pick&Place novelty expressed as a change of the scene layout (props, bin, door, light)."""
+
+    family = FAMILY
+
+    def change(self, layout):  # pragma: no cover - abstract in spirit
+        raise NotImplementedError
+
+    def _apply(self, world) -> None:
+        self._saved = world.env.layout
+        world.env.set_layout(self.change(self._saved))
+
+    def _revert(self, world) -> None:
+        world.env.set_layout(self._saved)
+
+
+class MJCFNovelty(Novelty):
+    """A novelty that edits the MJCF model (adds or changes objects): :meth:`edit` receives the
+    robosuite task model before compilation; applying and reverting recompile the simulator."""
+
+    family = FAMILY
+
+    def edit(self, model) -> None:  # pragma: no cover - abstract in spirit
+        raise NotImplementedError
+
+    def _apply(self, world) -> None:
+        world.env.model_editors.append(self.edit)
+        world.rebuild()
+
+    def _revert(self, world) -> None:
+        world.env.model_editors.remove(self.edit)
+        world.rebuild()
 
 
 def _jitter(rng, *half_widths: float) -> tuple[float, ...]:

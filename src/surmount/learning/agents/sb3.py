@@ -1,28 +1,30 @@
-"""Stable-Baselines3 adaptation agents: the flat ``sac`` baseline and its relatives.
+"""Stable-Baselines3 adaptation agents, each a composition: algorithm + replay buffer + env recipe.
 
-Every agent trains SB3 SAC on the failed operator's MDP (an environment that starts where the
-operator starts: for *move*, the can grasped and lifted by the scripted pick) with the paper's
-hyper-parameters (prior-work-notes §10) as the faithful default. They differ in what they see and
-what rewards them:
+Every agent trains SB3 SAC on the failed operator's MDP (:mod:`surmount.envs.operator_mdp`: an
+environment that starts where the operator starts) with the paper's hyper-parameters
+(prior-work-notes §10) as the faithful default. What differs is a :class:`Recipe`: what the policy
+sees (an :class:`ObservationSpec`), what counts as success, whether the buffer is HER, and the
+wrappers stacked on the environment (reward terms, HyGOAL's goal set). The registered agents:
 
-- ``sac``: the environment's sparse reward of §6.1 (+1000 when ``at(can, ?to)``, else -1);
+- ``sac``: the family's own success test and the sparse reward of §6.1 (+1000 / -1);
 - ``sac_augmented``: the same, with the detector vector appended to the observation;
 - ``rapid``: RAPid-Learn style: the reward is the operator's expected effects β, I the failure state;
-- ``her`` (in :mod:`.goal_agents`): HER with raw-state goals; ``hygoal``: HER with symbolic goals.
+- ``her`` (HER with raw-state goals) and ``hygoal`` (HER with symbolic goals) in :mod:`.hygoal`.
 """
 
 from __future__ import annotations
 
-import random
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from surmount.envs.operator_mdp import ObservationBuilder, ObservationSpec, OperatorEnv
 from surmount.errors import ValidationError
-from surmount.experiments.agents.base import AdaptationAgent, AdaptContext, StepCallback, register_agent
 from surmount.experiments.checkpoint import load_buffer, load_rng, save_buffer, save_rng
+from surmount.learning.agents.base import AdaptationAgent, AdaptContext, StepCallback, register_agent
 
 
 @dataclass(frozen=True)
@@ -41,8 +43,10 @@ class SACConfig:
     ent_coef: str = "auto"
     max_episode_steps: int = 500
     """Episode cap of the operator MDP (the executor step cap of §5.2)."""
-    reward_success: float = 1000.0
-    reward_step: float = -1.0
+    reward_success: float | None = None
+    """The sparse reward on success (None: the family's, §6.1's +1000 for Pick&Place)."""
+    reward_step: float | None = None
+    """The sparse reward of every other step (None: the family's, -1)."""
 
     def __post_init__(self) -> None:
         if self.learning_starts < 0 or self.buffer_size <= 0 or self.batch_size <= 0:
@@ -51,57 +55,87 @@ class SACConfig:
             raise ValidationError(f"net_arch must be positive layer sizes, got {self.net_arch}")
 
 
-class SB3Policy:
-    """π of a learned executor: an SB3 model acting on the world's observation."""
+Wrap = Callable[[Any, "SB3Agent"], Any]
+"""Stacks a wrapper on the training env: ``wrap(env, agent) -> env``."""
 
-    def __init__(self, model, observe, lock_gripper: bool = True):
-        self.model, self.observe, self.lock_gripper = model, observe, lock_gripper
+
+@dataclass(frozen=True)
+class Recipe:
+    """What an SB3 agent is made of, besides SAC itself."""
+
+    observation: ObservationSpec = ObservationSpec()
+    success: str = "beta"
+    """``beta`` (the operator's expected effects) or ``env`` (the family's own test)."""
+    her: bool = False
+    """HerReplayBuffer (future strategy) instead of the plain buffer."""
+    wrappers: tuple[Wrap, ...] = field(default=())
+
+
+class SB3Policy:
+    """π of a learned executor: an SB3 model acting on the training observation of the world."""
+
+    def __init__(self, model, observe: ObservationBuilder, constraint=None):
+        self.model, self.observe, self.constraint = model, observe, constraint
+        self._operator = None
+        self._desired: np.ndarray | None = None
 
     def reset(self, world, operator) -> None:
-        pass
+        self._operator = operator
+        if self.observe.obs_spec.goals != "none":  # β, the operator's expected effects, as the goal
+            self._desired = self.observe.default_goal(world, operator)
 
     def act(self, world):
-        action, _ = self.model.predict(self.observe(world), deterministic=True)
+        obs = self.observe(world, self._operator, self._desired)
+        action, _ = self.model.predict(obs, deterministic=True)
         action = np.asarray(action, dtype=np.float64).copy()
-        if self.lock_gripper:
-            action[-1] = 0.0
-        return action
+        return self.constraint(action) if self.constraint is not None else action
 
 
 class SB3Agent(AdaptationAgent):
-    """Shared SB3 SAC plumbing: environment, model, learning in slices, checkpoints."""
+    """SB3 SAC on the operator MDP, made by its :attr:`recipe`; plumbing for learning in slices,
+    checkpoints and executors."""
 
     Config = SACConfig
-    success = "env"
-    augment_detector = False
-    goal_conditioned = False
+    recipe = Recipe()
 
     def __init__(self, config: SACConfig, context: AdaptContext):
         super().__init__(config, context)
-        self.model = None
-        self.env = None
+        self.model: Any = None
+        self.env: Any = None
+        self.core: OperatorEnv | None = None
+        self.wrappers: list[Any] = []
 
     # ------------------------------------------------------------------ setup
 
-    def make_env(self):
-        from surmount.envs.pickplace.gym_env import make_env
+    def observation_spec(self) -> ObservationSpec:
+        return self.recipe.observation
 
-        return make_env(
-            operator=self.context.operator.name,
-            goal_conditioned=self.goal_conditioned,
-            novelty=self.context.novelty,
-            novelty_seed=self.context.seed,
-            config=self.context.world_config,
-            max_episode_steps=self.config.max_episode_steps,
-            augment_detector=self.augment_detector,
-            reward_success=self.config.reward_success,
-            reward_step=self.config.reward_step,
-            success=self.success,
+    def make_env(self):
+        """The operator MDP with the sparse reward, then the recipe's wrappers."""
+        from surmount.envs.operator_mdp import make_env
+
+        ctx, c = self.context, self.config
+        spec = self.observation_spec()
+        env = make_env(
+            ctx.family.name,
+            ctx.operator.name,
+            world=ctx.make_world(),
+            goals=spec.goals,
+            goal_mode=spec.goal_mode,
+            augment_detector=spec.augment_detector,
+            reward_success=c.reward_success,
+            reward_step=c.reward_step,
+            success=self.recipe.success,
+            max_episode_steps=c.max_episode_steps,
         )
+        for wrap in self.recipe.wrappers:
+            env = wrap(env, self)
+            self.wrappers.append(env)
+        return env
 
     def model_kwargs(self) -> dict[str, Any]:
         c = self.config
-        return dict(
+        kw: dict[str, Any] = dict(
             learning_rate=c.learning_rate,
             buffer_size=c.buffer_size,
             learning_starts=c.learning_starts,
@@ -113,6 +147,19 @@ class SB3Agent(AdaptationAgent):
             ent_coef=c.ent_coef,
             policy_kwargs={"net_arch": list(c.net_arch)},
         )
+        if self.recipe.her:
+            from stable_baselines3 import HerReplayBuffer
+
+            kw["replay_buffer_class"] = HerReplayBuffer
+            kw["replay_buffer_kwargs"] = {
+                "n_sampled_goal": c.n_sampled_goal,  # type: ignore[attr-defined]
+                "goal_selection_strategy": c.goal_selection_strategy,  # type: ignore[attr-defined]
+            }
+        return kw
+
+    @property
+    def _policy_name(self) -> str:
+        return "MlpPolicy" if self.observation_spec().goals == "none" else "MultiInputPolicy"
 
     def setup(self) -> None:
         import torch
@@ -120,11 +167,11 @@ class SB3Agent(AdaptationAgent):
         from stable_baselines3.common.monitor import Monitor
 
         torch.set_num_threads(1)
-        self.gym_env = self.make_env()
-        self.env = Monitor(self.gym_env)
-        policy = "MultiInputPolicy" if self.goal_conditioned else "MlpPolicy"
+        top = self.make_env()
+        self.core = top.unwrapped
+        self.env = Monitor(top)
         self.model = SAC(
-            policy,
+            self._policy_name,
             self.env,
             seed=self.context.seed,
             device="cpu",
@@ -132,19 +179,16 @@ class SB3Agent(AdaptationAgent):
             tensorboard_log=str(self.context.out / "tensorboard"),
             **self.model_kwargs(),
         )
-        self.gym_env.reset(seed=self.context.seed)
+        self.core.reset(seed=self.context.seed)
 
     def warm_start(self, executor) -> None:
         """Copy the weights of a prior executor's policy when the architectures match."""
         source = getattr(executor.policy, "model", None)
-        state = getattr(source, "state_dict", None)
-        if state is None:
+        if getattr(source, "state_dict", None) is None:
             return
         mine = self.model.policy.state_dict()
-        theirs = source.state_dict()
+        theirs = source.state_dict()  # type: ignore[union-attr]
         if set(mine) != set(theirs) or any(mine[k].shape != theirs[k].shape for k in mine):
-            from surmount.errors import ValidationError
-
             raise ValidationError(
                 f"cannot warm start from {executor.name!r}: its policy has another architecture"
             )
@@ -196,43 +240,40 @@ class SB3Agent(AdaptationAgent):
 
     # ------------------------------------------------------------------ executor
 
-    @classmethod
-    def make_observer(cls, operator, config):
-        """How the learned policy sees the world at deployment (the training observation)."""
-        augment = cls.augment_detector
-
-        def observe(world):
-            obs = world.observation()
-            if augment:
-                obs = np.concatenate([obs, world.detect_vector()]).astype(np.float32)
-            return obs
-
-        return observe
-
     def executor(self, name: str):
+        ctx = self.context
         return self._executor(
             name,
             self.model,
-            self.context.operator,
-            self.context.initiation,
-            self.context.novelty,
+            ctx.operator,
+            ctx.initiation,
+            ctx.novelty_label,
             self.config,
             self.steps,
+            ctx.family,
         )
 
     @classmethod
-    def _executor(cls, name, model, operator, initiation, novelty, config, steps):
+    def _executor(cls, name, model, operator, initiation, novelty, config, steps, family):
         from surmount.executors import Executor
 
+        spec = cls.recipe.observation if cls.recipe is not None else ObservationSpec()
+        spec = cls._spec_for(spec, config)
+        observe = ObservationBuilder(family, spec)
         return Executor(
             name,
             operator.name,
-            SB3Policy(model, cls.make_observer(operator, config), lock_gripper=operator.name == "move"),
+            SB3Policy(model, observe, family.action_constraint(operator.name)),
             max_steps=config.max_episode_steps,
             initiation=initiation,
             novelty_pattern=frozenset((novelty or "").split("+")) - {""},
             meta={"agent": cls.name, "steps": steps},
         )
+
+    @classmethod
+    def _spec_for(cls, spec: ObservationSpec, config: Any) -> ObservationSpec:
+        """The observation spec as configured (HyGOAL's goal mode comes from its config)."""
+        return spec
 
     def describe_executor(self) -> dict[str, Any]:
         """The JSON sidecar of a saved executor: what it was trained for (STYLE habit 7)."""
@@ -241,8 +282,9 @@ class SB3Agent(AdaptationAgent):
         ctx = self.context
         return {
             "agent": self.name,
+            "family": ctx.family.name,
             "operator": str(ctx.operator),
-            "novelty": ctx.novelty,
+            "novelty": ctx.novelty_label,
             "initiation": ctx.initiation.literals() if ctx.initiation else None,
             "steps": self.steps,
             "config": to_dict(self.config),
@@ -257,12 +299,13 @@ class SB3Agent(AdaptationAgent):
         atomic_write_json(path / "executor.json", self.describe_executor())
 
     @classmethod
-    def load_executor(cls, path: Path, task, name: str | None = None):
+    def load_executor(cls, path: Path, task, family, name: str | None = None):
         """Rebuild a saved executor (``executor/`` of a finished run) for ``task``'s world."""
         import json
 
         from stable_baselines3.sac.policies import MultiInputPolicy, SACPolicy
 
+        from surmount.agent.transitions import state_from_literals
         from surmount.config import from_dict
         from surmount.symbolic.structs import Conjunction
 
@@ -273,9 +316,11 @@ class SB3Agent(AdaptationAgent):
         if meta.get("initiation") is not None:
             pos = [lit for lit in meta["initiation"] if not lit.startswith("(not ")]
             neg = [lit[5:-1] for lit in meta["initiation"] if lit.startswith("(not ")]
-            atom = lambda lit: task.atom(*lit.strip("()").split())  # noqa: E731
-            initiation = Conjunction(frozenset(map(atom, pos)), frozenset(map(atom, neg)))
-        policy_cls = MultiInputPolicy if cls.goal_conditioned else SACPolicy
+            initiation = Conjunction(
+                state_from_literals(pos, task).atoms, state_from_literals(neg, task).atoms
+            )
+        goals = cls._spec_for(cls.recipe.observation, config).goals
+        policy_cls = SACPolicy if goals == "none" else MultiInputPolicy
         model = policy_cls.load(str(Path(path) / "policy.pth"), device="cpu")
         return cls._executor(
             name or f"{op.name}/{cls.name}/{meta['novelty']}",
@@ -285,6 +330,7 @@ class SB3Agent(AdaptationAgent):
             meta["novelty"],
             config,
             meta["steps"],
+            family,
         )
 
     # ------------------------------------------------------------------ checkpoints
@@ -293,7 +339,7 @@ class SB3Agent(AdaptationAgent):
         path.mkdir(parents=True, exist_ok=True)
         self.model.save(path / "model.zip")
         save_buffer(self.model.replay_buffer, path / "replay_buffer.npz")
-        save_rng(path / "rng.npz", {"action_space": self.model.action_space, "env": self.gym_env})
+        save_rng(path / "rng.npz", {"action_space": self.model.action_space, "env": self.core})
 
     def load(self, path: Path) -> None:
         from stable_baselines3 import SAC
@@ -304,7 +350,7 @@ class SB3Agent(AdaptationAgent):
         vec = self.model.get_env()
         vec._seeds = [None] * vec.num_envs
         load_buffer(self.model.replay_buffer, path / "replay_buffer.npz")
-        load_rng(path / "rng.npz", {"action_space": self.model.action_space, "env": self.gym_env})
+        load_rng(path / "rng.npz", {"action_space": self.model.action_space, "env": self.core})
 
     def _load_kwargs(self) -> dict[str, Any]:
         return {"tensorboard_log": str(self.context.out / "tensorboard")}
@@ -314,30 +360,28 @@ class SB3Agent(AdaptationAgent):
             self.env.close()
 
 
-@register_agent(
-    "sac", "flat SB3 SAC on the failed operator's MDP with the environment's sparse reward (§6.1)"
+def sb3_agent(name: str, description: str, recipe: Recipe, config: type = SACConfig, base: type = SB3Agent):
+    """Register an SB3 agent made of ``recipe`` (and its ``config`` dataclass): one line per agent."""
+    cls = type(
+        f"{name.title().replace('_', '')}Agent",
+        (base,),
+        {"recipe": recipe, "Config": config, "__doc__": description, "__module__": __name__},
+    )
+    return register_agent(name, description)(cls)
+
+
+SACAgent = sb3_agent(
+    "sac",
+    "flat SB3 SAC on the failed operator's MDP with the environment's sparse reward (§6.1)",
+    Recipe(success="env"),
 )
-class SACAgent(SB3Agent):
-    success = "env"
-
-
-@register_agent("sac_augmented", "SAC whose observation is extended with the 16-dim detector vector")
-class SACAugmentedAgent(SB3Agent):
-    success = "env"
-    augment_detector = True
-
-
-@register_agent(
+SACAugmentedAgent = sb3_agent(
+    "sac_augmented",
+    "SAC whose observation is extended with the detector vector",
+    Recipe(ObservationSpec(augment_detector=True), success="env"),
+)
+RapidAgent = sb3_agent(
     "rapid",
     "RAPid-Learn style: reward from the operator's expected effects, I from the failure state, no HER",
+    Recipe(success="beta"),
 )
-class RapidAgent(SB3Agent):
-    success = "beta"
-
-
-def seed_everything(seed: int) -> None:
-    import torch
-
-    random.seed(seed)
-    np.random.seed(seed)
-    torch.manual_seed(seed)

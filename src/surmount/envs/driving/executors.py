@@ -1,0 +1,179 @@
+"""Scripted control executors for goforward, turnleft and turnright (prior-work-notes §7.3).
+
+The original's pre-novelty control executors were SAC policies over ``[steer, throttle/brake]``;
+here they are scripted, as Pick&Place's are, so that the pre-novelty agent needs no training:
+pure-pursuit steering along the operator's lane (:meth:`DrivingWorld.operator_path`) and a
+proportional speed controller (cruise on roads, slower into junctions and through turns). Each
+stops when β holds (the executor's loop) and gives up when the car has crashed, left its path or
+stalled, so that a novelty shows as an impasse instead of a long wait.
+
+The same controller with other settings is the scripted *oracle* of each novelty
+(:func:`oracle_library`): slower through turns and gentler on ice, a lane change around an
+obstacle it sees.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from surmount.executors.base import Executor, ExecutorLibrary
+from surmount.symbolic.structs import GroundOperator
+
+WHEELBASE_M = 2.47
+"""MetaDrive's default vehicle: front 1.05 m + rear 1.42 m."""
+MAX_STEER_RAD = math.radians(40.0)
+"""MetaDrive maps steer = 1 to 40°."""
+
+
+@dataclass(frozen=True)
+class DriveSettings:
+    """How the scripted controller drives."""
+
+    cruise_mps: float = 12.0
+    approach_mps: float = 8.0
+    """Speed into a junction (over the last ``approach_m`` of a goforward)."""
+    approach_m: float = 25.0
+    turn_mps: float = 8.0
+    speed_gain: float = 0.5
+    """Throttle per m/s of speed error (negative: brake)."""
+    lookahead_min_m: float = 5.0
+    lookahead_s: float = 0.6
+    """Look-ahead distance grows with speed (m per m/s)."""
+    max_path_error_m: float = 4.0
+    """Give up when the car is this far from its path (it has slid off the road)."""
+    stall_steps: int = 30
+    avoid_obstacles: bool = False
+    """Change to the other lane around an obstacle the sensor sees (the Obstacle oracle)."""
+    avoid_lateral_m: float = 3.5
+    avoid_before_m: float = 25.0
+    avoid_after_m: float = 10.0
+    avoid_mps: float = 8.0
+    """Speed while passing an obstacle."""
+
+
+PRE_NOVELTY = DriveSettings()
+
+
+class PathPolicy:
+    """Pure pursuit along the operator's path with a speed profile; see the module docstring."""
+
+    def __init__(self, settings: DriveSettings = PRE_NOVELTY):
+        self.settings = settings
+
+    def reset(self, world, operator: GroundOperator) -> None:
+        self.path = world.operator_path(operator)
+        self.turning = operator.name != "goforward"
+        self.arrival_s = self._arrival_s(world, operator)
+        self.stalled = 0
+        self.t = 0
+        self.avoid_until_s = -math.inf
+        world.set_reference(self.path, self._speed_target(0.0))
+
+    def _arrival_s(self, world, operator: GroundOperator) -> float:
+        """Arc length at which the path enters the destination zone (goforward)."""
+        if self.turning:
+            return self.path.length
+        dst = world.graph.location(operator.objects[1].name)
+        d = np.hypot(self.path.points[:, 0] - dst.centre[0], self.path.points[:, 1] - dst.centre[1])
+        inside = np.flatnonzero(d < dst.radius_m)
+        return float(self.path.s[inside[0]]) if len(inside) else self.path.length
+
+    def _speed_target(self, s_now: float) -> float:
+        c = self.settings
+        if self.turning or self._curve_ahead(s_now):
+            return c.turn_mps
+        to_go = self.arrival_s - s_now
+        return c.approach_mps if to_go < c.approach_m else c.cruise_mps
+
+    def _curve_ahead(self, s_now: float, within_m: float = 15.0) -> bool:
+        """The path turns by more than ~17° within ``within_m`` (the rest of a junction turn)."""
+        i = int(np.searchsorted(self.path.s, s_now))
+        j = min(int(np.searchsorted(self.path.s, s_now + within_m)), len(self.path.s) - 1)
+        return abs(_wrap(float(self.path.headings[j] - self.path.headings[min(i, j)]))) > 0.3
+
+    def act(self, world):
+        c = self.settings
+        self.t += 1
+        pose = world.pose()
+        world.set_reference(self.path, world.target_speed)
+        i, err = world.projection()
+        s_now = float(self.path.s[i])
+        if world.crashed() or err > c.max_path_error_m:
+            return None
+        self.stalled = self.stalled + 1 if pose.speed < 0.3 and self.t > 20 else 0
+        if self.stalled > c.stall_steps:
+            return None
+        v_target = self._speed_target(s_now)
+        lateral = self._avoidance(world, s_now)
+        if lateral:
+            v_target = min(v_target, c.avoid_mps)
+        world.set_reference(self.path, v_target)
+        look = max(c.lookahead_min_m, c.lookahead_s * pose.speed)
+        j = min(int(np.searchsorted(self.path.s, s_now + look)), len(self.path.s) - 1)
+        target = self.path.points[j].copy()
+        if lateral:
+            h = self.path.headings[j]
+            target += lateral * np.array([-math.sin(h), math.cos(h)])
+        alpha = _wrap(math.atan2(target[1] - pose.y, target[0] - pose.x) - pose.heading)
+        steer = math.atan2(2.0 * WHEELBASE_M * math.sin(alpha), look) / MAX_STEER_RAD
+        throttle = c.speed_gain * (v_target - pose.speed)
+        return np.array([np.clip(steer, -1.0, 1.0), np.clip(throttle, -1.0, 1.0)])
+
+    def _avoidance(self, world, s_now: float) -> float:
+        """Lateral shift (m, left positive) around an obstacle ahead in the car's lane."""
+        c = self.settings
+        if not c.avoid_obstacles:
+            return 0.0
+        dist, lat = world.obstacle_ahead(lateral_band_m=1.8)
+        if math.isfinite(dist) and dist < c.avoid_before_m:
+            self.avoid_until_s = s_now + dist + c.avoid_after_m
+        return c.avoid_lateral_m if s_now < self.avoid_until_s else 0.0
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+MAX_STEPS = {"goforward": 600, "turnleft": 150, "turnright": 150}
+
+
+def scripted_library(settings: DriveSettings = PRE_NOVELTY, tag: str = "scripted") -> ExecutorLibrary:
+    """One scripted control executor per operator (§7.3 level 0)."""
+    return ExecutorLibrary(
+        [Executor(f"{op}/{tag}", op, PathPolicy(settings), max_steps=n) for op, n in MAX_STEPS.items()]
+    )
+
+
+ORACLE_SETTINGS: dict[str, DriveSettings] = {
+    "Ice": replace(PRE_NOVELTY, cruise_mps=8.0, approach_mps=4.0, approach_m=40.0, turn_mps=3.5, speed_gain=0.25),
+    "TireRain": replace(PRE_NOVELTY, cruise_mps=7.0, approach_mps=4.0, approach_m=40.0, turn_mps=4.0, speed_gain=0.3),
+    "Obstacle": replace(PRE_NOVELTY, avoid_obstacles=True),
+    "Mist": replace(PRE_NOVELTY, cruise_mps=6.0, approach_mps=5.0, turn_mps=5.0, avoid_obstacles=True, avoid_mps=3.0),
+}
+
+
+def oracle_settings(spec: str) -> DriveSettings:
+    """The oracle's settings for a novelty spec such as ``Obstacle+Ice``: the most careful of the
+    parts (lowest speeds), avoiding obstacles if any part needs it."""
+    parts = [ORACLE_SETTINGS[n] for n in spec.split("+") if n in ORACLE_SETTINGS] or [PRE_NOVELTY]
+    out = parts[0]
+    for p in parts[1:]:
+        out = replace(
+            out,
+            cruise_mps=min(out.cruise_mps, p.cruise_mps),
+            approach_mps=min(out.approach_mps, p.approach_mps),
+            approach_m=max(out.approach_m, p.approach_m),
+            turn_mps=min(out.turn_mps, p.turn_mps),
+            speed_gain=min(out.speed_gain, p.speed_gain),
+            avoid_obstacles=out.avoid_obstacles or p.avoid_obstacles,
+            avoid_mps=min(out.avoid_mps, p.avoid_mps),
+        )
+    return out
+
+
+def oracle_library(spec: str) -> ExecutorLibrary:
+    """A scripted oracle for a novelty spec: shows the novelty solvable by control alone."""
+    return scripted_library(oracle_settings(spec), tag="oracle")

@@ -1,0 +1,112 @@
+"""The Driving family: what the generic code needs to know about the road-graph domain.
+
+Call :func:`register` once (the lead's ``surmount.envs`` does) to make ``Driving`` available to
+``surmount run --env Driving`` and the Gymnasium ids ``surmount/Driving-*``. Building the family
+imports nothing heavy; its world imports MetaDrive (the ``driving`` extra).
+
+MetaDrive runs one engine per process, so the detector's table (which names the map's locations)
+is taken from the last world built; :func:`goal_encoding` builds the default world only if none
+was built yet.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from surmount.envs.family import CliOption, EnvFamily, RewardConstants, register_family
+from surmount.symbolic.structs import State
+
+NAME = "Driving"
+DESCRIPTION = (
+    "MetaDrive town (X, T and straight-through junctions, two lanes each way), road-graph plans, "
+    "scripted goforward/turnleft/turnright control executors"
+)
+NOVELTY_TEXT = {
+    "Ice": "black ice: tyre friction x0.2-0.3 on every wheel",
+    "TireRain": "a deflated tyre on a flooded road, noisy perception",
+    "Obstacle": "a parked car in the driving lane of an eastbound road",
+    "Obstacle+Ice": "the parked car on black ice",
+    "Obstacle+Mist": "the parked car in a mist (sensor range 8-12 m, 30 % of detections dropped)",
+}
+OPERATOR_TASK = {"start": "s4", "start_dir": "e", "goal": "s3"}
+"""The operator MDPs start on a fixed route (goforward s4→j3, j3→s3 eastbound), as the original
+reset at l2 facing e (§7.4); full-task ids draw a start/goal pair per episode."""
+
+
+def _gym_ids() -> dict[str, tuple[dict[str, Any], str]]:
+    ids: dict[str, tuple[dict[str, Any], str]] = {
+        "surmount/Driving-v0": ({}, "drive from a random start junction to a random goal junction (sparse reward)"),
+        "surmount/Driving-GoForward-v0": (
+            {"operator": "goforward", "config": dict(OPERATOR_TASK)},
+            "the goforward operator's MDP on the s4→j3→s3 eastbound route",
+        ),
+    }
+    for spec, text in NOVELTY_TEXT.items():
+        tag = spec.replace("+", "")
+        ids[f"surmount/Driving-{tag}-v0"] = ({"novelty": spec}, f"the full task with {spec}: {text}")
+    return {k: ({"env": NAME, **kw}, text) for k, (kw, text) in ids.items()}
+
+
+def _make_world(config, seed: int | None = None):
+    from surmount.envs.driving.world import DrivingWorld
+
+    return DrivingWorld(config, seed=seed)
+
+
+def _make_library():
+    from surmount.envs.driving.executors import scripted_library
+
+    return scripted_library()
+
+
+def _initiation(state: State):
+    from surmount.envs.driving.world import initiation_from_failure
+
+    return initiation_from_failure(state)
+
+
+def goal_encoding(mode: str = "mask", reward_success: float = 1000.0, reward_step: float = -1.0):
+    """The goal encoding over the detector's table of the last world built (see the module docstring)."""
+    from surmount.envs.driving.detector import predicate_table
+    from surmount.envs.driving.world import DrivingWorld, last_graph
+
+    graph = last_graph()
+    if graph is None:
+        world = DrivingWorld()
+        graph = world.graph
+        world.close()
+    return predicate_table(graph).goal_encoding(mode, reward_success, reward_step)
+
+
+def make_family() -> EnvFamily:
+    from surmount.envs.driving.novelties import NOVELTY_ORDER
+    from surmount.envs.driving.world import DrivingConfig
+
+    return EnvFamily(
+        name=NAME,
+        description=DESCRIPTION,
+        config_cls=DrivingConfig,
+        make_world=_make_world,
+        make_library=_make_library,
+        initiation=_initiation,
+        goal_encoding=goal_encoding,
+        goal_predicates=("at", "dir", "canturn"),
+        rewards=RewardConstants(1000.0, -1.0),
+        novelty_order=NOVELTY_ORDER,
+        gym_ids=_gym_ids(),
+        cli_options=(
+            CliOption("map", (), "MetaDrive block sequence of S, X and T (default SXSTSXSTSX)"),
+            CliOption("start", (), "start location (default: drawn per episode)"),
+            CliOption("goal", (), "goal location (default: drawn per episode)"),
+        ),
+        default_operator="goforward",
+    )
+
+
+def register() -> None:
+    """Register the Driving family (idempotent) and its novelties' names."""
+    from surmount.envs.family import FAMILIES
+
+    if NAME not in FAMILIES:
+        register_family(NAME, make_family, DESCRIPTION)
+    from surmount.envs.driving import novelties  # noqa: F401  (registers Ice, TireRain, Obstacle, Mist)

@@ -1,0 +1,159 @@
+"""The five driving novelties of the paper's Table I (prior-work-notes §7.5, Q9 of §12).
+
+Single novelties Ice, TireRain, Obstacle and Mist, composed as ``Obstacle+Ice`` and
+``Obstacle+Mist``. The friction novelties act through the simulator's dynamics (Bullet's per-wheel
+``frictionSlip`` and wheel radius), never by scaling the agent's actions. Each saves what it changes
+and restores it on revert; each draws its parameters once from its own seeded generator.
+
+Locality is the paper's given label (§7.4): Obstacle is local (one operator breaks: a skill over
+the existing executors can drive around it), the weather and tyre novelties are global (every
+operator's dynamics change: a new control executor).
+"""
+
+from __future__ import annotations
+
+from surmount.envs.driving.world import ObstacleSpec
+from surmount.errors import ValidationError
+from surmount.novelties.base import Novelty, register_novelty
+
+FAMILY = "Driving"
+DRIVING_NOVELTIES: dict[str, type[Novelty]] = {}
+"""The family's novelties by name; :func:`make_driving_novelties` resolves specs here, so a name
+another family also uses (Pick&Place's Obstacle) cannot be confused with this one."""
+
+
+def _register(name: str, description: str):
+    def wrap(cls: type[Novelty]) -> type[Novelty]:
+        try:
+            register_novelty(name, description, family=FAMILY)(cls)
+        except ValidationError:
+            # The registry is keyed by name alone; until it is keyed by (family, name) a name
+            # another family holds is registered family-qualified.
+            register_novelty(f"{FAMILY}{name}", description, family=FAMILY)(cls)
+            cls.name = name
+        DRIVING_NOVELTIES[name] = cls
+        return cls
+
+    return wrap
+
+
+@_register("Ice", "black ice: tyre friction x0.2-0.3 on every wheel")
+class Ice(Novelty):
+    """Every wheel's friction scaled by a factor drawn in [0.2, 0.3] (Q9)."""
+
+    family = FAMILY
+    local = False
+    breaks = ("turnleft", "turnright")
+
+    def _apply(self, world) -> None:
+        self.factor = float(self.rng.uniform(0.2, 0.3))
+        self._saved = list(world.wheel_friction)
+        world.wheel_friction = [mu * self.factor for mu in self._saved]
+        world.apply_wheels()
+
+    def _revert(self, world) -> None:
+        world.wheel_friction = self._saved
+        world.apply_wheels()
+
+
+@_register("TireRain", "a deflated tyre in the rain: one wheel's grip and radius cut, wet road, noisy perception")
+class TireRain(Novelty):
+    """A flooded road (friction x0.28 on every wheel); one wheel, drawn at random, keeps 20 % of that
+    grip and loses 20 % of its radius; the perceived pose gets Gaussian noise (0.3 m, 0.04 rad)."""
+
+    family = FAMILY
+    local = False
+    breaks = ("turnleft", "turnright")
+    WET = 0.28
+    TIRE_GRIP = 0.2
+    TIRE_RADIUS = 0.8
+    NOISE_M = 0.3
+    NOISE_RAD = 0.04
+
+    def _apply(self, world) -> None:
+        self.wheel = int(self.rng.integers(4))
+        self._saved = (list(world.wheel_friction), list(world.wheel_radius), world.perception.pose_noise_m,
+                       world.perception.heading_noise_rad)
+        friction = [mu * self.WET for mu in world.wheel_friction]
+        friction[self.wheel] *= self.TIRE_GRIP
+        radius = list(world.wheel_radius)
+        radius[self.wheel] *= self.TIRE_RADIUS
+        world.wheel_friction, world.wheel_radius = friction, radius
+        world.perception.pose_noise_m, world.perception.heading_noise_rad = self.NOISE_M, self.NOISE_RAD
+        world.apply_wheels()
+
+    def _revert(self, world) -> None:
+        friction, radius, noise, heading_noise = self._saved
+        world.wheel_friction, world.wheel_radius = friction, radius
+        world.perception.pose_noise_m, world.perception.heading_noise_rad = noise, heading_noise
+        world.apply_wheels()
+
+
+@_register("Obstacle", "a parked car in the driving lane of one road of the graph")
+class Obstacle(Novelty):
+    """A static vehicle in the outer lane, halfway along the longest road of an edge drawn among
+    the eastbound edges (Q9: the l2→l3 eastbound lane); tasks then pass it (§7.4 reset at l2, e)."""
+
+    family = FAMILY
+    local = True
+    breaks = ("goforward",)
+
+    def _apply(self, world) -> None:
+        candidates = [(e, i) for e in world.graph.edges for i in _open_roads(world, e)]
+        east = [c for c in candidates if c[0].leave == "e"] or candidates
+        edge, index = east[int(self.rng.integers(len(east)))]
+        self.spec = ObstacleSpec((edge.src, edge.dst, edge.leave), index, 0.5)
+        world.obstacle_specs.append(self.spec)
+        world.respawn_obstacles()
+
+    def _revert(self, world) -> None:
+        world.obstacle_specs.remove(self.spec)
+        world.respawn_obstacles()
+
+
+def _open_roads(world, edge) -> list[int]:
+    """The longest road of an edge that is no location's own road (a car may start there), if
+    it is at least 30 m long."""
+    own = set(world.graph.straight_roads.values())
+    options = [(world.path((k,)).length, i) for i, k in enumerate(edge.roads) if k not in own]
+    best = max(options, default=(0.0, -1))
+    return [best[1]] if best[0] >= 30.0 else []
+
+
+@_register("Mist", "mist: the obstacle sensor sees 8-12 m instead of 50 m and drops 30 % of its detections")
+class Mist(Novelty):
+    family = FAMILY
+    local = False
+    breaks = ()
+    DROPOUT = 0.3
+
+    def _apply(self, world) -> None:
+        self.range_m = float(self.rng.uniform(8.0, 12.0))
+        self._saved = (world.perception.range_m, world.perception.dropout)
+        world.perception.range_m, world.perception.dropout = self.range_m, self.DROPOUT
+
+    def _revert(self, world) -> None:
+        world.perception.range_m, world.perception.dropout = self._saved
+
+
+def make_driving_novelties(spec: str, seed: int | None = None) -> list[Novelty]:
+    """The novelties of a spec such as ``Obstacle+Ice``, each with its own seeded generator."""
+    import numpy as np
+
+    from surmount.errors import UnknownNameError
+
+    names = [n.strip() for n in spec.split("+")]
+    if not spec.strip() or len(set(names)) != len(names):
+        raise ValidationError(f"bad driving novelty spec {spec!r}: distinct names joined with '+'")
+    by_key = {k.lower(): v for k, v in DRIVING_NOVELTIES.items()}
+    for n in names:
+        if n.lower() not in by_key:
+            raise UnknownNameError("driving novelty", n, DRIVING_NOVELTIES)
+    seeds = np.random.SeedSequence(seed).spawn(len(names)) if seed is not None else [None] * len(names)
+    return [
+        by_key[n.lower()](None if s is None else int(s.generate_state(1)[0])) for n, s in zip(names, seeds, strict=True)
+    ]
+
+
+NOVELTY_ORDER = ("Ice", "TireRain", "Obstacle", "Obstacle+Ice", "Obstacle+Mist")
+"""Table I's columns, in the order of the original's `rapid` sequence of novelties."""

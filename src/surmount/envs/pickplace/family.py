@@ -1,0 +1,134 @@
+"""The Pick&Place Can family: what the generic code needs to know about this domain."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from surmount.envs.family import CliOption, EnvFamily, ParametrisedExecutor, RewardConstants
+from surmount.symbolic.structs import GroundOperator, State
+
+NAME = "PickPlaceCan"
+DESCRIPTION = "RoboSuite Pick&Place Can, Kinova3 + OSC_POSITION, scripted pick/move/drop executors"
+NOVELTY_ORDER = ("Hole", "Elevated", "Obstacle", "Door", "Lightoff")
+"""The paper's sequence (prior-work-notes §5.5) and the column order of its Table I."""
+CAMERAS = ("frontview", "agentview", "birdview", "sideview")
+
+_NOVELTY_TEXT = {
+    "Hole": "a plate with a hole over the drop bin",
+    "Elevated": "the drop bin raised 15 cm",
+    "Obstacle": "a tall cylinder in the transport path",
+    "Door": "a locked door across the corridor (the activate area unlocks it)",
+    "Lightoff": "the light off: the detector is blinded until the light switch",
+}
+
+
+def _gym_ids() -> dict[str, tuple[dict[str, Any], str]]:
+    ids: dict[str, tuple[dict[str, Any], str]] = {
+        "surmount/PickPlaceCan-v0": (
+            {},
+            "RoboSuite Pick&Place Can (Kinova3, OSC_POSITION): the full task, sparse reward",
+        ),
+        "surmount/PickPlaceCanGoal-v0": (
+            {"goals": "symbolic"},
+            "the full task with symbolic goals (Dict obs, batched compute_reward for HER)",
+        ),
+        "surmount/PickPlaceCan-Move-v0": (
+            {"operator": "move"},
+            "the move operator's MDP: starts with the can grasped and lifted by the scripted pick",
+        ),
+        "surmount/PickPlaceCanGoal-Move-v0": (
+            {"operator": "move", "goals": "symbolic"},
+            "the move operator's MDP with symbolic goals",
+        ),
+    }
+    for name, text in _NOVELTY_TEXT.items():
+        ids[f"surmount/PickPlaceCan-{name}-v0"] = (
+            {"novelty": name},
+            f"the full task with the {name} novelty: {text}",
+        )
+        ids[f"surmount/PickPlaceCan-Move-{name}-v0"] = (
+            {"operator": "move", "novelty": name},
+            f"the move MDP with the {name} novelty",
+        )
+    return {k: ({"env": NAME, **kw}, text) for k, (kw, text) in ids.items()}
+
+
+def _make_world(config, seed: int | None = None):
+    from surmount.envs.pickplace.world import PickPlaceWorld
+
+    return PickPlaceWorld(config, seed=seed)
+
+
+def _make_library():
+    from surmount.envs.pickplace.executors import scripted_library
+
+    return scripted_library()
+
+
+def _initiation(state: State):
+    from surmount.envs.pickplace.world import initiation_from_failure
+
+    return initiation_from_failure(state)
+
+
+def _goal_encoding(mode: str = "mask", reward_success: float = 1000.0, reward_step: float = -1.0):
+    from surmount.envs.pickplace.detector import goal_encoding
+
+    return goal_encoding(mode, reward_success, reward_step)
+
+
+def _hold_gripper(action: np.ndarray) -> np.ndarray:
+    a = np.array(action, dtype=np.float64, copy=True)
+    a[-1] = 0.0  # the gripper keeps its state (holds the can), §2.1
+    return a
+
+
+def _action_constraint(operator: str):
+    """§2.1: the learned MOVE holds the can; only the scripted pick and drop use the gripper."""
+    return _hold_gripper if operator == "move" else None
+
+
+def _raw_goal(world, operator: GroundOperator) -> tuple[np.ndarray, np.ndarray]:
+    """The ``her`` baseline's goal (§5.4): the can's position and the destination area's centre."""
+    return world.sensors().can.astype(np.float32), world.area_position(operator.objects[1].name).astype(
+        np.float32
+    )
+
+
+def _env_success(world, operator: GroundOperator, state: State) -> bool | None:
+    """§6.1 ReachWrapper: a move succeeds when the can is at the destination area."""
+    if operator.name != "move":
+        return None
+    return world.task.atom("at", "can", operator.objects[1].name) in state
+
+
+def make_family() -> EnvFamily:
+    from surmount.envs.pickplace.detector import TABLE
+    from surmount.envs.pickplace.executors import MOVE_PARAMETERS, parametrised_move
+    from surmount.envs.pickplace.world import ROBOTS, PickPlaceConfig
+
+    return EnvFamily(
+        name=NAME,
+        description=DESCRIPTION,
+        config_cls=PickPlaceConfig,
+        make_world=_make_world,
+        make_library=_make_library,
+        initiation=_initiation,
+        goal_encoding=_goal_encoding,
+        goal_predicates=tuple(dict.fromkeys(r.name for r in TABLE.rows if r.goal)),
+        action_constraint=_action_constraint,
+        rewards=RewardConstants(1000.0, -1.0),
+        novelty_order=NOVELTY_ORDER,
+        gym_ids=_gym_ids(),
+        cli_options=(
+            CliOption("robot", ROBOTS, "robosuite arm with a parallel gripper (default Kinova3)"),
+            CliOption("camera", CAMERAS, "robosuite camera for images (default agentview)"),
+        ),
+        raw_goal=_raw_goal,
+        raw_goal_radius=0.15,
+        env_success=_env_success,
+        default_operator="move",
+        parametrised={"move": ParametrisedExecutor("move", MOVE_PARAMETERS, parametrised_move)},
+    )

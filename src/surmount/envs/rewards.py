@@ -1,0 +1,109 @@
+"""Rewards as a sum of named terms, each a small Gymnasium wrapper.
+
+The operator MDP (:mod:`surmount.envs.operator_mdp`) returns reward 0 and says what happened in
+``info`` (``is_success``, the symbolic state). Each :class:`RewardTerm` wrapper adds one named term
+(``task/sparse``, ``shaping/plan_machine``, ``intrinsic/icm`` ...) to the reward, reports it in
+``info["rewards"]``, and knows how to recompute it in a batch for relabelled goals
+(:meth:`RewardTerm.compute_reward`, which SB3's ``HerReplayBuffer`` calls): the reward of a stack
+of terms is the sum of the terms, online and relabelled alike.
+
+A term that does not depend on the goal (curiosity, a per-step cost) is recomputed from the value
+stored in each transition's ``info["rewards"]``; a goal-dependent one overrides
+:meth:`RewardTerm.compute_term`.
+"""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar
+
+import gymnasium as gym
+import numpy as np
+
+
+class RewardTerm(gym.Wrapper):
+    """Adds one named term to the wrapped environment's reward; see the module docstring."""
+
+    key: ClassVar[str] = "term"
+    """Namespaced name in ``info["rewards"]``."""
+
+    def term(self, obs: Any, action: np.ndarray, info: dict[str, Any]) -> float:
+        """This term's value for the step just taken."""
+        raise NotImplementedError
+
+    def combine(self, reward: float, value: float) -> float:
+        """How the term joins the reward so far (a sum; a reward machine may take the max)."""
+        return reward + value
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        value = float(self.term(obs, action, info))
+        info.setdefault("rewards", {})[self.key] = value
+        return obs, self.combine(float(reward), value), terminated, truncated, info
+
+    # ------------------------------------------------------------------ batched, for HER
+
+    def compute_term(self, achieved_goal: np.ndarray, desired_goal: np.ndarray, infos: Any) -> np.ndarray:
+        """This term for a batch of (possibly relabelled) goals; default: the stored values."""
+        return np.array([i.get("rewards", {}).get(self.key, 0.0) for i in _info_list(infos, achieved_goal)])
+
+    def compute_reward(self, achieved_goal, desired_goal, info) -> np.ndarray:
+        inner = base_compute_reward(self.env, achieved_goal, desired_goal, info)
+        value = np.asarray(self.compute_term(achieved_goal, desired_goal, info), dtype=np.float32)
+        return np.asarray(self.combine_batch(inner, value), dtype=np.float32)
+
+    def combine_batch(self, reward: np.ndarray, value: np.ndarray) -> np.ndarray:
+        return reward + value
+
+
+def base_compute_reward(env: gym.Env, achieved_goal, desired_goal, info) -> np.ndarray:
+    """``env.compute_reward`` of the next wrapper or env that has one (zeros where none does)."""
+    fn = getattr(env, "compute_reward", None)
+    if fn is None and hasattr(env, "env"):
+        return base_compute_reward(env.env, achieved_goal, desired_goal, info)
+    if fn is None:
+        return np.zeros(_batch_shape(achieved_goal), dtype=np.float32)
+    return np.asarray(fn(achieved_goal, desired_goal, info), dtype=np.float32)
+
+
+class SparseReward(RewardTerm):
+    """The sparse task reward of §6.1: ``success`` when the MDP's success test holds, else ``step``.
+
+    With goals, the test of a relabelled goal is the environment's goal test
+    (``unwrapped.goal_success``), batched.
+    """
+
+    key = "task/sparse"
+
+    def __init__(self, env: gym.Env, success: float = 1000.0, step: float = -1.0):
+        super().__init__(env)
+        self.success, self.step_reward = success, step
+
+    def term(self, obs, action, info) -> float:
+        return self.success if info.get("is_success") else self.step_reward
+
+    def compute_term(self, achieved_goal, desired_goal, infos) -> np.ndarray:
+        ok = self.env.unwrapped.goal_success(achieved_goal, desired_goal)  # type: ignore[attr-defined]
+        return np.where(ok, self.success, self.step_reward).astype(np.float32)
+
+
+def terms(env: gym.Env) -> list[str]:
+    """The keys of the reward terms stacked on ``env``, outermost first."""
+    out = []
+    while isinstance(env, gym.Wrapper):
+        if isinstance(env, RewardTerm):
+            out.append(env.key)
+        env = env.env
+    return out
+
+
+def _batch_shape(achieved_goal) -> tuple[int, ...]:
+    a = np.asarray(achieved_goal)
+    return a.shape[:-1]
+
+
+def _info_list(infos, achieved_goal) -> list[dict]:
+    if isinstance(infos, dict):
+        return [infos]
+    if infos is None:
+        return [{} for _ in range(int(np.prod(_batch_shape(achieved_goal)) or 1))]
+    return list(np.asarray(infos, dtype=object).ravel())

@@ -1,0 +1,131 @@
+"""Saving and loading executors of every kind: scripted, learned, nested (skills).
+
+A saved executor is a folder with ``executor.json``; its ``type`` says who reads it back:
+
+- ``scripted``: a family's pre-novelty executor, saved by reference (family and name);
+- ``sequence``: a skill over options, each option's executor saved in ``options/<i>/``;
+- an adaptation agent's executor (the JSON names its ``agent``): the agent's own format (a policy
+  in SB3's format plus the sidecar), read by the loader that ``surmount.learning`` registers.
+
+``surmount run --executor DIR`` loads any of them.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from surmount.agent.transitions import state_from_literals
+from surmount.errors import ValidationError
+from surmount.executors.base import Executor
+from surmount.executors.skills import SequencePolicy
+from surmount.io import atomic_write_json
+from surmount.symbolic.structs import Conjunction, Task
+
+Loader = Callable[[Path, dict, Task, Any], Executor]
+LOADERS: dict[str, Loader] = {}
+Saver = Callable[[Executor, Path], None]
+SAVERS: dict[str, Saver] = {}
+
+
+def register_executor_type(kind: str, loader: Loader, saver: Saver | None = None) -> None:
+    """Let :func:`load_executor` (and :func:`save_executor`) handle executors of ``kind``."""
+    LOADERS[kind] = loader
+    if saver is not None:
+        SAVERS[kind] = saver
+
+
+def executor_type(executor: Executor) -> str:
+    return str(executor.meta.get("type") or ("agent" if "agent" in executor.meta else "scripted"))
+
+
+def save_executor(executor: Executor, path: str | Path) -> None:
+    """Write ``executor`` to the folder ``path`` (see the module docstring)."""
+    path = Path(path)
+    kind = executor_type(executor)
+    if kind not in SAVERS:
+        raise ValidationError(
+            f"cannot save executor {executor.name!r} of type {kind!r}; savable: {sorted(SAVERS)}"
+        )
+    path.mkdir(parents=True, exist_ok=True)
+    SAVERS[kind](executor, path)
+
+
+def load_executor(path: str | Path, task: Task, family: Any) -> Executor:
+    """Read back an executor saved by :func:`save_executor` or by an adaptation run."""
+    p = Path(path)
+    if not (p / "executor.json").exists():
+        raise ValidationError(f"no saved executor at {p} (expected {p / 'executor.json'})")
+    meta = json.loads((p / "executor.json").read_text())
+    kind = meta.get("type") or ("agent" if "agent" in meta else None)
+    if kind not in LOADERS:
+        raise ValidationError(
+            f"{p / 'executor.json'}: unknown executor type {kind!r}; known: {sorted(LOADERS)}"
+        )
+    return LOADERS[kind](p, meta, task, family)
+
+
+def _common(executor: Executor) -> dict[str, Any]:
+    return {
+        "name": executor.name,
+        "operator": executor.operator,
+        "kind": executor.kind,
+        "max_steps": executor.max_steps,
+        "initiation": executor.initiation.literals() if executor.initiation is not None else None,
+        "novelty_pattern": sorted(executor.novelty_pattern),
+    }
+
+
+def _initiation(literals: list[str] | None, task: Task) -> Conjunction | None:
+    if literals is None:
+        return None
+    pos = [lit for lit in literals if not lit.startswith("(not ")]
+    neg = [lit[5:-1] for lit in literals if lit.startswith("(not ")]
+    return Conjunction(state_from_literals(pos, task).atoms, state_from_literals(neg, task).atoms)
+
+
+def _save_scripted(executor: Executor, path: Path) -> None:
+    atomic_write_json(path / "executor.json", {"type": "scripted", **_common(executor)})
+
+
+def _load_scripted(path: Path, meta: dict, task: Task, family: Any) -> Executor:
+    for x in family.make_library():
+        if x.name == meta["name"]:
+            return x
+    raise ValidationError(f"{path}: family {family.name} has no scripted executor {meta['name']!r}")
+
+
+def _save_sequence(executor: Executor, path: Path) -> None:
+    policy = executor.policy
+    assert isinstance(policy, SequencePolicy)
+    options = []
+    for i, (x, op) in enumerate(policy.options):
+        save_executor(x, path / "options" / str(i))
+        options.append({"operator": str(op), "path": f"options/{i}"})
+    atomic_write_json(path / "executor.json", {"type": "sequence", **_common(executor), "options": options})
+
+
+def _load_sequence(path: Path, meta: dict, task: Task, family: Any) -> Executor:
+    options = [
+        (
+            load_executor(path / o["path"], task, family),
+            task.ground_operator(*o["operator"].strip("()").split()),
+        )
+        for o in meta["options"]
+    ]
+    return Executor(
+        meta["name"],
+        meta["operator"],
+        SequencePolicy(options),
+        max_steps=meta["max_steps"],
+        initiation=_initiation(meta.get("initiation"), task),
+        novelty_pattern=frozenset(meta.get("novelty_pattern", ())),
+        kind=meta.get("kind", "skill"),
+        meta={"type": "sequence"},
+    )
+
+
+register_executor_type("scripted", _load_scripted, _save_scripted)
+register_executor_type("sequence", _load_sequence, _save_sequence)

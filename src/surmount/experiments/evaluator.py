@@ -1,0 +1,195 @@
+"""Evaluation of the whole agent: planner, scripted executors and learned ones (prior-work-notes §6.5).
+
+An evaluation runs the planning agent on ``episodes`` full-task episodes; episode ``i`` resets the
+world with seed ``eval_seed + i``, the same at every evaluation. What an evaluation keeps of an
+episode is an :class:`EpisodeOutcome`; its :class:`Scores` are a function of the outcomes in
+episode order alone.
+
+Everything an :class:`Evaluator` is built from is data (:class:`EvaluationSpec`: the world as a
+family name, settings and novelty; the prior executors as paths), and an episode depends only on its
+index. So a later change can spread the episodes over worker processes — each builds its own
+``Evaluator(spec)`` and runs ``episode(i, ...)`` for its share — and merge the outcomes with
+:meth:`Scores.of` into the same scores as here.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from surmount.agent import EventLog, PlanningAgent
+from surmount.executors.base import Executor, ExecutorLibrary
+from surmount.experiments.library import PriorExecutors
+
+CSV_COLUMNS = (
+    "steps",
+    "success_rate",
+    "operator_success_rate",
+    "mean_reward",
+    "mean_episode_length",
+    "wall_s",
+)
+"""The columns of a run's ``results.csv``, one row per evaluation."""
+
+
+class Rewards(Protocol):
+    """The family's sparse reward (§6.1): ``success`` once on success, ``step`` for every other step."""
+
+    @property
+    def success(self) -> float: ...
+
+    @property
+    def step(self) -> float: ...
+
+
+@dataclass(frozen=True)
+class EpisodeOutcome:
+    """What an evaluation keeps of one episode."""
+
+    success: bool
+    operator_success: bool
+    """The evaluated operator succeeded when last tried (the task's success when none is named)."""
+    steps: int
+
+
+@dataclass(frozen=True)
+class Scores:
+    """The scores of one evaluation."""
+
+    success_rate: float
+    operator_success_rate: float
+    mean_reward: float
+    """Mean return under the family's sparse reward."""
+    mean_episode_length: float
+
+    @classmethod
+    def of(cls, outcomes: Sequence[EpisodeOutcome], rewards: Rewards) -> Scores:
+        """The scores of ``outcomes`` (in episode order), rounded as written to ``results.csv``."""
+        n = len(outcomes)
+        returns = [rewards.success * o.success + rewards.step * (o.steps - o.success) for o in outcomes]
+        return cls(
+            round(sum(o.success for o in outcomes) / n, 4),
+            round(sum(o.operator_success for o in outcomes) / n, 4),
+            round(sum(returns) / n, 2),
+            round(sum(o.steps for o in outcomes) / n, 1),
+        )
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """One row of ``results.csv``: the scores after ``steps`` training steps, at ``wall_s`` of the run."""
+
+    steps: int
+    success_rate: float
+    operator_success_rate: float
+    mean_reward: float
+    mean_episode_length: float
+    wall_s: float
+
+    @classmethod
+    def at(cls, steps: int, scores: Scores, wall_s: float) -> Evaluation:
+        return cls(
+            steps,
+            scores.success_rate,
+            scores.operator_success_rate,
+            scores.mean_reward,
+            scores.mean_episode_length,
+            round(wall_s, 1),
+        )
+
+    def row(self) -> dict[str, Any]:
+        return {k: getattr(self, k) for k in CSV_COLUMNS}
+
+
+@dataclass(frozen=True)
+class WorldSpec:
+    """A world as data: the family, its simulator settings, and the novelty applied (or none)."""
+
+    env: str
+    world: dict[str, Any] = field(default_factory=dict)
+    """Settings of the family's config dataclass (defaults where absent)."""
+    novelty: str | None = None
+    novelty_seed: int = 0
+
+    def build(self) -> Any:
+        """The family's world with the novelty applied."""
+        from surmount.config import from_dict
+        from surmount.envs.family import family
+        from surmount.novelties import apply_novelties
+
+        fam = family(self.env)
+        world = fam.make_world(from_dict(fam.config_cls, self.world, where="world"), None)
+        if self.novelty:
+            apply_novelties(world, self.novelty, seed=self.novelty_seed)
+        return world
+
+
+@dataclass(frozen=True)
+class EvaluationSpec:
+    """Everything an evaluation is built from, as data."""
+
+    world: WorldSpec
+    episodes: int
+    eval_seed: int
+    novelty_patterns: frozenset[str] = frozenset()
+    """The novelty names the agent is told (Q7 of §12: a supplied label)."""
+    prior_executors: tuple[str, ...] = ()
+    """Saved executors (``executor/`` folders) in the library besides the family's scripted ones."""
+
+
+class Evaluator:
+    """Builds the world, the planner and the prior executors of ``spec``, and evaluates libraries.
+
+    The run that owns an evaluator also meets the novelty in its :attr:`world` with its
+    :meth:`library` and :attr:`planner`, as the paper's agent does before it adapts.
+    """
+
+    def __init__(self, spec: EvaluationSpec):
+        from surmount.envs.family import family
+        from surmount.planning import make_planner
+
+        self.spec = spec
+        self._family = family(spec.world.env)
+        self.world = spec.world.build()
+        self.planner = make_planner()
+        self.priors = PriorExecutors.load(spec.prior_executors, self.world.task, self._family)
+
+    def library(self, *extra: Executor) -> ExecutorLibrary:
+        """A fresh library: the family's scripted executors, the prior ones, then ``extra``."""
+        return self.priors.library(self._family.make_library, *extra)
+
+    def evaluate(self, executor: Executor | None = None) -> Scores:
+        """The whole agent with ``executor`` added to the library, on every episode of the spec.
+
+        The operator success rate is that of ``executor``'s operator (the task's success without one).
+        """
+        agent = self._agent(self.library(*([executor] if executor is not None else [])))
+        operator = executor.operator if executor is not None else None
+        outcomes = [self._episode(agent, i, operator) for i in range(self.spec.episodes)]
+        return Scores.of(outcomes, self._family.rewards)
+
+    def episode(self, index: int, executor: Executor | None = None) -> EpisodeOutcome:
+        """Episode ``index`` alone (seed ``eval_seed + index``), as :meth:`evaluate` runs it."""
+        agent = self._agent(self.library(*([executor] if executor is not None else [])))
+        return self._episode(agent, index, executor.operator if executor is not None else None)
+
+    def close(self) -> None:
+        self.world.close()
+
+    def __enter__(self) -> Evaluator:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def _agent(self, library: ExecutorLibrary) -> PlanningAgent:
+        patterns = self.spec.novelty_patterns
+        return PlanningAgent(
+            self.world, library, self.planner, novelty_patterns=patterns, events=EventLog(None)
+        )
+
+    def _episode(self, agent: PlanningAgent, index: int, operator: str | None) -> EpisodeOutcome:
+        r = agent.run_episode(index, seed=self.spec.eval_seed + index)
+        op_ok = r.operator_success(operator) if operator else r.success
+        return EpisodeOutcome(bool(r.success), bool(op_ok), r.steps)

@@ -1,0 +1,173 @@
+"""A run directory: what one adaptation run leaves on disk, written atomically.
+
+``config.yaml`` (the resolved config), ``meta.json`` (git commit, package versions, host),
+``events.jsonl``, ``results.csv`` (one row per evaluation), ``tensorboard/eval``, ``checkpoints/``,
+``executor/`` (the learned executor) and, once finished, ``summary.json``. ``surmount table`` and
+``surmount plot`` read run directories only.
+
+A saved config is read back through its dataclass, so a field added since the run started takes its
+default and the run still resumes; any other difference is refused.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import time
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+from surmount.agent import EventLog
+from surmount.config import dump_yaml, from_dict, load_yaml, to_dict
+from surmount.errors import ConfigError
+from surmount.experiments.evaluator import CSV_COLUMNS, Evaluation
+from surmount.io import atomic_write_json, atomic_write_text
+
+TENSORBOARD_KEYS = ("success_rate", "operator_success_rate", "mean_reward", "mean_episode_length")
+
+
+def check_saved_config(saved: Path, config: Any, what: str = "run") -> None:
+    """Refuse ``config`` if ``saved`` (a YAML config of the same dataclass) differs from it."""
+    if not saved.exists():
+        return
+    old = to_dict(from_dict(type(config), load_yaml(saved)))
+    new = to_dict(config)
+    if old != new:
+        diff = next(k for k in sorted(set(old) | set(new)) if old.get(k) != new.get(k))
+        raise ConfigError(
+            f"{saved.parent} holds a {what} with a different config ({diff}: {old.get(diff)!r} there, "
+            f"{new.get(diff)!r} now); use another --out"
+        )
+
+
+class RunDir:
+    """The directory of one adaptation run; see the module docstring."""
+
+    def __init__(self, path: str | Path):
+        self.path = Path(path)
+
+    @property
+    def checkpoints(self) -> Path:
+        return self.path / "checkpoints"
+
+    @property
+    def executor(self) -> Path:
+        """Where the learned executor is saved when the run finishes."""
+        return self.path / "executor"
+
+    @property
+    def progress(self) -> Path:
+        return self.path / "progress.json"
+
+    def status(self) -> str:
+        """``finished``, ``partial`` (has a checkpoint or a config) or ``new``."""
+        if (self.path / "summary.json").exists():
+            return "finished"
+        if (self.checkpoints / "latest").exists() or (self.path / "config.yaml").exists():
+            return "partial"
+        return "new"
+
+    def open(self, config: Any) -> dict[str, Any] | None:
+        """Claim the directory for ``config``: the summary if this run already finished, else None
+        after writing ``config.yaml`` (and ``meta.json`` the first time). A different saved config
+        is a :class:`ConfigError`."""
+        saved = self.path / "config.yaml"
+        if saved.exists():
+            check_saved_config(saved, config)
+            summary = self.summary()
+            if summary is not None:
+                return summary
+        self.path.mkdir(parents=True, exist_ok=True)
+        dump_yaml(config, saved)
+        if not (self.path / "meta.json").exists():
+            atomic_write_json(self.path / "meta.json", run_metadata())
+        return None
+
+    def events(self) -> EventLog:
+        """The run's event log (appended to across resumes)."""
+        return EventLog(self.path / "events.jsonl", run=self.path.name)
+
+    def write_results(self, evaluations: Iterable[Evaluation]) -> None:
+        """Rewrite ``results.csv`` with ``evaluations`` (after a resume: those of the checkpoint)."""
+        buf = io.StringIO()
+        writer = csv.DictWriter(buf, fieldnames=CSV_COLUMNS, lineterminator="\n")
+        writer.writeheader()
+        for ev in evaluations:
+            writer.writerow(ev.row())
+        atomic_write_text(self.path / "results.csv", buf.getvalue())
+
+    def log_tensorboard(self, ev: Evaluation) -> None:
+        """Add ``ev`` to the TensorBoard scalars ``eval/*`` at its step count."""
+        try:
+            from torch.utils.tensorboard import SummaryWriter
+        except ImportError:  # pragma: no cover - tensorboard is a dependency
+            return
+        with SummaryWriter(str(self.path / "tensorboard" / "eval")) as w:
+            for key in TENSORBOARD_KEYS:
+                w.add_scalar(f"eval/{key}", getattr(ev, key), ev.steps)
+
+    def summary(self) -> dict[str, Any] | None:
+        p = self.path / "summary.json"
+        return json.loads(p.read_text()) if p.exists() else None
+
+    def write_summary(self, summary: dict[str, Any]) -> None:
+        """Mark the run finished (written last: a run without it is resumed)."""
+        atomic_write_json(self.path / "summary.json", summary)
+
+
+def status(out: str | Path) -> str:
+    """``finished``, ``partial`` or ``new``: see :meth:`RunDir.status`."""
+    return RunDir(out).status()
+
+
+def run_metadata() -> dict[str, Any]:
+    """Git commit, package versions, host: recorded with every run (STYLE habit 6)."""
+    import os
+    import platform
+    import subprocess
+    from importlib import metadata
+
+    def version(pkg: str) -> str | None:
+        try:
+            return metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            return None
+
+    root = Path(__file__).resolve().parents[3]
+    try:
+        commit = _git(["rev-parse", "HEAD"], root) or None
+        dirty = bool(_git(["status", "--porcelain", "--untracked-files=no"], root))
+    except (OSError, subprocess.SubprocessError):
+        commit, dirty = None, None
+    return {
+        "git_commit": commit,
+        "git_dirty": dirty,
+        "packages": {p: version(p) for p in RECORDED_PACKAGES},
+        "python": platform.python_version(),
+        "host": platform.node(),
+        "platform": platform.platform(),
+        "cpus": os.cpu_count(),
+        "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+    }
+
+
+RECORDED_PACKAGES = (
+    "surmount",
+    "torch",
+    "stable-baselines3",
+    "gymnasium",
+    "robosuite",
+    "mujoco",
+    "numpy",
+    "pddl",
+    "pyperplan",
+    "ray",
+)
+
+
+def _git(args: list[str], root: Path) -> str:
+    import subprocess
+
+    return subprocess.run(["git", *args], cwd=root, capture_output=True, text=True, timeout=5).stdout.strip()

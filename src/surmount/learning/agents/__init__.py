@@ -1,0 +1,21 @@
+"""Adaptation agents (plug-ins): ``surmount agents`` lists them."""
+
+from surmount.learning.agents import hygoal as _hygoal  # noqa: F401  (registers hygoal, hygoal_index0, her)
+from surmount.learning.agents import sb3 as _sb3  # noqa: F401  (registers sac, sac_augmented, rapid)
+from surmount.learning.agents.base import AGENTS, AdaptationAgent, AdaptContext, register_agent
+
+__all__ = ["AGENTS", "AdaptContext", "AdaptationAgent", "register_agent"]
+
+
+def _load_agent_executor(path, meta, task, family):
+    """Executors saved by an adaptation agent name the agent that reads them back."""
+    return AGENTS.get(meta["agent"]).load_executor(path, task, family)
+
+
+def _register_loader() -> None:
+    from surmount.executors.store import register_executor_type
+
+    register_executor_type("agent", _load_agent_executor)
+
+
+_register_loader()

@@ -1,0 +1,138 @@
+"""What a new user hits (issue 13): each bad input is one line on stderr, exit 2, no traceback,
+nothing written; and the small things every command shows."""
+
+import subprocess
+import sys
+
+import pytest
+
+from surmount.cli.main import build_parser, main
+
+
+def one_line_error(capsys, argv, message):
+    code = main(list(argv))
+    err = capsys.readouterr().err
+    assert code == 2, err
+    assert message in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1, err
+    return err
+
+
+@pytest.mark.parametrize(
+    "argv,message",
+    [
+        (
+            ["--novelty", "Door", "--inject-at", "99", "--episodes", "2"],
+            "--inject-at 99 is at or past the last",
+        ),
+        (
+            ["--novelty", "Door", "--inject-at", "2", "--episodes", "2"],
+            "--inject-at 2 is at or past the last",
+        ),
+    ],
+)
+def test_run_refuses_an_injection_at_or_past_the_last_episode(capsys, tmp_path, argv, message):
+    out = tmp_path / "o"
+    one_line_error(capsys, ["run", *argv, "--out", str(out)], message)
+    assert not out.exists()
+
+
+def test_summary_printer_takes_a_run_without_post_novelty_episodes(capsys, tmp_path):
+    from surmount.cli.run import print_summary
+
+    summary = {"env": "PickPlaceCan", "novelty": "Door", "inject_at": 99, "episodes": 2, "successes": 2}
+    summary |= {"success_rate": 1.0, "success_rate_pre": 1.0, "success_rate_post": None}
+    summary |= {"impasses": {}, "impasse_rate": {}, "steps": 10, "mean_steps": 5.0, "wall_s": 1.0}
+    print_summary(summary, tmp_path)  # the summary.json of the old behaviour: no TypeError
+    assert "before/after  1.00 / -" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("command", [["adapt", "--novelty", "Door"], ["sweep", "SWEEP"]])
+def test_out_that_is_a_file_is_one_line(capsys, tmp_path, command):
+    sweep = tmp_path / "s.yaml"
+    sweep.write_text("agents: [sac]\nnovelties: [Door]\nseeds: [0]\n")
+    out = tmp_path / "file"
+    out.write_text("mine\n")
+    argv = [str(sweep) if a == "SWEEP" else a for a in command]
+    one_line_error(capsys, [*argv, "--out", str(out)], f"--out {out} exists and is not a directory")
+    assert out.read_text() == "mine\n"
+
+
+@pytest.mark.parametrize("text", ["", "# a comment and nothing else\n", "{}\n"])
+def test_an_empty_sweep_file_is_an_error(capsys, tmp_path, text):
+    sweep = tmp_path / "s.yaml"
+    sweep.write_text(text)
+    out = tmp_path / "o"
+    one_line_error(capsys, ["sweep", str(sweep), "--out", str(out)], "the sweep file is empty")
+    assert not out.exists()
+
+
+def test_sweep_workers_below_one_is_refused_before_anything_is_written(capsys, tmp_path):
+    sweep = tmp_path / "s.yaml"
+    sweep.write_text("agents: [sac]\nnovelties: [Door]\nseeds: [0]\n")
+    out = tmp_path / "o"
+    one_line_error(
+        capsys, ["sweep", str(sweep), "--out", str(out), "--workers", "0"], "--workers must be >= 1"
+    )
+    assert not out.exists()
+
+
+def test_set_takes_several_pairs_after_one_flag(capsys, tmp_path):
+    args = build_parser().parse_args(["adapt", "--novelty", "Door", "--set", "a=1", "b=2", "--set", "c=3"])
+    assert args.set == ["a=1", "b=2", "c=3"]
+    # both pairs reach the validation: the second one's typo is the one reported
+    out = tmp_path / "o"
+    argv = ["adapt", "--novelty", "Door", "--set", "learning_starts=5", "gama=0.9", "--out", str(out)]
+    one_line_error(capsys, argv, "did you mean 'gamma'")
+    assert not out.exists()
+
+
+@pytest.mark.integration
+def test_a_robot_that_cannot_work_is_refused_in_one_line_and_robosuite_is_quiet(tmp_path):
+    out = tmp_path / "o"
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "surmount.cli",
+            "run",
+            "--robot",
+            "Jaco",
+            "--episodes",
+            "1",
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert r.returncode == 2, r.stderr
+    # exactly one line: robosuite's five start-up warnings (macro file, robosuite_models, mink) are gone
+    assert r.stderr.strip().splitlines() == [
+        "surmount run: error: robot Jaco: its gripper JacoThreeFingerGripper has more than two fingers; "
+        "a parallel two-finger gripper is needed (e.g. Kinova3, Panda, Sawyer)"
+    ]
+    assert not out.exists()
+
+
+def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
+    import logging
+
+    from surmount.envs.pickplace.robosuite_log import LOGGER, StartupNoiseFilter
+
+    noise = StartupNoiseFilter()
+
+    def record(msg):
+        return logging.LogRecord(LOGGER, logging.WARNING, "x", 1, msg, None, None)
+
+    for msg in (
+        "No private macro file found!",
+        "It is recommended to use a private macro file",
+        "To setup, run: python /x/setup_macros.py",
+        "Could not import robosuite_models. Some robots may not be available.",
+        "Could not load the mink-based whole-body IK.",
+    ):
+        assert not noise.filter(record(msg))
+    assert noise.filter(record("Cannot place all objects"))
+    assert any(isinstance(f, StartupNoiseFilter) for f in logging.getLogger(LOGGER).filters)

@@ -1,0 +1,86 @@
+"""The family seam, proven by a family defined entirely under ``tests/``: plan → impasse → adapt →
+evaluation → ``surmount table``, with no file under ``src/`` written for it."""
+
+import json
+
+import gymnasium as gym
+import pytest
+
+from surmount.agent import PlanningAgent
+from surmount.envs import environment_ids, family
+from surmount.novelties import apply_novelties, family_novelties
+from surmount.planning import make_planner
+from tests.families.pointrooms import register
+
+register()
+
+TINY = {
+    "learning_starts": 60,
+    "net_arch": [16, 16],
+    "buffer_size": 2000,
+    "batch_size": 16,
+    "max_episode_steps": 30,
+}
+
+
+def _episodes(novelty, n=10):
+    fam = family("PointRooms")
+    world = fam.world()
+    if novelty:
+        apply_novelties(world, novelty, seed=0)
+    agent = PlanningAgent(world, fam.make_library(), make_planner())
+    return [agent.run_episode(i, seed=i) for i in range(n)]
+
+
+def test_registered_through_the_public_api():
+    assert family_novelties("PointRooms") == ["Gate", "Mirror", "Pillar"]
+    assert {"surmount/PointRooms-v0", "surmount/PointRooms-Move-v0"} <= set(environment_ids())
+
+
+@pytest.mark.parametrize("env_id", ["surmount/PointRooms-v0", "surmount/PointRooms-Move-v0"])
+def test_check_env(env_id):
+    from gymnasium.utils.env_checker import check_env
+
+    env = gym.make(env_id)
+    check_env(env.unwrapped, skip_render_check=True)
+    env.close()
+
+
+def test_the_scripted_agent_solves_it_and_each_novelty_breaks_move():
+    assert all(r.success for r in _episodes(None))
+    for novelty in ("Gate", "Mirror"):
+        results = _episodes(novelty, 3)
+        assert not any(r.success for r in results)
+        assert {str(r.impasses[0].operator) for r in results} == {"(move home goal r)"}
+
+
+def test_plan_impasse_adapt_evaluate_table(tmp_path, capsys):
+    from surmount.cli.main import main
+    from surmount.experiments.harness import AdaptConfig, run_adaptation
+
+    out = tmp_path / "runs" / "sac__Mirror__seed0"
+    cfg = AdaptConfig(
+        env="PointRooms",
+        novelty="Mirror",
+        agent="sac",
+        seed=0,
+        max_steps=120,
+        eval_every=60,
+        eval_episodes=2,
+        agent_params=TINY,
+    )
+    summary = run_adaptation(cfg, out, progress=False)
+    assert summary["operator"] == "move" and summary["evaluations"] == 3
+    events = [json.loads(line) for line in (out / "events.jsonl").read_text().splitlines()]
+    impasse = next(e for e in events if e["event"] == "impasse")
+    assert impasse["operator"] == "(move home goal r)"
+    assert (out / "results.csv").read_text().splitlines()[0].startswith("steps,success_rate")
+    # the meeting episode's executed transitions, for operator learners
+    recorded = [json.loads(line) for line in (out / "transitions.jsonl").read_text().splitlines()]
+    assert [(t["operator"], t["succeeded"]) for t in recorded][:2] == [
+        ("(pick t home r)", True),
+        ("(move home goal r)", False),
+    ]
+    assert main(["table", str(tmp_path / "runs")]) == 0
+    table = capsys.readouterr().out
+    assert "Mirror" in table and "sac" in table
