@@ -63,8 +63,14 @@ def part_novelties(world, args) -> dict:
             n.apply(world)
         pre = run_episodes(world, scripted_library(), args.episodes, seed=2000, label="pre-novelty agent")
         oracle = run_episodes(world, oracle_library(spec), args.episodes, seed=2000, label="oracle")
-        out[spec] = {"pre_novelty": pre.to_json(), "oracle": oracle.to_json(), "local": novelties[0].local if len(novelties) == 1 else False}
-        print(spec, pre.success_rate, pre.impasse_rate, pre.impasse_operators(), oracle.success_rate, flush=True)
+        out[spec] = {
+            "pre_novelty": pre.to_json(),
+            "oracle": oracle.to_json(),
+            "local": novelties[0].local if len(novelties) == 1 else False,
+        }
+        print(
+            spec, pre.success_rate, pre.impasse_rate, pre.impasse_operators(), oracle.success_rate, flush=True
+        )
         for n in reversed(novelties):
             n.revert(world)
     return out
@@ -156,8 +162,8 @@ Measured on this project's 2-core machine while other jobs ran (load average abo
 | a town to read a junction graph from | procedural block sequences (`S`, `X`, `T`, ...), `lane_num=2`; the road network is a node graph whose junction-internal lanes are typed | none: one intersection scene; a town would have to be typed by hand |
 | offline start | needs an asset stub (2 files) written into the package by the set-up | pure Python |
 
-Chosen: **MetaDrive**, on friction and on the road network; its rate (about 4 ms a step) is the
-simulator's, and the agent adds little to it (below). The town is the block sequence
+Chosen: **MetaDrive**, on friction and on the road network; its rate (3-5 ms a step here) is
+the simulator's own, and the agent costs about 20 % on top of it (below). The town is the block sequence
 `SXSTSXSTSX` (map seed 0): 3 X junctions, 2 T junctions and 5 straight-through locations, two
 lanes each way; the road graph is read from MetaDrive's road network
 (`surmount.envs.driving.roadgraph.extract`). MetaDrive and highway-env cannot share a venv safely
@@ -185,7 +191,9 @@ def render(results: dict) -> str:
     ]
     if "success" in results:
         s = results["success"]
-        lines.append(f"| none ({s['episodes']} random pairs) | {_pct(s['success_rate'])} | {_pct(s['impasse_rate'])} | {s['impasse_operators'] or '-'} | - |")
+        lines.append(
+            f"| none ({s['episodes']} random pairs) | {_pct(s['success_rate'])} | {_pct(s['impasse_rate'])} | {s['impasse_operators'] or '-'} | - |"
+        )
     for spec, r in results.get("novelties", {}).items():
         pre, oracle = r["pre_novelty"], r["oracle"]
         ops = ", ".join(f"{k} ×{v}" for k, v in pre["impasse_operators"].items()) or "-"
@@ -209,15 +217,18 @@ def render(results: dict) -> str:
             f"| agent, plan cache warm | {r['agent_warm_steps_per_s']} | **{r['ratio_warm_median']}** |",
             f"| bare MetaDrive | {r['bare_steps_per_s']} | 1 |",
             "",
-            "Cold, planning costs about 60 ms a plan, 50 ms of it in `surmount.symbolic.grounding`",
-            "(`_match`, ~2,800 calls for this 10-location graph); the rest of the agent's cost per step",
-            "is the detector and the pure-pursuit controller.",
+            "The goal (≥ 0.9) is not met. Warm and cold are alike, so planning (about 60 ms a plan, 50 ms",
+            "of it in `surmount.symbolic.grounding._match`, ~2,800 calls for this 10-location graph) is",
+            "not the main cost: per step the agent adds the detector (its table's readings, the lane",
+            "projection), the executor loop and the controller, about 1 ms at this load. Seeded resets",
+            "teleport the car (1 ms); the Gymnasium ids use MetaDrive's own reset (`exact_reset`, 0.1 s)",
+            "so that a seeded episode repeats exactly.",
         ]
     if "gallery" in results:
         lines += ["", "## Gallery", ""]
         for scene, path in results["gallery"].items():
             if not scene.startswith("_"):
-                lines.append(f"![{scene}](../../{path})")
+                lines.append(f"![{scene}](../gallery/driving/{Path(path).name})")
     lines += [
         "",
         "## Novelty parameters (Q9 of §12 gave the starting values)",
@@ -231,6 +242,13 @@ def render(results: dict) -> str:
         "  drops 30 % of its detections.",
         "",
         "Locality (the paper's given labels, §7.4): Obstacle local; Ice, TireRain, Mist global.",
+        "",
+        "Where Ice and TireRain break the agent: a turn's β (heading within 20° of the new direction,",
+        "in lane, no longer able to turn) holds about 70° into the turn, so the rest of the curve and",
+        "the acceleration onto the straight belong to the next goforward; on ice the car slides there or",
+        "spins out under throttle, and goforward gives up (more than 4 m off its path). The oracle",
+        "drives 8 m/s on straights and 3.5 m/s through turns with half the throttle gain; its failures",
+        "are long routes that run out of the 1,000 steps at that pace.",
         "",
     ]
     return "\n".join(lines)
@@ -257,9 +275,12 @@ def main() -> None:
     world = DrivingWorld(seed=0)
     try:
         start = time.perf_counter()
-        data = {"success": part_success, "novelties": part_novelties, "rate": part_rate, "gallery": part_gallery}[
-            args.part
-        ](world, args)
+        data = {
+            "success": part_success,
+            "novelties": part_novelties,
+            "rate": part_rate,
+            "gallery": part_gallery,
+        }[args.part](world, args)
         if isinstance(data, dict) and args.part != "novelties":
             data = {**data, "_wall_s": round(time.perf_counter() - start, 1)}
         results = _merge(args.part, data)

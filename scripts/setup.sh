@@ -11,6 +11,9 @@ fi
 python -m pip install -q --upgrade pip >/dev/null 2>&1 || true
 python -m pip install -q "torch==2.13.0"
 python -m pip install -q -e ".[all]"
+# MetaDrive downloads its assets at first start, which cannot work offline: write the small stub
+# its state-only mode needs (tests/envs/driving/test_assets.py guards it).
+python -m surmount.envs.driving.assets
 # CPU offscreen rendering for `surmount render` (optional; needs root and apt).
 if ! ldconfig -p 2>/dev/null | grep -q libOSMesa; then
   if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then

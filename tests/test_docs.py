@@ -16,10 +16,9 @@ def python_blocks(path: Path) -> list[str]:
 
 @pytest.fixture
 def cleanup_registry():
-    before = set(NOVELTIES._entries)
+    before = NOVELTIES.snapshot()
     yield
-    for key in set(NOVELTIES._entries) - before:
-        NOVELTIES._entries.pop(key)
+    NOVELTIES.restore(before)
 
 
 def test_readme_novelty_example_registers(cleanup_registry):

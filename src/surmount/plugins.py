@@ -31,11 +31,20 @@ class PluginSpec:
     by_file: bool = False
 
 
+_LOADED: list[PluginSpec] = []
+
+
 def load_plugins(refs: Iterable[str]) -> tuple[PluginSpec, ...]:
     """Import each plug-in (a module name or a ``.py`` path); raises :class:`ValidationError`."""
     specs = tuple(_resolve(ref.strip()) for ref in refs if ref.strip())
     import_plugins(specs)
+    _LOADED.extend(s for s in specs if s not in _LOADED)
     return specs
+
+
+def loaded_plugins() -> tuple[PluginSpec, ...]:
+    """Every plug-in this process loaded, for the worker processes it starts."""
+    return tuple(_LOADED)
 
 
 def import_plugins(specs: Iterable[PluginSpec]) -> None:

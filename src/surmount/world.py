@@ -21,6 +21,8 @@ class World(Protocol):
 
     task: Task
     """The base planning task: domain, objects, prior initial facts and the task goal."""
+    family_name: str
+    """The environment family (novelty names are looked up in its registry)."""
 
     def reset(self, seed: int | None = None) -> None:
         """Start a new episode (seeded: the same seed gives the same scene)."""
@@ -82,3 +84,18 @@ class RestorableWorld(World, Protocol):
 
     def restore_state(self, snapshot: Any) -> None:
         """Continue from ``snapshot`` (step counter included)."""
+
+
+class StepBudget:
+    """A world whose episode ends after ``steps`` primitive steps (or at its own horizon): every
+    other attribute is the wrapped world's."""
+
+    def __init__(self, world: World, steps: int):
+        self._world, self._budget = world, steps
+
+    @property
+    def time_up(self) -> bool:
+        return self._world.time_up or self._world.steps >= self._budget
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._world, name)

@@ -66,7 +66,8 @@ class _ToButton:
         self.move = move
 
     def reset(self, world, operator):
-        self.move.target = world.area("button")
+        start = operator.objects[0].name
+        self.move.reset(world, world.task.ground_operator("move", start, "button", "r"))
 
     def act(self, world):
         return self.move.act(world)

@@ -40,10 +40,9 @@ TINY = "{learning_starts: 40, net_arch: [16, 16], buffer_size: 2000, batch_size:
 @pytest.fixture
 def clean_imports():
     """Registry entries and modules added by a test are removed after it."""
-    entries, modules = dict(NOVELTIES._entries), set(sys.modules)
+    entries, modules = NOVELTIES.snapshot(), set(sys.modules)
     yield
-    NOVELTIES._entries.clear()
-    NOVELTIES._entries.update(entries)
+    NOVELTIES.restore(entries)
     for name in set(sys.modules) - modules:
         sys.modules.pop(name)
 
@@ -122,7 +121,7 @@ def test_the_plugin_specs_travel_to_a_worker(tmp_path, clean_imports, monkeypatc
     specs = load_plugins(["travel_plugin", "./travel_plugin.py"])
     assert all(s.path and Path(s.path).is_absolute() for s in specs)
     sys.modules.pop("travel_plugin")  # as in a fresh worker process, started elsewhere
-    NOVELTIES._entries.pop("narrowtravels")
+    NOVELTIES.unregister("NarrowTravels")
     monkeypatch.chdir("/")
     import_plugins(pickle.loads(pickle.dumps(specs[:1])))
     assert "NarrowTravels" in NOVELTIES
@@ -172,7 +171,7 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-@pytest.mark.integration
+@pytest.mark.slow  # 1-3 min: a Ray head's start; the default run's Ray sweep test covers Ray itself
 def test_a_plugin_reaches_ray_tasks_on_a_local_head(tmp_path):
     pytest.importorskip("ray")
     (tmp_path / "wall_plugin.py").write_text(WALL)

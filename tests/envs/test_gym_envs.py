@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import surmount  # noqa: F401  (registers the environments)
-from surmount.envs import environment_ids
+from surmount.envs import family
 from surmount.envs.rewards import RewardTerm, terms
 
 pytestmark = pytest.mark.integration
@@ -19,7 +19,9 @@ def _reward_stack(env):
     return env
 
 
-@pytest.mark.parametrize("env_id", environment_ids())
+# Pick&Place's ids; the driving ids are checked in tests/envs/driving (one MetaDrive engine per
+# process), the test family's in tests/families.
+@pytest.mark.parametrize("env_id", list(family("PickPlaceCan").gym_ids))
 def test_check_env(env_id):
     from gymnasium.utils.env_checker import check_env
     from stable_baselines3.common.env_checker import check_env as sb3_check_env

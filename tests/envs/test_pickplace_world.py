@@ -18,7 +18,7 @@ def test_initial_state_and_vector(clean_world):
     lits = literals(w)
     assert {"(at can pick)", "(at_gripper gripper pick)", "(open gripper)"} <= lits
     assert not {"(at can drop)", "(picked_up can)", "(grasped can)", "(light_off)", "(locked door)"} & lits
-    vec = w.detect_vector()
+    vec = w.goal_vector()
     assert vec.shape == (16,) and vec.dtype == np.float32
     # the vector's truth (through the goal encoding's thresholds) equals the boolean state
     np.testing.assert_array_equal(goal_encoding().truth(vec), np.array(w.detector.readings().truth))
@@ -56,3 +56,34 @@ def test_light_switch_toggles_on_entry(clean_world):
         if w.env.light_on:
             break
     assert w.env.light_on and "(at_gripper gripper lightswitch)" in literals(w)
+
+
+def test_the_detector_table_derives_masks_and_goal_keys():
+    from surmount.envs.pickplace.detector import TABLE
+
+    masked = {TABLE.keys[i] for i in TABLE.masked}
+    assert masked == {
+        "at(can,drop)",
+        "at(can,pick)",
+        "at_gripper(gripper,activate)",
+        "at_gripper(gripper,drop)",
+        "at_gripper(gripper,lightswitch)",
+        "at_gripper(gripper,pick)",
+        "grasped(can)",
+        "locked(door)",
+        "open(door)",
+        "over(gripper,can)",
+    }
+    assert "over(gripper,can)" not in TABLE.goal_keys() and "locked(door)" in TABLE.goal_keys()
+
+
+def test_light_off_blinds_the_detector_as_its_table_says(clean_world):
+    from surmount.envs.pickplace.detector import TABLE
+    from surmount.novelties import apply_novelties
+
+    apply_novelties(clean_world, "Lightoff", seed=0)
+    clean_world.reset(seed=3)
+    lits = literals(clean_world)
+    assert "(locked door)" in lits and "(light_off)" in lits and "(at can pick)" not in lits
+    vec = clean_world.goal_vector()
+    assert vec[TABLE.index("at(can,pick)")] == 10.0 and vec[TABLE.index("locked(door)")] == 1.0

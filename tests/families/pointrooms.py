@@ -1,14 +1,15 @@
 """PointRooms: a second environment family, defined entirely under ``tests/`` through the public API.
 
-A point robot in the unit square carries a token from the ``home`` area (left room) to the ``goal``
-area (right room) through a doorway in the wall ``x = 0.5``. Pure numpy, thousands of steps a
-second, so that a whole plan → impasse → adapt → evaluate → table run takes seconds. Novelties:
+A point robot in the unit square carries a token from the ``home`` area to the ``goal`` area.
+Pure numpy, thousands of steps a second, so that a whole plan → impasse → adapt → evaluate → table
+run takes seconds. Novelties:
 
-- ``Gate`` (local): the doorway is locked until the robot enters the ``button`` area; the plan
-  ``move(home, button) → move(button, goal)`` gets around it with the executors the robot has;
+- ``Gate`` (local): a wall at ``x = 0.5`` whose doorway is locked until the robot enters the
+  ``button`` area; the plan ``move(home, button) → move(button, goal)`` gets around it with the
+  executors the robot has;
 - ``Mirror`` (global): with the token held, the robot's x motor runs backwards; no plan helps, a
   new control executor for *move* does;
-- ``Pillar`` (global): a pillar on the straight path from home to the doorway; the same plan works
+- ``Pillar`` (global): a pillar on the straight path from home to the goal; the same plan works
   with the scripted *move* through a via-point around it (skill-parameter search).
 
 Nothing in ``src/`` knows this family: it registers itself with :func:`register`.
@@ -38,14 +39,14 @@ from surmount.symbolic.pddl_io import parse_domain, parse_problem
 from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State
 
 NAME = "PointRooms"
-AREAS = {"home": (0.2, 0.5), "goal": (0.8, 0.5), "button": (0.2, 0.88)}
-RADIUS = 0.08
+AREAS = {"home": (0.35, 0.5), "goal": (0.65, 0.5), "button": (0.35, 0.85)}
+RADIUS = 0.1
 SPEED = 0.1
 """Metres per step at full action."""
 DOORWAY = (0.4, 0.6)
 """The y range of the opening in the wall x = 0.5."""
 GRAB = 0.05
-PILLAR = ((0.32, 0.5), 0.06)
+PILLAR = ((0.5, 0.5), 0.06)
 """Centre and radius of the Pillar novelty's obstacle (the robot cannot enter it)."""
 
 DOMAIN = """
@@ -122,11 +123,13 @@ class PointDetector(TableDetector):
 class PointRoomsWorld:
     """The PointRooms simulator with its detector and task (a :class:`surmount.world.World`)."""
 
+    family_name = NAME
+
     def __init__(self, config: PointRoomsConfig | None = None, seed: int | None = None):
         self.config = config or PointRoomsConfig()
         self.task = parse_problem(PROBLEM, parse_domain(DOMAIN))
         self.gate = False
-        """The doorway has a gate (the Gate novelty) that the button unlocks."""
+        """A wall with a gated doorway that the button unlocks (the Gate novelty)."""
         self.mirror = False
         self.pillar = False
         self.episode = -1
@@ -151,7 +154,7 @@ class PointRoomsWorld:
         if self.mirror and self.holding:
             v[0] = -v[0]
         new = np.clip(self.pos + v, 0.0, 1.0)
-        crosses = (self.pos[0] - 0.5) * (new[0] - 0.5) < 0
+        crosses = self.gate and (self.pos[0] - 0.5) * (new[0] - 0.5) < 0
         through = DOORWAY[0] < (self.pos[1] + new[1]) / 2 < DOORWAY[1] and not self.locked
         if crosses and not through:
             new[0] = 0.49 if self.pos[0] < 0.5 else 0.51
@@ -355,7 +358,7 @@ class Gate(Novelty):
 
 
 class Pillar(Novelty):
-    """A pillar on the straight path from home to the doorway."""
+    """A pillar on the straight path from home to the goal."""
 
     family = NAME
     local = False

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 from gymnasium import spaces
 
+from surmount.detection import PredicateRow, PredicateTable
 from surmount.envs.rewards import terms
 from surmount.errors import ValidationError
-from surmount.goals import encoding_from
 from surmount.learning.reward_machine import (
     PlanMachine,
     PlanMachineConfig,
@@ -184,7 +184,7 @@ class LineEnv(gym.Env):
 
 
 KEYS = ("at_c0", "at_c1", "at_c2", "at_c3", "holding")
-ENCODING = encoding_from(KEYS, [0.5] * 5, [False] * 5, [False] * 5)
+ENCODING = PredicateTable([PredicateRow(k) for k in KEYS]).goal_encoding()
 ATOMS = {**{f"at_c{i}": AT(CELLS[i]) for i in range(4)}, "holding": HOLDING()}
 GOAL_C3 = ENCODING.goal({"at_c3": True})
 

@@ -17,27 +17,33 @@ FIVE = ["Hole", "Elevated", "Obstacle", "Door", "Lightoff"]
 
 
 def test_registry_lists_the_five():
-    assert NOVELTIES.names()[:5] == FIVE
-    assert all(NOVELTIES.description(n) for n in FIVE)
+    assert NOVELTIES.names("PickPlaceCan")[:5] == FIVE
+    assert all(NOVELTIES.description(n, "PickPlaceCan") for n in FIVE)
 
 
 def test_spec_parsing():
-    assert [c.name for c in parse_novelty_spec("Obstacle+Lightoff")] == ["Obstacle", "Lightoff"]
-    assert [c.name for c in parse_novelty_spec("obstacle+lightoff")] == ["Obstacle", "Lightoff"]
+    assert [c.name for c in parse_novelty_spec("Obstacle+Lightoff", family="PickPlaceCan")] == [
+        "Obstacle",
+        "Lightoff",
+    ]
+    assert [c.name for c in parse_novelty_spec("obstacle+lightoff", family="PickPlaceCan")] == [
+        "Obstacle",
+        "Lightoff",
+    ]
     with pytest.raises(UnknownNameError, match="did you mean 'Door'"):
-        parse_novelty_spec("Dor")
+        parse_novelty_spec("Dor", family="PickPlaceCan")
     with pytest.raises(ValidationError, match="twice"):
-        parse_novelty_spec("Hole+Hole")
+        parse_novelty_spec("Hole+Hole", family="PickPlaceCan")
     with pytest.raises(ValidationError, match="names joined with"):
-        parse_novelty_spec("Hole+")
+        parse_novelty_spec("Hole+", family="PickPlaceCan")
 
 
 def test_seeding_same_seed_same_scene():
     from surmount.envs.pickplace.geometry import SceneLayout
 
-    a = [n.change(SceneLayout()) for n in make_novelties("Obstacle+Door+Hole", seed=7)]
-    b = [n.change(SceneLayout()) for n in make_novelties("Obstacle+Door+Hole", seed=7)]
-    c = [n.change(SceneLayout()) for n in make_novelties("Obstacle+Door+Hole", seed=8)]
+    a = [n.change(SceneLayout()) for n in make_novelties("Obstacle+Door+Hole", seed=7, family="PickPlaceCan")]
+    b = [n.change(SceneLayout()) for n in make_novelties("Obstacle+Door+Hole", seed=7, family="PickPlaceCan")]
+    c = [n.change(SceneLayout()) for n in make_novelties("Obstacle+Door+Hole", seed=8, family="PickPlaceCan")]
     assert a == b and a != c
 
 
@@ -49,10 +55,10 @@ def test_user_novelty_registers_without_editing_surmount():
             return layout.replace(bin2_pos=(x - 0.10, y, z))
 
     try:
-        assert parse_novelty_spec("Obstacle+TestNarrow")[1] is Narrow
+        assert parse_novelty_spec("Obstacle+TestNarrow", family="PickPlaceCan")[1] is Narrow
         assert "TestNarrow" in NOVELTIES
     finally:
-        NOVELTIES._entries.pop("testnarrow")
+        NOVELTIES.unregister("TestNarrow", "PickPlaceCan")
 
 
 MODEL_FIELDS = (
@@ -97,6 +103,24 @@ def test_composition_changes_both(clean_world):
 
 def test_registry_is_keyed_by_family():
     assert family_novelties("PickPlaceCan") == FIVE
-    assert all(NOVELTIES.get(n).family == "PickPlaceCan" for n in FIVE)
-    with pytest.raises(ValidationError, match="of the PickPlaceCan family"):
+    assert all(NOVELTIES.get(n, "PickPlaceCan").family == "PickPlaceCan" for n in FIVE)
+    with pytest.raises(UnknownNameError, match="Driving novelty"):
         parse_novelty_spec("Door", family="Driving")
+    # two families may each have an Obstacle; a family picks its own
+    from surmount.novelties import Novelty
+
+    @register_novelty("Obstacle", "a test family's obstacle", family="OtherFamily")
+    class OtherObstacle(Novelty):
+        def _apply(self, world):
+            pass
+
+        def _revert(self, world):
+            pass
+
+    try:
+        assert parse_novelty_spec("Obstacle", family="OtherFamily") == [OtherObstacle]
+        assert parse_novelty_spec("Obstacle", family="PickPlaceCan")[0].family == "PickPlaceCan"
+        with pytest.raises(ValidationError, match="several families"):
+            parse_novelty_spec("Obstacle")
+    finally:
+        NOVELTIES.unregister("Obstacle", "OtherFamily")

@@ -5,20 +5,39 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from surmount.cli.family_options import add_family_options, world_overrides
 from surmount.config import from_dict, load_yaml
 
 
 def _add_protocol_args(p: argparse.ArgumentParser, transfer_help: str) -> None:
-    """The protocol's options, shared by ``adapt`` and ``sequence`` (defaults: the paper's)."""
+    """The protocol's options, shared by ``adapt`` and ``sequence`` (defaults: the paper's, from
+    :class:`~surmount.experiments.protocol.ProtocolConfig`), and the family's world options."""
+    from surmount.experiments.protocol import ProtocolConfig as P
+
+    p.add_argument("--env", default="PickPlaceCan", help="environment family (see `surmount envs`)")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--max-steps", type=int, default=500_000, help="training-step cap (default 500000)")
     p.add_argument(
-        "--eval-every", type=int, default=20_000, help="training steps between evaluations (default 20000)"
+        "--max-steps", type=int, default=P.max_steps, help=f"training-step cap (default {P.max_steps})"
     )
     p.add_argument(
-        "--eval-episodes", type=int, default=20, help="full-task episodes per evaluation (default 20)"
+        "--eval-every",
+        type=int,
+        default=P.eval_every,
+        help=f"training steps between evaluations (default {P.eval_every})",
     )
-    p.add_argument("--threshold", type=float, default=0.8, help="convergence success rate (default 0.8)")
+    p.add_argument(
+        "--eval-episodes",
+        type=int,
+        default=P.eval_episodes,
+        help=f"full-task episodes per evaluation (default {P.eval_episodes})",
+    )
+    p.add_argument(
+        "--threshold",
+        type=float,
+        default=P.threshold,
+        help=f"convergence success rate (default {P.threshold})",
+    )
+    add_family_options(p)
     p.add_argument(
         "--set",
         action="extend",
@@ -36,7 +55,12 @@ def add_adapt_parser(sub) -> None:
         help="one adaptation run (the paper's protocol); rerun to resume",
         description="Meet the novelty, hit the impasse, learn a new executor; evaluate the whole agent every --eval-every steps. Writes results.csv, summary.json, config.yaml, meta.json, events.jsonl, TensorBoard logs and checkpoints to --out.",
     )
-    p.add_argument("--env", default="PickPlaceCan")
+    p.add_argument(
+        "--eval-workers",
+        type=int,
+        default=1,
+        help="processes an evaluation's episodes are spread over (same results; default 1)",
+    )
     p.add_argument(
         "--novelty", required=True, help="novelty name(s) joined with + (see `surmount novelties`)"
     )
@@ -90,13 +114,14 @@ def adapt(args: argparse.Namespace) -> int:
             "eval_episodes": args.eval_episodes,
             "threshold": args.threshold,
             "agent_params": params,
+            "world": world_overrides(args),
             "prior_executors": list(args.prior),
             "transfer": args.transfer,
         },
     )
     cfg.validate()
     out = _out_dir(args.out) if args.out else Path("runs") / run_dir_name(cfg)
-    summary = run_adaptation(cfg, out, progress=not args.quiet)
+    summary = run_adaptation(cfg, out, progress=not args.quiet, eval_workers=args.eval_workers)
     print(
         f"{out}: T_adapt={summary['T_adapt']} success_post={summary['success_post']:.2f} converged={summary['converged']} "
         f"steps={summary['steps']} wall={summary['wall_s']} s"
@@ -202,7 +227,7 @@ def agents(args: argparse.Namespace) -> int:
         print(f"  {name:<14} {AGENTS.description(name)}")
         if args.verbose and dataclasses.is_dataclass(cls.Config):
             for f in dataclasses.fields(cls.Config):
-                default = f.default if f.default is not dataclasses.MISSING else f.default_factory()  # type: ignore[misc]
+                default = f.default if f.default is not dataclasses.MISSING else f.default_factory()  # type: ignore[misc,operator]
                 print(f"      {f.name} = {default!r}")
     return 0
 
@@ -218,8 +243,8 @@ def add_sequence_parser(sub) -> None:
     )
     p.add_argument(
         "--novelties",
-        default=",".join(("Hole", "Elevated", "Obstacle", "Door", "Lightoff")),
-        help="comma-separated order (default the paper's)",
+        default="",
+        help="comma-separated order (default: the family's, for Pick&Place the paper's)",
     )
     _add_protocol_args(
         p, transfer_help="warm start each new executor from the closest earlier one (default: from scratch)"
@@ -235,6 +260,8 @@ def sequence(args: argparse.Namespace) -> int:
     cfg = from_dict(
         SequenceConfig,
         {
+            "env": args.env,
+            "world": world_overrides(args),
             "agent": args.agent,
             "seed": args.seed,
             "novelties": [n.strip() for n in args.novelties.split(",") if n.strip()],

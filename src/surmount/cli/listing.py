@@ -35,11 +35,15 @@ def add_novelties_parser(sub) -> None:
 
 
 def novelties(args) -> int:
+    from surmount.envs.family import family_names
     from surmount.novelties import NOVELTIES
 
-    for name in NOVELTIES.names():
-        cls = NOVELTIES.get(name)
-        scope = "local" if cls.local else "global"
-        print(f"  {name:<10} {NOVELTIES.description(name)}  [{scope}; breaks {', '.join(cls.breaks) or '?'}]")
+    for fam in family_names():
+        print(f"{fam}:")
+        for name in NOVELTIES.names(fam):
+            cls = NOVELTIES.get(name, fam)
+            scope = "local" if cls.local else "global"
+            text = NOVELTIES.description(name, fam)
+            print(f"  {name:<10} {text}  [{scope}; breaks {', '.join(cls.breaks) or '?'}]")
     print("\nCompose with '+', e.g. --novelty Obstacle+Lightoff.")
     return 0

@@ -79,7 +79,7 @@ def main(argv: list[str] | None = None) -> int:
     except SurmountError as e:
         print(f"surmount: error: {e}", file=sys.stderr)
         return 2
-    if argv and not argv[0].startswith("-") and argv[0] not in parser._subparsers._group_actions[0].choices:  # type: ignore[union-attr]
+    if argv and not argv[0].startswith("-") and argv[0] not in parser._subparsers._group_actions[0].choices:  # type: ignore[union-attr,operator]
         from surmount.errors import did_you_mean
 
         known = list(COMMANDS)

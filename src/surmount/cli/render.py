@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 from pathlib import Path
+
+from surmount.cli.family_options import add_family_options, world_overrides
 
 
 def add_parser(sub) -> None:
@@ -16,11 +19,7 @@ def add_parser(sub) -> None:
     p.add_argument("--env", default="PickPlaceCan", help="environment (default PickPlaceCan)")
     p.add_argument("--novelty", default=None, help="novelty name(s) joined with +")
     p.add_argument("--seed", type=int, default=0, help="scene seed (default 0)")
-    p.add_argument(
-        "--camera",
-        default="agentview",
-        help="robosuite camera: agentview (default), frontview, birdview, sideview",
-    )
+    add_family_options(p)
     p.add_argument(
         "--size",
         type=int,
@@ -39,35 +38,26 @@ def add_parser(sub) -> None:
     p.set_defaults(func=run)
 
 
-CAMERAS = ("frontview", "agentview", "birdview", "sideview")
-
-
 def run(args: argparse.Namespace) -> int:
     os.environ.setdefault("MUJOCO_GL", "osmesa")
-    from surmount.envs.families import family
-    from surmount.errors import UnknownNameError, ValidationError
+    from surmount.envs.family import family
+    from surmount.errors import ValidationError
 
     out = Path(args.out)
     if out.suffix.lower() != ".png":
         raise ValidationError(f"--out must be a .png file, got {args.out!r}")
-    if args.camera not in CAMERAS:
-        raise UnknownNameError("camera", args.camera, CAMERAS)
     fam = family(args.env)
     if args.novelty:
         from surmount.novelties import parse_novelty_spec
 
-        parse_novelty_spec(args.novelty)
-    from surmount.config import from_dict
-
-    cfg = from_dict(fam.config_cls, {"render": True, "camera": args.camera, "image_size": list(args.size)})
-    world = fam.make_world(cfg)
+        parse_novelty_spec(args.novelty, family=fam.name)
+    settings = {**_image_settings(fam.config_cls, args.size), **world_overrides(args)}
+    world = fam.world(settings)
     if args.novelty:
         from surmount.novelties import apply_novelties
 
         apply_novelties(world, args.novelty, seed=args.seed)
-    world.reset(args.seed)
-    if args.steps:
-        _run_scripted(world, fam, args.steps)
+    _act(world, fam, args.seed, args.steps)
     image = world.render()
     out.parent.mkdir(parents=True, exist_ok=True)
     import matplotlib
@@ -76,24 +66,28 @@ def run(args: argparse.Namespace) -> int:
     import matplotlib.pyplot as plt
 
     plt.imsave(out, image)
+    shown = ", ".join(f"{k} {v}" for k, v in world_overrides(args).items())
     print(
-        f"wrote {out} ({image.shape[1]}x{image.shape[0]}, camera {args.camera}, novelty {args.novelty or 'none'})"
+        f"wrote {out} ({image.shape[1]}x{image.shape[0]}{', ' + shown if shown else ''}, novelty {args.novelty or 'none'})"
     )
     return 0
 
 
-def _run_scripted(world, fam, steps: int) -> None:
-    """Let the scripted agent act for up to ``steps`` steps (to show where the novelty stops it)."""
-    from surmount.planning import make_planner
+def _image_settings(config_cls: type, size: tuple[int, int]) -> dict:
+    """The family's image settings, where its config has them (``render``, ``image_size``)."""
+    names = {f.name for f in dataclasses.fields(config_cls)}
+    wanted = {"render": True, "image_size": list(size)}
+    return {k: v for k, v in wanted.items() if k in names}
 
-    library = fam.make_library()
-    plan = make_planner().solve(world.task.with_init(world.detect().union(world.task.init.atoms)))
-    for op in plan.plan:
-        for x in library.candidates(op.name, world.detect()):
-            x.max_steps = max(1, min(x.max_steps, steps - world.steps))
-            if world.steps >= steps:
-                return
-            if x.execute(world, op, world.expected_effects(op)).succeeded:
-                break
-        else:
-            return
+
+def _act(world, fam, seed: int, steps: int) -> None:
+    """Reset (seeded) and let the scripted agent act for up to ``steps`` steps, to show where the
+    novelty stops it: the agent's own loop, on a world whose episode ends after ``steps``."""
+    if steps <= 0:
+        world.reset(seed)
+        return
+    from surmount.agent import PlanningAgent
+    from surmount.planning import make_planner
+    from surmount.world import StepBudget
+
+    PlanningAgent(StepBudget(world, steps), fam.make_library(), make_planner()).run_episode(0, seed=seed)

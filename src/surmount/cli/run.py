@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from surmount.agent import AgentConfig, EventLog, PlanningAgent
+from surmount.cli.family_options import add_family_options, world_overrides
 from surmount.config import dump_yaml, from_dict, load_yaml, to_dict
 from surmount.errors import ConfigError, ValidationError
 from surmount.io import JsonLines, atomic_write_json, read_jsonl
@@ -76,7 +77,7 @@ def add_parser(sub) -> None:
         help="a learned executor (an adaptation run's executor/ folder) added to the library; the agent is then told the --novelty's name so that it picks the executor learned for it (repeatable)",
     )
     p.add_argument("--planner", default=None, help="pyperplan (default) or fast-downward")
-    p.add_argument("--robot", default=None, help="RoboSuite robot (default Kinova3)")
+    add_family_options(p)
     p.add_argument("--config", default=None, help="YAML file with RunConfig keys (command-line flags win)")
     p.add_argument("--out", default=None, help="output directory (default runs/run__ENV__NOVELTY__seedS)")
     p.add_argument("--overwrite", action="store_true", help="start afresh even if --out holds another run")
@@ -99,8 +100,7 @@ def resolve_config(args: argparse.Namespace) -> RunConfig:
             data[key] = value
     if args.planner:
         data.setdefault("agent", {})["planner"] = args.planner
-    if args.robot:
-        data.setdefault("world", {})["robot"] = args.robot
+    data.setdefault("world", {}).update(world_overrides(args))
     if args.executor:
         data["executors"] = [str(Path(d)) for d in args.executor]
     cfg = from_dict(RunConfig, data)
@@ -109,7 +109,7 @@ def resolve_config(args: argparse.Namespace) -> RunConfig:
 
 
 def _validate_names(cfg: RunConfig) -> None:
-    from surmount.envs.families import family
+    from surmount.envs.family import family
     from surmount.planning import PLANNERS
 
     fam = family(cfg.env)
@@ -118,7 +118,7 @@ def _validate_names(cfg: RunConfig) -> None:
     if cfg.novelty:
         from surmount.novelties import parse_novelty_spec
 
-        parse_novelty_spec(cfg.novelty)
+        parse_novelty_spec(cfg.novelty, family=fam.name)
     for d in cfg.executors:
         if not (Path(d) / "executor.json").exists():
             raise ValidationError(
@@ -152,10 +152,9 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _make_world(cfg: RunConfig):
-    from surmount.envs.families import family
+    from surmount.envs.family import family
 
-    fam = family(cfg.env)
-    return fam.make_world(from_dict(fam.config_cls, cfg.world, where="world"))
+    return family(cfg.env).world(cfg.world)
 
 
 def _resumed(out: Path, cfg: RunConfig, overwrite: bool) -> list[dict] | None:
@@ -206,7 +205,7 @@ def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True, 
     import torch  # noqa: F401  (learned executors run in-process; keep one thread)
 
     torch.set_num_threads(1)
-    from surmount.envs.families import family
+    from surmount.envs.family import family
     from surmount.planning import make_planner
 
     fam = family(cfg.env)
@@ -215,10 +214,11 @@ def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True, 
     planner = make_planner(cfg.agent.planner, timeout_s=cfg.agent.planner_timeout_s)
     library = fam.make_library()
     if cfg.executors:
-        from surmount.experiments.harness import load_executor
+        import surmount.learning.agents  # noqa: F401  (registers the loader of learned executors)
+        from surmount.executors.store import load_executor
 
         for d in cfg.executors:
-            library.add(load_executor(d, world.task))
+            library.add(load_executor(d, world.task, fam))
             events.emit("executor_loaded", path=d)
     agent = PlanningAgent(world, library, planner, cfg.agent, events)
     novelty_on = False

@@ -17,12 +17,22 @@ def _pickplace() -> EnvFamily:
     return make_family()
 
 
+def _pickplace_options():
+    from surmount.envs.pickplace.family import CLI_OPTIONS
+
+    return CLI_OPTIONS
+
+
 register_family(
     "PickPlaceCan",
     _pickplace,
     "RoboSuite Pick&Place Can, Kinova3 + OSC_POSITION, scripted pick/move/drop executors",
+    _pickplace_options(),
 )
+from surmount.envs.driving.family import register as _register_driving  # noqa: E402
 from surmount.envs.pickplace import novelties as _pickplace_novelties  # noqa: E402,F401  (registers the five)
+
+_register_driving()  # cheap: MetaDrive is imported when a driving world is built (the `driving` extra)
 
 
 def environments() -> dict[str, tuple[dict, str]]:

@@ -137,11 +137,25 @@ class EnvFamily:
 
 FAMILIES: Registry[Callable[[], EnvFamily]] = Registry("environment")
 _BUILT: dict[str, EnvFamily] = {}
+_CLI_OPTIONS: dict[str, tuple[CliOption, ...]] = {}
 
 
-def register_family(name: str, factory: Callable[[], EnvFamily], description: str = "") -> None:
-    """Register a family under ``name``; ``factory`` builds it on first use."""
+def register_family(
+    name: str,
+    factory: Callable[[], EnvFamily],
+    description: str = "",
+    cli_options: tuple[CliOption, ...] = (),
+) -> None:
+    """Register a family under ``name``; ``factory`` builds it on first use. ``cli_options`` are
+    declared here too, so that the CLI offers them without building the family."""
     FAMILIES.register(name, factory, description)
+    _CLI_OPTIONS[name.lower()] = tuple(cli_options)
+
+
+def family_cli_options(name: str) -> tuple[CliOption, ...]:
+    """The CLI options of the family registered as ``name`` (without building it)."""
+    FAMILIES.get(name)
+    return _CLI_OPTIONS.get(name.lower(), ())
 
 
 def family(name: str) -> EnvFamily:

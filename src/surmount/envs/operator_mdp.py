@@ -195,8 +195,16 @@ class OperatorEnv(gym.Env):
     def goal_success(self, achieved: np.ndarray, desired: np.ndarray) -> np.ndarray:
         return self.observe.goal_success(achieved, desired)
 
-    def compute_reward(self, achieved_goal, desired_goal, info) -> np.ndarray:
-        """The environment's own reward is 0; reward terms add to it (:mod:`surmount.envs.rewards`)."""
+    @property
+    def compute_reward(self):
+        """The environment's own batched reward, 0 (reward terms add to it, :mod:`surmount.envs.rewards`);
+        only with goals, since SB3 takes any env with ``compute_reward`` for a goal env."""
+        if self.obs_spec.goals == "none":
+            raise AttributeError("compute_reward: this operator MDP has no goals")
+        return self._zero_reward
+
+    @staticmethod
+    def _zero_reward(achieved_goal, desired_goal, info) -> np.ndarray:
         return np.zeros(np.asarray(achieved_goal).shape[:-1], dtype=np.float32)
 
     # ------------------------------------------------------------------ gym API

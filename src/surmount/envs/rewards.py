@@ -46,7 +46,15 @@ class RewardTerm(gym.Wrapper):
         """This term for a batch of (possibly relabelled) goals; default: the stored values."""
         return np.array([i.get("rewards", {}).get(self.key, 0.0) for i in _info_list(infos, achieved_goal)])
 
-    def compute_reward(self, achieved_goal, desired_goal, info) -> np.ndarray:
+    @property
+    def compute_reward(self):
+        """The batched reward of relabelled goals (HER), on goal-conditioned envs only: SB3 takes
+        any env with ``compute_reward`` for a goal env."""
+        if not is_goal_env(self):
+            raise AttributeError("compute_reward: not a goal-conditioned environment")
+        return self._compute_reward
+
+    def _compute_reward(self, achieved_goal, desired_goal, info) -> np.ndarray:
         inner = base_compute_reward(self.env, achieved_goal, desired_goal, info)
         value = np.asarray(self.compute_term(achieved_goal, desired_goal, info), dtype=np.float32)
         return np.asarray(self.combine_batch(inner, value), dtype=np.float32)
@@ -55,9 +63,15 @@ class RewardTerm(gym.Wrapper):
         return reward + value
 
 
+def is_goal_env(env: gym.Env) -> bool:
+    """Dict observations with achieved and desired goals."""
+    space = env.observation_space
+    return isinstance(space, gym.spaces.Dict) and {"achieved_goal", "desired_goal"} <= set(space.spaces)
+
+
 def base_compute_reward(env: gym.Env, achieved_goal, desired_goal, info) -> np.ndarray:
     """``env.compute_reward`` of the next wrapper or env that has one (zeros where none does)."""
-    fn = getattr(env, "compute_reward", None)
+    fn = getattr(env, "compute_reward", None) if is_goal_env(env) else None
     if fn is None and hasattr(env, "env"):
         return base_compute_reward(env.env, achieved_goal, desired_goal, info)
     if fn is None:

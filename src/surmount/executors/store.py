@@ -4,6 +4,8 @@ A saved executor is a folder with ``executor.json``; its ``type`` says who reads
 
 - ``scripted``: a family's pre-novelty executor, saved by reference (family and name);
 - ``sequence``: a skill over options, each option's executor saved in ``options/<i>/``;
+- ``parametrised``: a family's scripted executor with searched parameters (the family's
+  ``parametrised`` entry rebuilds it from the saved parameter values);
 - an adaptation agent's executor (the JSON names its ``agent``): the agent's own format (a policy
   in SB3's format plus the sidecar), read by the loader that ``surmount.learning`` registers.
 
@@ -127,5 +129,30 @@ def _load_sequence(path: Path, meta: dict, task: Task, family: Any) -> Executor:
     )
 
 
+def _save_parametrised(executor: Executor, path: Path) -> None:
+    meta = {"type": "parametrised", **_common(executor), "params": executor.meta["params"]}
+    atomic_write_json(path / "executor.json", meta)
+
+
+def _load_parametrised(path: Path, meta: dict, task: Task, family: Any) -> Executor:
+    spec = family.parametrised.get(meta["operator"])
+    if spec is None:
+        raise ValidationError(
+            f"{path}: family {family.name} has no parametrised executor of {meta['operator']!r}"
+        )
+    base = spec.make(meta["name"], meta["params"])
+    return Executor(
+        meta["name"],
+        meta["operator"],
+        base.policy,
+        max_steps=meta["max_steps"],
+        initiation=_initiation(meta.get("initiation"), task),
+        novelty_pattern=frozenset(meta.get("novelty_pattern", ())),
+        kind=meta.get("kind", "control"),
+        meta={"type": "parametrised", "params": meta["params"]},
+    )
+
+
 register_executor_type("scripted", _load_scripted, _save_scripted)
 register_executor_type("sequence", _load_sequence, _save_sequence)
+register_executor_type("parametrised", _load_parametrised, _save_parametrised)

@@ -91,7 +91,7 @@ class AdaptConfig(ProtocolConfig):
         from surmount.novelties import parse_novelty_spec
 
         from_dict(family(self.env).config_cls, self.world, where="world")
-        parse_novelty_spec(self.novelty)
+        parse_novelty_spec(self.novelty, family=self.env)
         self.agent_config()
         for p in self.prior_executors:
             if not (Path(p) / "executor.json").exists():
@@ -104,14 +104,23 @@ def run_dir_name(cfg: AdaptConfig) -> str:
     return f"{cfg.agent}__{cfg.novelty.replace('+', '-')}__seed{cfg.seed}"
 
 
-def run_adaptation(cfg: AdaptConfig, out: Path, progress: bool = True) -> dict[str, Any]:
-    """Run (or resume, or skip when finished) one adaptation run into ``out``; returns the summary."""
+def run_adaptation(
+    cfg: AdaptConfig, out: Path, progress: bool = True, eval_workers: int = 1
+) -> dict[str, Any]:
+    """Run (or resume, or skip when finished) one adaptation run into ``out``; returns the summary.
+
+    ``eval_workers`` > 1 spreads each evaluation's episodes over that many processes
+    (:mod:`~surmount.experiments.parallel`): the same results, in less wall time. It is how a run
+    is executed, not what it is, so it is not part of the saved config.
+    """
     cfg.validate()
+    if eval_workers < 1:
+        raise ValidationError(f"eval_workers must be >= 1, got {eval_workers}")
     run = RunDir(out)
     finished = run.open(cfg)
     if finished is not None:
         return finished
-    return _Adaptation(cfg, run, progress).execute()
+    return _Adaptation(cfg, run, progress, eval_workers).execute()
 
 
 def meet_novelty(
@@ -141,8 +150,10 @@ def meet_novelty(
 class _Adaptation:
     """One run of :func:`run_adaptation`: meet, learn in slices, evaluate, checkpoint, finish."""
 
-    def __init__(self, cfg: AdaptConfig, run: RunDir, progress: bool):
+    def __init__(self, cfg: AdaptConfig, run: RunDir, progress: bool, eval_workers: int = 1):
         self.cfg, self.run, self.show_bar = cfg, run, progress
+        self.eval_workers = eval_workers
+        self.parallel: Any = None
         self.events = run.events()
         self.checkpointer = Checkpointer(run.checkpoints)
         self.evaluations: list[Evaluation] = []
@@ -175,6 +186,8 @@ class _Adaptation:
         finally:
             progress.close()
             agent.close()
+            if self.parallel is not None:
+                self.parallel.close()
         summary = self._finish(agent)
         self.evaluator.close()
         return summary
@@ -227,13 +240,25 @@ class _Adaptation:
         return self.wall_before + time.perf_counter() - self.start
 
     def _evaluate(self, agent: Any, progress: Progress) -> None:
-        executor = agent.executor(f"{agent.context.operator.name}/{agent.name}")
-        ev = Evaluation.at(agent.steps, self.evaluator.evaluate(executor), self._wall_s())
+        ev = Evaluation.at(agent.steps, self._scores(agent), self._wall_s())
         self.evaluations.append(ev)
         self.run.write_results(self.evaluations)
         self.events.emit("evaluation", **ev.row())
         self.run.log_tensorboard(ev)
         progress.evaluated(ev.success_rate)
+
+    def _scores(self, agent: Any) -> Any:
+        if self.eval_workers == 1:
+            return self.evaluator.evaluate(agent.executor(f"{agent.context.operator.name}/{agent.name}"))
+        from surmount.envs.family import family
+        from surmount.experiments.parallel import ParallelEvaluator
+
+        if self.parallel is None:
+            self.parallel = ParallelEvaluator(self.cfg.evaluation_spec(), self.eval_workers)
+        shipped = self.run.path / "evaluated_executor"
+        shutil.rmtree(shipped, ignore_errors=True)
+        agent.save_executor(shipped)
+        return self.parallel.evaluate(shipped, family(self.cfg.env).rewards)
 
     def _checkpoint(self, agent: Any) -> None:
         state = {
@@ -268,6 +293,9 @@ class _Adaptation:
     def _finish(self, agent: Any) -> dict[str, Any]:
         wall = self._wall_s()
         summary = self._summary(agent.context.operator.name, agent.steps, wall)
+        # an agent may say more about its run (the unified agent: stage, class, steps per stage)
+        extra = agent.describe_run() if hasattr(agent, "describe_run") else {}
+        summary.update({k: v for k, v in extra.items() if k not in summary})
         finished = {k: summary[k] for k in ("T_adapt", "success_post", "converged", "steps")}
         self.events.emit("finished", **finished)
         self.events.close()

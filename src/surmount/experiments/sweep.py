@@ -216,7 +216,7 @@ def _run_ray(
     ray.init(address=address, ignore_reinit_error=True, log_to_driver=False, include_dashboard=False)
     remote = ray.remote(num_cpus=1, max_retries=5)(_run_one)
     pending = {remote.remote(cfg, path, plugins): path for cfg, path, plugins in jobs}
-    results = []
+    results: list[tuple[str, dict | None, str | None]] = []
     start = time.perf_counter()
     try:
         while pending:

@@ -27,7 +27,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from surmount.errors import ValidationError
+from surmount.errors import UnknownNameError, ValidationError
 from surmount.registry import Registry
 
 
@@ -77,7 +77,79 @@ class Novelty(ABC):
         return f"{type(self).__name__}(seed={self.seed})"
 
 
-NOVELTIES: Registry[type[Novelty]] = Registry("novelty")
+class NoveltyRegistry:
+    """Novelties keyed by (family, name): two families may each have an ``Obstacle``.
+
+    A novelty registered without a family (``family = None``) belongs to every family. Looking a
+    name up with a family finds that family's novelty (else a family-less one); without a family
+    the name must be unambiguous.
+    """
+
+    ANY = "*"
+
+    def __init__(self) -> None:
+        self._by_family: dict[str, Registry[type[Novelty]]] = {}
+
+    def _registry(self, family: str | None) -> Registry[type[Novelty]]:
+        key = (family or self.ANY).lower()
+        if key not in self._by_family:
+            self._by_family[key] = Registry(f"{family} novelty" if family else "novelty")
+        return self._by_family[key]
+
+    def register(self, name: str, cls: type[Novelty], description: str = "") -> type[Novelty]:
+        return self._registry(cls.family).register(name, cls, description)
+
+    def unregister(self, name: str, family: str | None = None) -> None:
+        """Forget a novelty of ``family`` (of every family without one): tests, plug-in reloads."""
+        regs = [self._registry(family)] if family is not None else list(self._by_family.values())
+        for reg in regs:
+            reg._entries.pop(name.lower(), None)
+
+    def families(self) -> list[str]:
+        return [k for k in self._by_family if k != self.ANY.lower()]
+
+    def get(self, name: str, family: str | None = None) -> type[Novelty]:
+        """The novelty ``name`` of ``family`` (or of any family); a suggestion if unknown."""
+        if family is not None:
+            for reg in (self._registry(family), self._registry(None)):
+                if name in reg:
+                    return reg.get(name)
+            raise UnknownNameError(f"{family} novelty", name, self.names(family))
+        found = [reg.get(name) for reg in self._by_family.values() if name in reg]
+        if len(found) > 1:
+            owners = sorted(str(c.family) for c in found)
+            raise ValidationError(
+                f"novelty {name!r} exists in several families ({', '.join(owners)}); name the family (--env)"
+            )
+        if not found:
+            raise UnknownNameError("novelty", name, self.names())
+        return found[0]
+
+    def names(self, family: str | None = None) -> list[str]:
+        """Names of ``family``'s novelties (with the family-less ones), or of every novelty."""
+        if family is not None:
+            regs = [self._registry(family), self._registry(None)]
+        else:
+            regs = list(self._by_family.values())
+        return list(dict.fromkeys(n for reg in regs for n in reg.names()))
+
+    def description(self, name: str, family: str | None = None) -> str:
+        cls = self.get(name, family)
+        return self._registry(cls.family).description(name)
+
+    def __contains__(self, name: object) -> bool:
+        return any(name in reg for reg in self._by_family.values())
+
+    def snapshot(self) -> dict[str, dict[str, Any]]:
+        """The registry's entries, for :meth:`restore` (tests that register throw-away novelties)."""
+        return {k: dict(r._entries) for k, r in self._by_family.items()}
+
+    def restore(self, snapshot: dict[str, dict[str, Any]]) -> None:
+        for k, reg in self._by_family.items():
+            reg._entries = dict(snapshot.get(k, {}))
+
+
+NOVELTIES = NoveltyRegistry()
 
 
 def register_novelty(name: str, description: str = "", family: str | None = None):
@@ -87,48 +159,46 @@ def register_novelty(name: str, description: str = "", family: str | None = None
     def wrap(cls):
         if family is not None:
             cls.family = family
-        return NOVELTIES.class_decorator(name, description)(cls)
+        cls.name = name
+        cls.description = description or ((cls.__doc__ or "").strip().splitlines() or [""])[0]
+        return NOVELTIES.register(name, cls, cls.description)
 
     return wrap
 
 
 def family_novelties(family: str) -> list[str]:
-    """The novelties registered for ``family`` (and those for any family), in registration order."""
-    key = family.lower()
-    return [n for n in NOVELTIES.names() if (NOVELTIES.get(n).family or key).lower() == key]
+    """The novelties of ``family`` (and those for any family), in registration order."""
+    return NOVELTIES.names(family)
 
 
 def parse_novelty_spec(spec: str, family: str | None = None) -> list[type[Novelty]]:
-    """``"Obstacle+Lightoff"`` -> the registered classes; unknown names get a suggestion, and with
-    ``family`` a novelty of another family is refused."""
+    """``"Obstacle+Lightoff"`` -> the registered classes of ``family`` (or, without one, the
+    unambiguous ones); unknown names get a suggestion."""
     names = [n.strip() for n in spec.split("+")]
     if not spec.strip() or any(not n for n in names):
         raise ValidationError(f"bad novelty spec {spec!r}: names joined with '+', e.g. Obstacle+Lightoff")
-    classes = [NOVELTIES.get(n) for n in names]
+    classes = [NOVELTIES.get(n, family) for n in names]
     if len(set(classes)) != len(classes):
         raise ValidationError(f"novelty spec {spec!r} names a novelty twice")
-    if family is not None:
-        for cls in classes:
-            if cls.family is not None and cls.family.lower() != family.lower():
-                raise ValidationError(
-                    f"novelty {cls.name!r} is of the {cls.family} family, not {family}; "
-                    f"{family}'s novelties: {', '.join(family_novelties(family)) or 'none'}"
-                )
     return classes
 
 
-def make_novelties(spec: str, seed: int | None = None) -> list[Novelty]:
+def make_novelties(spec: str, seed: int | None = None, family: str | None = None) -> list[Novelty]:
     """Instantiate a spec; each novelty gets its own generator, seeded from ``seed``."""
-    seeds = np.random.SeedSequence(seed).spawn(len(parse_novelty_spec(spec))) if seed is not None else None
+    classes = parse_novelty_spec(spec, family)
+    seeds = np.random.SeedSequence(seed).spawn(len(classes)) if seed is not None else None
     return [
         cls(int(seeds[i].generate_state(1)[0]) if seeds is not None else None)
-        for i, cls in enumerate(parse_novelty_spec(spec))
+        for i, cls in enumerate(classes)
     ]
 
 
-def apply_novelties(world, spec: str, seed: int | None = None) -> list[Novelty]:
-    """Apply the novelties of ``spec`` to ``world`` in order; returns them (revert in reverse)."""
-    novelties = make_novelties(spec, seed)
+def apply_novelties(world, spec: str, seed: int | None = None, family: str | None = None) -> list[Novelty]:
+    """Apply the novelties of ``spec`` to ``world`` in order; returns them (revert in reverse).
+
+    The family is ``family`` or the world's ``family_name``; the spec's names are looked up there.
+    """
+    novelties = make_novelties(spec, seed, family or getattr(world, "family_name", None))
     for n in novelties:
         n.apply(world)
     return novelties

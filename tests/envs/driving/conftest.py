@@ -23,8 +23,13 @@ def world():
 def clean_world(world):
     """The session world with no novelty left behind and no fixed task."""
     saved = (list(world.wheel_friction), list(world.wheel_radius), list(world.obstacle_specs))
-    perception = (world.perception.pose_noise_m, world.perception.heading_noise_rad,
-                  world.perception.range_m, world.perception.dropout, world.perception.blinded)
+    perception = (
+        world.perception.pose_noise_m,
+        world.perception.heading_noise_rad,
+        world.perception.range_m,
+        world.perception.dropout,
+        world.perception.blinded,
+    )
     yield world
     world.wheel_friction, world.wheel_radius = saved[0], saved[1]
     world.obstacle_specs[:] = saved[2]

@@ -11,7 +11,9 @@ from surmount.planning import make_planner, validate_plan
 def _route_roads(world, plan):
     roads = []
     for op in plan:
-        roads += list(world.graph.edge(*(o.name for o in op.objects[:3])).roads) if op.name == "goforward" else []
+        roads += (
+            list(world.graph.edge(*(o.name for o in op.objects[:3])).roads) if op.name == "goforward" else []
+        )
     return roads
 
 

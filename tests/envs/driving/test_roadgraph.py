@@ -19,7 +19,9 @@ class _Lane:
         self.internal = turn_deg is not None
         d = self.b - self.a
         straight = math.atan2(d[1], d[0])
-        self.h0, self.h1 = (math.radians(turn_deg[0]), math.radians(turn_deg[1])) if turn_deg else (straight, straight)
+        self.h0, self.h1 = (
+            (math.radians(turn_deg[0]), math.radians(turn_deg[1])) if turn_deg else (straight, straight)
+        )
 
     def position(self, s, t):
         d = (self.b - self.a) / self.length
@@ -59,8 +61,14 @@ def test_extract_a_synthetic_t_junction():
         ("n", "w"): "left",
         ("n", "e"): "right",
     }
-    assert {(e.src, e.leave, e.dst, e.arrive) for e in graph.edges} == {("j1", "e", "s1", "e"), ("s1", "w", "j1", "w")}
-    assert graph.route("j1", "n", "s1") == [("turnright", "j1", "n", "e"), ("goforward", "j1", "s1", "e", "e")]
+    assert {(e.src, e.leave, e.dst, e.arrive) for e in graph.edges} == {
+        ("j1", "e", "s1", "e"),
+        ("s1", "w", "j1", "w"),
+    }
+    assert graph.route("j1", "n", "s1") == [
+        ("turnright", "j1", "n", "e"),
+        ("goforward", "j1", "s1", "e", "e"),
+    ]
 
 
 def test_town_has_six_junctions_of_mixed_types(world):
@@ -92,9 +100,10 @@ def test_turns_match_lane_geometry(world):
         turned = rg.DIRECTIONS.index(t.dir_out) - rg.DIRECTIONS.index(t.dir_in)
         expected = {0: "straight", 1: "left", -3: "left", -1: "right", 3: "right"}[turned]
         assert t.side == expected
-        assert abs(rg.heading_of(t.dir_in) - lane.heading_theta_at(0.0)) % (2 * math.pi) < 0.1 or abs(
-            abs(rg.heading_of(t.dir_in) - lane.heading_theta_at(0.0)) - 2 * math.pi
-        ) < 0.1
+        assert (
+            abs(rg.heading_of(t.dir_in) - lane.heading_theta_at(0.0)) % (2 * math.pi) < 0.1
+            or abs(abs(rg.heading_of(t.dir_in) - lane.heading_theta_at(0.0)) - 2 * math.pi) < 0.1
+        )
 
 
 def test_domain_and_task_round_trip_through_pddl(world):

@@ -38,8 +38,10 @@ def assets_present() -> bool:
     """True when MetaDrive will start without downloading (the stub or the real assets)."""
     root = asset_dir()
     version = root / "version.txt"
-    return version.is_file() and version.read_text().strip() == METADRIVE_VERSION and all(
-        (root / f).exists() for f in STUB_FILES
+    return (
+        version.is_file()
+        and version.read_text().strip() == METADRIVE_VERSION
+        and all((root / f).exists() for f in STUB_FILES)
     )
 
 

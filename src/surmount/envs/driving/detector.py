@@ -27,7 +27,9 @@ BLOCKED_UNIT_M = 5.0
 
 def predicate_table(graph: rg.RoadGraph) -> PredicateTable:
     """The rows of a map's detector, in vector order."""
-    rows = [PredicateRow("at", (x.name,), threshold=1.0, below=True, has_distance=True) for x in graph.locations]
+    rows = [
+        PredicateRow("at", (x.name,), threshold=1.0, below=True, has_distance=True) for x in graph.locations
+    ]
     rows += [
         PredicateRow("dir", (d,), threshold=DIR_TOLERANCE_RAD, below=True, has_distance=True)
         for d in rg.DIRECTIONS
@@ -38,7 +40,13 @@ def predicate_table(graph: rg.RoadGraph) -> PredicateTable:
         PredicateRow("aligned", threshold=0.26, below=True, has_distance=True, goal=False),
         PredicateRow("moving", threshold=0.5, below=False, has_distance=True, goal=False),
         PredicateRow(
-            "blocked", threshold=3.0, below=True, has_distance=True, maskable=True, masked_truth=False, goal=False
+            "blocked",
+            threshold=3.0,
+            below=True,
+            has_distance=True,
+            maskable=True,
+            masked_truth=False,
+            goal=False,
         ),
     ]
     return PredicateTable(rows)
@@ -61,6 +69,8 @@ class DrivingDetector(TableDetector):
         self._centres = np.array([x.centre for x in g.locations], dtype=float)
         self._radii = np.array([x.radius_m for x in g.locations], dtype=float)
         self._junction = np.array([x.kind != "i" for x in g.locations])
+        self._at_keys = [f"at({n})" for n in self._names]
+        self._dir_keys = [(f"dir({d})", rg.heading_of(d)) for d in rg.DIRECTIONS]
 
     def cache_key(self) -> object:
         return (self.world._episode, self.world.steps)
@@ -73,11 +83,11 @@ class DrivingDetector(TableDetector):
         p = w.pose()
         dist = np.hypot(self._centres[:, 0] - p.x, self._centres[:, 1] - p.y) / self._radii
         out: dict[str, tuple[bool, float]] = {
-            f"at({n})": (bool(r < 1.0), float(r)) for n, r in zip(self._names, dist, strict=True)
+            k: (r < 1.0, r) for k, r in zip(self._at_keys, dist.tolist(), strict=True)
         }
-        for d in rg.DIRECTIONS:
-            err = abs(wrap(p.heading - rg.heading_of(d)))
-            out[f"dir({d})"] = (err < DIR_TOLERANCE_RAD, err)
+        for key, h in self._dir_keys:
+            err = abs(wrap(p.heading - h))
+            out[key] = (err < DIR_TOLERANCE_RAD, err)
         can = self._can_turn(p, dist)
         out["canturn"] = (can, float(can))
         offset, heading_err = lane_errors(w, p)

@@ -148,10 +148,16 @@ def scripted_library(settings: DriveSettings = PRE_NOVELTY, tag: str = "scripted
 
 
 ORACLE_SETTINGS: dict[str, DriveSettings] = {
-    "Ice": replace(PRE_NOVELTY, cruise_mps=8.0, approach_mps=4.0, approach_m=40.0, turn_mps=3.5, speed_gain=0.25),
-    "TireRain": replace(PRE_NOVELTY, cruise_mps=7.0, approach_mps=4.0, approach_m=40.0, turn_mps=4.0, speed_gain=0.3),
+    "Ice": replace(
+        PRE_NOVELTY, cruise_mps=8.0, approach_mps=4.0, approach_m=40.0, turn_mps=3.5, speed_gain=0.25
+    ),
+    "TireRain": replace(
+        PRE_NOVELTY, cruise_mps=7.0, approach_mps=4.0, approach_m=40.0, turn_mps=4.0, speed_gain=0.3
+    ),
     "Obstacle": replace(PRE_NOVELTY, avoid_obstacles=True),
-    "Mist": replace(PRE_NOVELTY, cruise_mps=6.0, approach_mps=5.0, turn_mps=5.0, avoid_obstacles=True, avoid_mps=3.0),
+    "Mist": replace(
+        PRE_NOVELTY, cruise_mps=6.0, approach_mps=5.0, turn_mps=5.0, avoid_obstacles=True, avoid_mps=3.0
+    ),
 }
 
 

@@ -35,7 +35,10 @@ reset at l2 facing e (§7.4); full-task ids draw a start/goal pair per episode."
 
 def _gym_ids() -> dict[str, tuple[dict[str, Any], str]]:
     ids: dict[str, tuple[dict[str, Any], str]] = {
-        "surmount/Driving-v0": ({}, "drive from a random start junction to a random goal junction (sparse reward)"),
+        "surmount/Driving-v0": (
+            {},
+            "drive from a random start junction to a random goal junction (sparse reward)",
+        ),
         "surmount/Driving-GoForward-v0": (
             {"operator": "goforward", "config": dict(OPERATOR_TASK)},
             "the goforward operator's MDP on the s4→j3→s3 eastbound route",
@@ -44,7 +47,11 @@ def _gym_ids() -> dict[str, tuple[dict[str, Any], str]]:
     for spec, text in NOVELTY_TEXT.items():
         tag = spec.replace("+", "")
         ids[f"surmount/Driving-{tag}-v0"] = ({"novelty": spec}, f"the full task with {spec}: {text}")
-    return {k: ({"env": NAME, **kw}, text) for k, (kw, text) in ids.items()}
+    # seeded episodes repeat exactly only with MetaDrive's own reset (check_env asks for that)
+    return {
+        k: ({"env": NAME, **kw, "config": {**kw.get("config", {}), "exact_reset": True}}, text)
+        for k, (kw, text) in ids.items()
+    }
 
 
 def _make_world(config, seed: int | None = None):

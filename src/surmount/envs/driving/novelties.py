@@ -12,7 +12,7 @@ operator's dynamics change: a new control executor).
 
 from __future__ import annotations
 
-from surmount.envs.driving.world import ObstacleSpec
+from surmount.envs.driving.sim import ObstacleSpec
 from surmount.errors import ValidationError
 from surmount.novelties.base import Novelty, register_novelty
 
@@ -24,13 +24,7 @@ another family also uses (Pick&Place's Obstacle) cannot be confused with this on
 
 def _register(name: str, description: str):
     def wrap(cls: type[Novelty]) -> type[Novelty]:
-        try:
-            register_novelty(name, description, family=FAMILY)(cls)
-        except ValidationError:
-            # The registry is keyed by name alone; until it is keyed by (family, name) a name
-            # another family holds is registered family-qualified.
-            register_novelty(f"{FAMILY}{name}", description, family=FAMILY)(cls)
-            cls.name = name
+        register_novelty(name, description, family=FAMILY)(cls)  # keyed by (family, name)
         DRIVING_NOVELTIES[name] = cls
         return cls
 
@@ -56,7 +50,9 @@ class Ice(Novelty):
         world.apply_wheels()
 
 
-@_register("TireRain", "a deflated tyre in the rain: one wheel's grip and radius cut, wet road, noisy perception")
+@_register(
+    "TireRain", "a deflated tyre in the rain: one wheel's grip and radius cut, wet road, noisy perception"
+)
 class TireRain(Novelty):
     """A flooded road (friction x0.28 on every wheel); one wheel, drawn at random, keeps 20 % of that
     grip and loses 20 % of its radius; the perceived pose gets Gaussian noise (0.3 m, 0.04 rad)."""
@@ -72,8 +68,12 @@ class TireRain(Novelty):
 
     def _apply(self, world) -> None:
         self.wheel = int(self.rng.integers(4))
-        self._saved = (list(world.wheel_friction), list(world.wheel_radius), world.perception.pose_noise_m,
-                       world.perception.heading_noise_rad)
+        self._saved = (
+            list(world.wheel_friction),
+            list(world.wheel_radius),
+            world.perception.pose_noise_m,
+            world.perception.heading_noise_rad,
+        )
         friction = [mu * self.WET for mu in world.wheel_friction]
         friction[self.wheel] *= self.TIRE_GRIP
         radius = list(world.wheel_radius)
@@ -151,7 +151,8 @@ def make_driving_novelties(spec: str, seed: int | None = None) -> list[Novelty]:
             raise UnknownNameError("driving novelty", n, DRIVING_NOVELTIES)
     seeds = np.random.SeedSequence(seed).spawn(len(names)) if seed is not None else [None] * len(names)
     return [
-        by_key[n.lower()](None if s is None else int(s.generate_state(1)[0])) for n, s in zip(names, seeds, strict=True)
+        by_key[n.lower()](None if s is None else int(s.generate_state(1)[0]))
+        for n, s in zip(names, seeds, strict=True)
     ]
 
 

@@ -35,17 +35,19 @@ def top_down(world, title: str | None = None, size_px: int = 900) -> np.ndarray:
     from matplotlib import pyplot as plt
     from matplotlib.patches import Circle, Polygon
 
-    from surmount.envs.driving.world import _is_internal
+    from surmount.envs.driving.sim import is_internal
 
     fig, ax = plt.subplots(figsize=(size_px / 100, size_px / 100), dpi=100)
     for lanes in world.roads.values():
         for lane in lanes:
-            colour = "#c9c9c9" if _is_internal(lane) else "#8a8a8a"
+            colour = "#c9c9c9" if is_internal(lane) else "#8a8a8a"
             ax.add_patch(Polygon(_lane_polygon(lane), closed=True, facecolor=colour, edgecolor="none"))
     for loc in world.graph.locations:
         colour = {"x": "#1f77b4", "t": "#2ca02c", "i": "#9467bd"}[loc.kind]
         ax.add_patch(Circle(loc.centre, loc.radius_m, fill=False, edgecolor=colour, linestyle="--", lw=1))
-        ax.text(*loc.centre, f"{loc.name}\n{loc.kind.upper()}", ha="center", va="center", fontsize=8, color=colour)
+        ax.text(
+            *loc.centre, f"{loc.name}\n{loc.kind.upper()}", ha="center", va="center", fontsize=8, color=colour
+        )
     if world.reference is not None:
         pts = world.reference.points
         ax.plot(pts[:, 0], pts[:, 1], color="#ff7f0e", lw=1.5)

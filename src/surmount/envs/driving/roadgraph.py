@@ -243,7 +243,9 @@ def extract(
         e = _walk(name, d, k[1], roads, streets, entry_of, straight_of, (k,))
         if e is not None:
             edges.append(e)
-    return RoadGraph(tuple(locations), tuple(sorted(set(edges), key=_edge_key)), tuple(turns), approaches, straight_roads)
+    return RoadGraph(
+        tuple(locations), tuple(sorted(set(edges), key=_edge_key)), tuple(turns), approaches, straight_roads
+    )
 
 
 def _edge_key(e: Edge) -> tuple:
@@ -297,7 +299,10 @@ def _centre(group: Iterable[RoadKey], roads) -> tuple[float, float]:
     for k in group:
         lane = roads[k][0]
         pts += [lane.position(0.0, 0.0), lane.position(lane.length, 0.0)]
-    return (round(float(sum(p[0] for p in pts) / len(pts)), 3), round(float(sum(p[1] for p in pts) / len(pts)), 3))
+    return (
+        round(float(sum(p[0] for p in pts) / len(pts)), 3),
+        round(float(sum(p[1] for p in pts) / len(pts)), 3),
+    )
 
 
 # ---------------------------------------------------------------------------------- PDDL

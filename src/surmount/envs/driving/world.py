@@ -20,12 +20,17 @@ from typing import Any
 import numpy as np
 
 from surmount.envs.driving import roadgraph as rg
-from surmount.envs.driving.assets import require_assets
+from surmount.envs.driving.sim import (
+    DRIVING_LANE,
+    ObstacleSpec,
+    Path,
+    Perception,
+    Pose,
+    make_metadrive_env,
+    road_graph_of,
+)
 from surmount.errors import ValidationError
 from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
-
-DRIVING_LANE = -1
-"""Scripted executors keep to the outer (right-hand) lane; obstacles are put in it."""
 
 
 @dataclass(frozen=True)
@@ -54,6 +59,10 @@ class DrivingConfig:
     """MetaDrive's nominal tyre friction (Bullet ``frictionSlip``)."""
     perception_range_m: float = 50.0
     """How far the obstacle sensor sees."""
+    exact_reset: bool = False
+    """Reset MetaDrive itself at every episode (about 0.1 s) instead of teleporting the car (about
+    1 ms): a teleport leaves Bullet's sub-step time accumulator behind, so a seeded episode
+    repeats only to about 0.1 mm; the Gymnasium ids reset exactly."""
     tasks_through_obstacles: bool = True
     """With an obstacle in the scene, draw only tasks whose route passes it (as the original
     reset at the obstacle's road, §7.4)."""
@@ -72,113 +81,6 @@ class DrivingConfig:
                 raise ValidationError(f"{name} must be one of {rg.DIRECTIONS}, got {value!r}")
 
 
-@dataclass(frozen=True)
-class Pose:
-    """What a controller reads of the car: position (m), heading (rad), speed (m/s)."""
-
-    x: float
-    y: float
-    heading: float
-    speed: float
-
-    @property
-    def xy(self) -> np.ndarray:
-        return np.array([self.x, self.y])
-
-
-@dataclass(frozen=True)
-class ObstacleSpec:
-    """A static vehicle in lane ``lane`` of an edge's road ``road_index``, ``s_fraction`` along it."""
-
-    edge: tuple[str, str, str]
-    """(from, to, leaving direction) of the road-graph edge."""
-    road_index: int = -1
-    s_fraction: float = 0.5
-    lane: int = DRIVING_LANE
-
-
-@dataclass
-class Perception:
-    """Sensor settings that novelties change (rain noise, mist range and dropout)."""
-
-    pose_noise_m: float = 0.0
-    heading_noise_rad: float = 0.0
-    range_m: float = 50.0
-    dropout: float = 0.0
-    blinded: bool = False
-    """Mist: the obstacle rows of the detector read "nothing there"."""
-
-
-@dataclass
-class Path:
-    """A polyline (1 m spacing) along the lane an operator follows, with arc length."""
-
-    points: np.ndarray
-    s: np.ndarray
-    headings: np.ndarray
-
-    def project(self, xy: np.ndarray) -> tuple[int, float]:
-        """Index of the nearest point and the distance to it."""
-        d = np.hypot(self.points[:, 0] - xy[0], self.points[:, 1] - xy[1])
-        i = int(np.argmin(d))
-        return i, float(d[i])
-
-    @property
-    def length(self) -> float:
-        return float(self.s[-1])
-
-
-def make_metadrive_env(config: DrivingConfig):
-    """The raw MetaDriveEnv of ``config`` (state-only, no traffic, no termination)."""
-    require_assets()
-    from metadrive.envs.metadrive_env import MetaDriveEnv
-
-    return MetaDriveEnv(
-        dict(
-            use_render=False,
-            traffic_density=0.0,
-            num_scenarios=1,
-            start_seed=config.map_seed,
-            log_level=50,
-            out_of_road_done=False,
-            crash_vehicle_done=False,
-            crash_object_done=False,
-            horizon=None,
-            decision_repeat=config.decision_repeat,
-            map_config=dict(
-                type="block_sequence",
-                config=config.map,
-                lane_num=config.lane_num,
-                lane_width=config.lane_width_m,
-            ),
-            vehicle_config=dict(
-                lidar=dict(num_lasers=0, distance=50),
-                show_navi_mark=False,
-            ),
-        )
-    )
-
-
-def _is_internal(lane) -> bool:
-    return str(lane.metadrive_type) == "LANE_SURFACE_UNSTRUCTURE"
-
-
-def road_graph_of(env, config: DrivingConfig) -> rg.RoadGraph:
-    """The road graph of the MetaDrive map, from its road network and its straight blocks."""
-    m = env.engine.current_map
-    straight = []
-    for block in m.blocks:
-        if block.ID != "S":
-            continue
-        keys = [(f, t) for f, tos in block.block_network.graph.items() for t in tos]
-        fwd = [k for k in keys if not k[0].startswith("-")]
-        back = [k for k in keys if k[0].startswith("-")]
-        straight.append((fwd[0], back[0]))
-    return rg.extract(
-        m.road_network.graph, _is_internal, straight, config.junction_radius_m, config.straight_radius_m
-    )
-
-
 _LAST_GRAPH: list[rg.RoadGraph] = []
 
 
@@ -194,6 +96,8 @@ class DrivingWorld:
     rain) and follow :meth:`operator_path`; the planner sees only :meth:`detect`.
     """
 
+    family_name = "Driving"
+
     def __init__(self, config: DrivingConfig | None = None, seed: int | None = None):
         from surmount.envs.driving.detector import DrivingDetector
 
@@ -204,7 +108,9 @@ class DrivingWorld:
         self.graph = road_graph_of(self.env, self.config)
         _LAST_GRAPH[:] = [self.graph]
         self.roads = {
-            (f, t): lanes for f, tos in self.env.engine.current_map.road_network.graph.items() for t, lanes in tos.items()
+            (f, t): lanes
+            for f, tos in self.env.engine.current_map.road_network.graph.items()
+            for t, lanes in tos.items()
         }
         self.static_facts = rg.static_facts(self.graph)
         self._states: dict[tuple[bool, ...], State] = {}
@@ -223,6 +129,7 @@ class DrivingWorld:
         self._episode = 0
         self.rng = np.random.default_rng(seed)
         self._fixed: tuple[str | None, str | None, str | None] | None = None
+        self.exact_reset = self.config.exact_reset
         self._pose_key: tuple | None = None
         self._pose: Pose | None = None
         self._projection_key: tuple | None = None
@@ -244,6 +151,10 @@ class DrivingWorld:
             self.rng = np.random.default_rng(seed)
         self.start, self.start_dir, self.goal = self._draw_task()
         self.task = rg.make_task(self.graph, self.start, self.start_dir, self.goal)
+        if self.exact_reset:
+            self._clear_obstacles()
+            self.env.reset()
+            self._vehicle = self.env.agent
         self._place_car()
         self.respawn_obstacles()
         self.reference, self.target_speed = None, 0.0
@@ -444,7 +355,11 @@ class DrivingWorld:
         loc = self.graph.location(dst)
         if loc.kind == "i":
             # an edge from a straight-through location starts with its own road, already driven
-            nxt = [e.roads[1] for e in self.graph.edges if e.src == dst and e.leave == arrive and len(e.roads) > 1]
+            nxt = [
+                e.roads[1]
+                for e in self.graph.edges
+                if e.src == dst and e.leave == arrive and len(e.roads) > 1
+            ]
             return tuple(nxt[:1])
         # keep looking ahead into the junction: its straight road, else any road from the approach
         entering = [t for t in self.graph.turns if t.location == dst and t.dir_in == arrive]
@@ -463,7 +378,9 @@ class DrivingWorld:
             if goal.name != s and g.route(s, d, goal.name) is not None
         ]
 
-    def fix_task(self, start: str | None = None, start_dir: str | None = None, goal: str | None = None) -> None:
+    def fix_task(
+        self, start: str | None = None, start_dir: str | None = None, goal: str | None = None
+    ) -> None:
         """Drive every following episode from ``start`` to ``goal`` (None: draw them again);
         the same as the config's ``start``/``start_dir``/``goal``, for a world already built."""
         if (start is None) != (goal is None):
@@ -504,11 +421,22 @@ class DrivingWorld:
             lane, s = lanes[-1], lanes[-1].length - 6.0
         v = self.vehicle
         heading = float(lane.heading_theta_at(s))
-        v.set_position(lane.position(s, 0.0))
+        v.set_pitch(0.0)
+        v.set_roll(0.0)
+        v.set_position(lane.position(s, 0.0), height=v.HEIGHT / 2)
         v.set_heading_theta(heading)
         v.set_velocity([math.cos(heading), math.sin(heading)], 0.0)
         v.body.setAngularVelocity(_vec3(0.0, 0.0, 0.0))
         v.set_steering(0.0)
+        # A teleport keeps Bullet's per-wheel state; zero it so that a seeded reset is exact.
+        v.system.resetSuspension()
+        for i, w in enumerate(v.wheels):
+            w.setRotation(0.0)
+            w.setDeltaRotation(0.0)
+            w.setSuspensionRelativeVelocity(0.0)
+            w.setSkidInfo(1.0)
+            v.system.applyEngineForce(0.0, i)
+            v.system.setBrake(0.0, i)
         v.crash_vehicle = v.crash_object = v.crash_building = False
         self.apply_wheels()
 
@@ -520,9 +448,7 @@ class DrivingWorld:
 
     def respawn_obstacles(self) -> None:
         """Put the obstacles of :attr:`obstacle_specs` into the scene (after a novelty changed them)."""
-        if self._obstacles:
-            self.env.engine.clear_objects([o.id for o in self._obstacles], force_destroy=True)
-            self._obstacles = []
+        self._clear_obstacles()
         xy, headings = [], []
         for spec in self.obstacle_specs:
             edge = self.graph.edge(*spec.edge)
@@ -534,6 +460,11 @@ class DrivingWorld:
             headings.append(float(lane.heading_theta_at(s)))
         self._obstacle_xy = np.asarray(xy, dtype=float).reshape(-1, 2)
         self.obstacle_headings = headings
+
+    def _clear_obstacles(self) -> None:
+        if self._obstacles:
+            self.env.engine.clear_objects([o.id for o in self._obstacles], force_destroy=True)
+            self._obstacles = []
 
     def _spawn_vehicle(self, lane, s: float):
         from metadrive.component.vehicle.vehicle_type import StaticDefaultVehicle

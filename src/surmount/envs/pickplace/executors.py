@@ -119,7 +119,9 @@ class MovePolicy:
                 self._vias.pop(0)
                 self.t = 0
             else:
-                return goto(s.eef, np.array([*self._vias[0], self.transport_z]), self.gripper, max_speed=MAX_SPEED)
+                return goto(
+                    s.eef, np.array([*self._vias[0], self.transport_z]), self.gripper, max_speed=MAX_SPEED
+                )
         if self.phase == "transport":
             if np.linalg.norm(s.eef[:2] - above[:2]) < 0.01:
                 self.phase, self.t = "descend", 0

@@ -7,13 +7,17 @@ from typing import Any
 import numpy as np
 
 from surmount.envs.family import CliOption, EnvFamily, ParametrisedExecutor, RewardConstants
+from surmount.envs.pickplace.world import CAMERAS, ROBOTS
 from surmount.symbolic.structs import GroundOperator, State
 
 NAME = "PickPlaceCan"
 DESCRIPTION = "RoboSuite Pick&Place Can, Kinova3 + OSC_POSITION, scripted pick/move/drop executors"
 NOVELTY_ORDER = ("Hole", "Elevated", "Obstacle", "Door", "Lightoff")
 """The paper's sequence (prior-work-notes §5.5) and the column order of its Table I."""
-CAMERAS = ("frontview", "agentview", "birdview", "sideview")
+CLI_OPTIONS = (
+    CliOption("robot", ROBOTS, "robosuite arm with a parallel gripper (default Kinova3)"),
+    CliOption("camera", CAMERAS, "robosuite camera for images (default agentview)"),
+)
 
 _NOVELTY_TEXT = {
     "Hole": "a plate with a hole over the drop bin",
@@ -107,7 +111,7 @@ def _env_success(world, operator: GroundOperator, state: State) -> bool | None:
 def make_family() -> EnvFamily:
     from surmount.envs.pickplace.detector import TABLE
     from surmount.envs.pickplace.executors import MOVE_PARAMETERS, parametrised_move
-    from surmount.envs.pickplace.world import ROBOTS, PickPlaceConfig
+    from surmount.envs.pickplace.world import PickPlaceConfig
 
     return EnvFamily(
         name=NAME,
@@ -122,10 +126,7 @@ def make_family() -> EnvFamily:
         rewards=RewardConstants(1000.0, -1.0),
         novelty_order=NOVELTY_ORDER,
         gym_ids=_gym_ids(),
-        cli_options=(
-            CliOption("robot", ROBOTS, "robosuite arm with a parallel gripper (default Kinova3)"),
-            CliOption("camera", CAMERAS, "robosuite camera for images (default agentview)"),
-        ),
+        cli_options=CLI_OPTIONS,
         raw_goal=_raw_goal,
         raw_goal_radius=0.15,
         env_success=_env_success,

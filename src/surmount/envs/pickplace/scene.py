@@ -172,7 +172,8 @@ class SurmountPickPlace(PickPlace):
 
     def rebuild(self) -> dict:
         """Recompile the model (after ``model_editors`` changed) and reset; returns the observation."""
-        hard, self.hard_reset = self.hard_reset, True
+        hard: bool = self.hard_reset  # type: ignore[has-type]
+        self.hard_reset = True
         try:
             return self.reset()
         finally:

@@ -23,6 +23,7 @@ PACKAGE_DIR = Path(__file__).parent
 DOMAIN_FILE = PACKAGE_DIR / "domain.pddl"
 PROBLEM_FILE = PACKAGE_DIR / "problem.pddl"
 ROBOTS = ("Kinova3", "Panda", "Sawyer", "IIWA", "UR5e", "Jaco")
+CAMERAS = ("frontview", "agentview", "birdview", "sideview")
 STEPPERS = ("robosuite", "fast")
 
 
@@ -44,9 +45,10 @@ class PickPlaceConfig:
     """Create the offscreen renderer (needed for images and videos only)."""
     camera: str = "agentview"
     image_size: tuple[int, int] = (512, 512)
-    step: str = "robosuite"
-    """Who steps the physics: ``robosuite`` (its ``env.step``, the reference) or ``fast`` (the same
-    OSC control law in vectorised numpy, :mod:`surmount.envs.pickplace.fast_step`)."""
+    step: str = "fast"
+    """Who steps the physics: ``fast`` (default: the same OSC control law and substeps on MuJoCo's
+    own functions, :mod:`surmount.envs.pickplace.fast_step`; bit-identical to robosuite's step on
+    the equivalence benchmark, about 2x faster) or ``robosuite`` (its ``env.step``, the reference)."""
 
     def __post_init__(self) -> None:
         if self.robot not in ROBOTS:
@@ -55,6 +57,10 @@ class PickPlaceConfig:
             raise UnknownNameError("robot", self.robot, ROBOTS)
         if self.controller not in ("OSC_POSITION", "OSC_POSE"):
             raise ValidationError(f"controller must be OSC_POSITION or OSC_POSE, got {self.controller!r}")
+        if self.camera not in CAMERAS:
+            from surmount.errors import UnknownNameError
+
+            raise UnknownNameError("camera", self.camera, CAMERAS)
         if self.step not in STEPPERS:
             from surmount.errors import UnknownNameError
 
@@ -118,6 +124,8 @@ class PickPlaceWorld:
     ``self.env``; scripted executors read privileged positions through :attr:`env` as a real
     robot's controllers read proprioception, while the planner sees only :meth:`detect`.
     """
+
+    family_name = "PickPlaceCan"
 
     def __init__(self, config: PickPlaceConfig | None = None, layout=None, seed: int | None = None):
         if config is not None and config.render:

@@ -82,7 +82,7 @@ class GoalSetWrapper(gym.Wrapper):
 
     def reset(self, **kwargs):
         obs, info = self.env.reset(**kwargs)
-        core = self.env.unwrapped
+        core: Any = self.env.unwrapped
         if not self.goals:
             # The operator's effects are known once the first reset has reached the operator.
             self.goals = [core.default_goal()]
@@ -100,7 +100,7 @@ class GoalSetWrapper(gym.Wrapper):
         return obs, reward, terminated, truncated, info
 
     def _observe_state(self) -> None:
-        core = self.env.unwrapped
+        core: Any = self.env.unwrapped
         state = core.world.detect()
         if state == self._prev:
             return
@@ -135,7 +135,8 @@ class GoalSetWrapper(gym.Wrapper):
         self._keys = {g.tobytes() for g in self.goals}
         self.seen = {state_from_literals(lits, task) for lits in d["seen"]}
         self.planner_calls = d["planner_calls"]
-        self.env.unwrapped.set_goals(self.goals)
+        core: Any = self.env.unwrapped
+        core.set_goals(self.goals)
 
 
 def _goal_set(env, agent: SB3Agent) -> GoalSetWrapper:

@@ -26,11 +26,20 @@ from surmount.errors import ValidationError
 from surmount.experiments.checkpoint import load_buffer, load_rng, save_buffer, save_rng
 from surmount.learning.agents.base import AdaptationAgent, AdaptContext, StepCallback, register_agent
 
+ALGORITHMS = ("sac", "crossq")
+
 
 @dataclass(frozen=True)
 class SACConfig:
-    """SB3 SAC hyper-parameters; defaults are the paper's (§10)."""
+    """SB3 SAC hyper-parameters; defaults are the paper's (§10).
 
+    The update-to-data ratio is ``gradient_steps / train_freq`` (one update per step by default).
+    """
+
+    algorithm: str = "sac"
+    """``sac`` (SB3's SAC, the paper's) or ``crossq`` (sb3-contrib's CrossQ: no target networks,
+    batch renormalisation; flat observations only: sb3-contrib 2.9.2 has no Dict-observation
+    CrossQ policy, so goal-conditioned agents keep SAC)."""
     learning_rate: float = 3e-4
     buffer_size: int = 1_000_000
     learning_starts: int = 10_000
@@ -49,6 +58,10 @@ class SACConfig:
     """The sparse reward of every other step (None: the family's, -1)."""
 
     def __post_init__(self) -> None:
+        if self.algorithm not in ALGORITHMS:
+            from surmount.errors import UnknownNameError
+
+            raise UnknownNameError("algorithm", self.algorithm, ALGORITHMS)
         if self.learning_starts < 0 or self.buffer_size <= 0 or self.batch_size <= 0:
             raise ValidationError("learning_starts >= 0, buffer_size > 0 and batch_size > 0 are required")
         if not self.net_arch or any(n <= 0 for n in self.net_arch):
@@ -140,13 +153,14 @@ class SB3Agent(AdaptationAgent):
             buffer_size=c.buffer_size,
             learning_starts=c.learning_starts,
             batch_size=c.batch_size,
-            tau=c.tau,
             gamma=c.gamma,
             train_freq=c.train_freq,
             gradient_steps=c.gradient_steps,
             ent_coef=c.ent_coef,
             policy_kwargs={"net_arch": list(c.net_arch)},
         )
+        if c.algorithm == "sac":
+            kw["tau"] = c.tau  # CrossQ has no target networks
         if self.recipe.her:
             from stable_baselines3 import HerReplayBuffer
 
@@ -163,14 +177,17 @@ class SB3Agent(AdaptationAgent):
 
     def setup(self) -> None:
         import torch
-        from stable_baselines3 import SAC
         from stable_baselines3.common.monitor import Monitor
 
         torch.set_num_threads(1)
+        if self.config.algorithm == "crossq" and self._policy_name != "MlpPolicy":
+            raise ValidationError(
+                f"agent {self.name!r} has goal (Dict) observations, which sb3-contrib's CrossQ does not take; use algorithm=sac"
+            )
         top = self.make_env()
         self.core = top.unwrapped
         self.env = Monitor(top)
-        self.model = SAC(
+        self.model = algorithm_class(self.config.algorithm)(
             self._policy_name,
             self.env,
             seed=self.context.seed,
@@ -193,8 +210,9 @@ class SB3Agent(AdaptationAgent):
                 f"cannot warm start from {executor.name!r}: its policy has another architecture"
             )
         self.model.policy.load_state_dict(theirs)
-        # The target critic starts from the transferred critic, as after a fresh initialisation.
-        self.model.critic_target.load_state_dict(self.model.critic.state_dict())
+        if hasattr(self.model, "critic_target"):
+            # The target critic starts from the transferred critic, as after a fresh initialisation.
+            self.model.critic_target.load_state_dict(self.model.critic.state_dict())
 
     # ------------------------------------------------------------------ learning
 
@@ -320,7 +338,11 @@ class SB3Agent(AdaptationAgent):
                 state_from_literals(pos, task).atoms, state_from_literals(neg, task).atoms
             )
         goals = cls._spec_for(cls.recipe.observation, config).goals
-        policy_cls = SACPolicy if goals == "none" else MultiInputPolicy
+        policy_cls: Any = SACPolicy if goals == "none" else MultiInputPolicy
+        if config.algorithm == "crossq":
+            from sb3_contrib.crossq.policies import CrossQPolicy
+
+            policy_cls = CrossQPolicy
         model = policy_cls.load(str(Path(path) / "policy.pth"), device="cpu")
         return cls._executor(
             name or f"{op.name}/{cls.name}/{meta['novelty']}",
@@ -342,9 +364,8 @@ class SB3Agent(AdaptationAgent):
         save_rng(path / "rng.npz", {"action_space": self.model.action_space, "env": self.core})
 
     def load(self, path: Path) -> None:
-        from stable_baselines3 import SAC
-
-        self.model = SAC.load(path / "model.zip", env=self.env, device="cpu", **self._load_kwargs())
+        cls = algorithm_class(self.config.algorithm)
+        self.model = cls.load(path / "model.zip", env=self.env, device="cpu", **self._load_kwargs())
         # SB3's load re-seeds the environment for its next reset; an uninterrupted run has no such
         # pending seed, so drop it (the generator states are restored below).
         vec = self.model.get_env()
@@ -358,6 +379,17 @@ class SB3Agent(AdaptationAgent):
     def close(self) -> None:
         if self.env is not None:
             self.env.close()
+
+
+def algorithm_class(name: str) -> Any:
+    """The SB3 algorithm class of ``SACConfig.algorithm``."""
+    if name == "crossq":
+        from sb3_contrib import CrossQ
+
+        return CrossQ
+    from stable_baselines3 import SAC
+
+    return SAC
 
 
 def sb3_agent(name: str, description: str, recipe: Recipe, config: type = SACConfig, base: type = SB3Agent):

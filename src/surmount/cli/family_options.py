@@ -1,0 +1,37 @@
+"""Simulator options that families offer on the command line (``--robot``, ``--camera``, ...).
+
+Each registered family declares :class:`~surmount.envs.family.CliOption` s: fields of its config
+dataclass. The CLI adds one ``--FIELD`` flag for every field any family declares; the value goes to
+the run's ``world`` settings, where the family's config validates it (an unknown robot: one line,
+exit 2). Nothing here names a family.
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+
+def _options() -> dict[str, str]:
+    from surmount.envs.family import family_cli_options, family_names
+
+    out: dict[str, str] = {}
+    for name in family_names():
+        for opt in family_cli_options(name):
+            choices = f" ({', '.join(opt.choices)})" if opt.choices else ""
+            out.setdefault(opt.field, f"{name}: {opt.help}{choices}")
+    return out
+
+
+def add_family_options(parser: argparse.ArgumentParser) -> None:
+    """One ``--FIELD`` flag per option a registered family offers."""
+    for field, text in _options().items():
+        flag = field.replace("_", "-")
+        parser.add_argument(
+            f"--{flag}", dest=f"world_{field}", metavar=field.upper(), default=None, help=text
+        )
+
+
+def world_overrides(args: argparse.Namespace) -> dict[str, Any]:
+    """The family options given on the command line, as ``world`` settings."""
+    return {k[len("world_") :]: v for k, v in vars(args).items() if k.startswith("world_") and v is not None}

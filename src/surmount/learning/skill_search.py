@@ -1,0 +1,110 @@
+"""Skill-parameter search (issue 11, stage 2): the same plan, a different motion.
+
+A family exposes its scripted executor of an operator with parameters
+(:class:`~surmount.envs.family.ParametrisedExecutor`: Pick&Place's *move* has its transport height,
+two via-points on the workspace's 0.05 m grid or at a known area, and a release offset). The search
+asks Optuna's TPE sampler (a maintained black-box optimiser) for one parameter set per episode of
+the operator MDP and tells it the episode's fitness (:func:`fitness`): 1 when β held, otherwise
+minus the unmet literals of β and the detector's distances to its positive atoms.
+
+Optuna's trials are data (parameters and values), so a run saves them as JSON and a resumed search
+re-adds them (the sampler's own random state is not restored: a resumed search differs from an
+uninterrupted one after the resume point, which only affects which parameters are tried next).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from surmount.envs.family import ParametrisedExecutor, SkillParameter
+from surmount.symbolic.structs import Atom, Conjunction
+
+MAX_DISTANCE_TERM = 1.0
+"""A distance counts at most this much (a blinded detector's placeholder distances are large)."""
+
+
+def fitness(world: Any, beta: Conjunction[Atom], succeeded: bool) -> float:
+    """1.0 on success; else −(unmet literals of β) − Σ the detector's distances to β's positive atoms."""
+    if succeeded:
+        return 1.0
+    unmet = beta.unsatisfied(world.detect())
+    value = -float(len(unmet))
+    detector = getattr(world, "detector", None)
+    if detector is not None and hasattr(detector, "key_of"):
+        vector = world.goal_vector()
+        for atom in unmet.positive:
+            key = detector.key_of.get(atom)
+            if key is not None:
+                value -= min(float(vector[detector.table.index(key)]), MAX_DISTANCE_TERM)
+    return value
+
+
+def _distribution(p: SkillParameter):
+    import optuna
+
+    if p.choices:
+        return optuna.distributions.CategoricalDistribution(p.choices)
+    return optuna.distributions.FloatDistribution(p.low, p.high, step=p.step or None)
+
+
+class SkillSearch:
+    """Optuna ask/tell over one :class:`ParametrisedExecutor`'s parameters (see the module doc)."""
+
+    def __init__(self, spec: ParametrisedExecutor, seed: int, startup_trials: int = 5):
+        import optuna
+
+        optuna.logging.set_verbosity(optuna.logging.WARNING)
+        self.spec = spec
+        sampler = optuna.samplers.TPESampler(seed=seed, n_startup_trials=startup_trials, multivariate=True)
+        self.study = optuna.create_study(direction="maximize", sampler=sampler)
+        self._trial: Any = None
+        self.history: list[tuple[dict[str, Any], float]] = []
+
+    def ask(self) -> dict[str, Any]:
+        """The next parameters to try (inactive ones at their defaults)."""
+        self._trial = self.study.ask()
+        params: dict[str, Any] = {}
+        for p in self.spec.parameters:
+            if p.active_if is not None and params.get(p.active_if[0]) != p.active_if[1]:
+                params[p.name] = p.default
+            elif p.choices:
+                params[p.name] = self._trial.suggest_categorical(p.name, list(p.choices))
+            else:
+                params[p.name] = self._trial.suggest_float(p.name, p.low, p.high, step=p.step or None)
+        return params
+
+    def tell(self, params: Mapping[str, Any], value: float) -> None:
+        if self._trial is not None:
+            self.study.tell(self._trial, value)
+            self._trial = None
+        self.history.append((dict(params), float(value)))
+
+    def best(self) -> tuple[dict[str, Any], float] | None:
+        return max(self.history, key=lambda h: h[1]) if self.history else None
+
+    def restore(self, history: list[tuple[dict[str, Any], float]]) -> None:
+        """Re-add saved trials (``history`` as :attr:`history` holds it)."""
+        import optuna
+
+        dists = {p.name: _distribution(p) for p in self.spec.parameters}
+        for params, value in history:
+            active = {k: v for k, v in params.items() if self._active(k, params)}
+            trial = optuna.trial.create_trial(
+                params=active, distributions={k: dists[k] for k in active}, value=value
+            )
+            self.study.add_trial(trial)
+            self.history.append((dict(params), float(value)))
+
+    def _active(self, name: str, params: Mapping[str, Any]) -> bool:
+        p = next(q for q in self.spec.parameters if q.name == name)
+        return p.active_if is None or params.get(p.active_if[0]) == p.active_if[1]
+
+
+def as_json(params: Mapping[str, Any]) -> dict[str, Any]:
+    """Parameters with numpy scalars as plain numbers, rounded to 6 decimals (for JSON)."""
+    out = {k: (v.item() if isinstance(v, np.generic) else v) for k, v in params.items()}
+    # grid values as written (0.35, not 0.35000000000000003)
+    return {k: round(v, 6) if isinstance(v, float) else v for k, v in out.items()}

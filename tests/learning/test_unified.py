@@ -1,0 +1,148 @@
+"""The unified agent (issue 11) on the fast test family: discovery under Gate (local), the search
+under Pillar (global), the random-name test, the run summary, and a saved repair that reloads."""
+
+from __future__ import annotations
+
+import json
+import uuid
+
+import pytest
+
+from surmount.experiments.harness import AdaptConfig, run_adaptation
+from surmount.novelties import NOVELTIES, register_novelty
+from tests.families.pointrooms import Gate, Pillar, register
+
+register()
+
+
+def _run(tmp_path, novelty: str, max_steps: int = 3000, seed: int = 0) -> dict:
+    cfg = AdaptConfig(
+        env="PointRooms",
+        novelty=novelty,
+        agent="unified",
+        seed=seed,
+        max_steps=max_steps,
+        eval_every=200,
+        eval_episodes=5,
+    )
+    return run_adaptation(cfg, tmp_path / f"unified__{novelty}__seed{seed}", progress=False)
+
+
+def _renamed(cls) -> str:
+    """A copy of ``cls`` registered under a random name: the agent must not care."""
+    name = "N" + uuid.uuid4().hex[:8]
+    if name not in NOVELTIES:
+        copy = type(name, (cls,), {"__doc__": cls.__doc__})
+        register_novelty(name, "a renamed copy")(copy)
+    return name
+
+
+def test_discovery_finds_the_unlocking_effect_and_the_plan_changes(tmp_path):
+    s = _run(tmp_path, "Gate")
+    assert s["converged"] and s["success_post"] == 1.0
+    assert s["stage_resolved"] == "discovery" and s["novelty_class"] == "local" and s["plan_changed"]
+    assert s["repair"]["options"] == ["(move home button r)", "(move button goal r)"]
+    assert s["plan_after"] == [
+        "(pick t home r)",
+        "(move home button r)",
+        "(move button goal r)",
+        "(drop t goal r)",
+    ]
+    domain = (tmp_path / "unified__Gate__seed0" / "learned_domain.pddl").read_text()
+    button = domain[domain.index("(:action move_to_button") :].split("(:action")[1]
+    goal = domain[domain.index("(:action move_to_goal") :].split("(:action")[1]
+    assert "(not (locked))" in button.split(":effect")[1]  # moving to the button unlocks
+    assert "(not (locked))" in goal.split(":effect")[0]  # moving to the goal needs it unlocked
+
+
+def test_the_learned_domain_is_valid_pddl(tmp_path):
+    from surmount.symbolic.pddl_io import parse_domain
+
+    _run(tmp_path, "Gate")
+    domain = parse_domain((tmp_path / "unified__Gate__seed0" / "learned_domain.pddl").read_text())
+    assert {"move_to_button", "move_to_goal", "move_to_home"} <= {o.name for o in domain.operators}
+    # the token moved along only while held: the learned model must still pick it up first
+    from surmount.envs import family
+    from surmount.planning import make_planner
+
+    task = family("PointRooms").world().task
+    plan = make_planner().solve(task.with_domain(domain)).lines()
+    assert plan[0].startswith("(pick") and "move_to_button" in plan[1]
+
+
+def test_the_search_finds_a_via_point_around_the_pillar(tmp_path):
+    s = _run(tmp_path, "Pillar")
+    assert s["converged"] and s["success_post"] == 1.0
+    assert s["stage_resolved"] == "search" and s["novelty_class"] == "global" and not s["plan_changed"]
+    assert s["repair"]["params"]["via"] != "none"
+    per_stage = s["steps_per_stage"]
+    assert per_stage["discovery"] > 0 and per_stage["search"] > 0
+    assert sum(per_stage.values()) == s["steps"] == s["T_adapt"]
+
+
+@pytest.fixture
+def restore_novelties():
+    before = NOVELTIES.snapshot()
+    yield
+    NOVELTIES.restore(before)
+
+
+@pytest.mark.parametrize("cls", [Gate, Pillar])
+def test_a_novelty_under_a_random_name_gives_the_same_run(tmp_path, cls, restore_novelties):
+    keys = (
+        "T_adapt",
+        "success_post",
+        "stage_resolved",
+        "novelty_class",
+        "plan_changed",
+        "steps_per_stage",
+        "repair",
+    )
+    original = _run(tmp_path / "a", cls.__name__)
+    renamed = _run(tmp_path / "b", _renamed(cls))
+    assert {k: renamed[k] for k in keys} == {k: original[k] for k in keys}
+
+
+def test_the_summary_tells_the_story_and_the_repair_reloads(tmp_path):
+    from surmount.envs import family
+    from surmount.executors.store import load_executor
+
+    s = _run(tmp_path, "Gate")
+    out = tmp_path / "unified__Gate__seed0"
+    on_disk = json.loads((out / "summary.json").read_text())
+    for key in ("stage_resolved", "novelty_class", "plan_changed", "steps_per_stage", "story"):
+        assert on_disk[key] == s[key]
+    assert [e["stage"] for e in s["story"]][0] == "replan"
+    fam = family("PointRooms")
+    world = fam.world()
+    x = load_executor(out / "executor", world.task, fam)
+    assert x.kind == "skill" and x.operator == "move"
+    assert json.loads((out / "executor" / "agent.json").read_text())["agent"] == "unified"
+
+
+def test_an_unresolved_run_spends_its_budget_and_says_so(tmp_path):
+    s = _run(tmp_path, "Mirror", max_steps=600)
+    assert not s["converged"] and s["steps"] >= 600
+    assert s["steps_per_stage"]["search"] > 0  # escalated, and the search spent the rest
+    if s["stage_resolved"] is None:
+        assert s["novelty_class"] is None
+
+
+def test_the_searched_repair_reloads_as_a_parametrised_executor(tmp_path):
+    from surmount.envs import family
+    from surmount.executors.store import load_executor
+
+    s = _run(tmp_path, "Pillar")
+    fam = family("PointRooms")
+    x = load_executor(tmp_path / "unified__Pillar__seed0" / "executor", fam.world().task, fam)
+    assert x.kind == "control" and x.meta["params"] == s["repair"]["params"]
+    assert x.policy.via is not None
+
+
+def test_pickplace_move_parameters_default_to_the_pre_novelty_motion():
+    from surmount.envs.pickplace.executors import MOVE_PARAMETERS, TRANSPORT_Z, parametrised_move
+
+    x = parametrised_move("move/p", {})
+    assert {p.name: p.default for p in MOVE_PARAMETERS}["transport_z"] == TRANSPORT_Z
+    assert (x.policy.transport_z, x.policy._named, x.policy.release_offset) == (TRANSPORT_Z, (), (0.0, 0.0))
+    assert x.max_steps == 500
