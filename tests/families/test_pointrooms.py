@@ -84,3 +84,19 @@ def test_plan_impasse_adapt_evaluate_table(tmp_path, capsys):
     assert main(["table", str(tmp_path / "runs")]) == 0
     table = capsys.readouterr().out
     assert "Mirror" in table and "sac" in table
+
+
+def test_a_prefix_that_cannot_succeed_fails_fast_with_its_reason():
+    """The drop MDP under Mirror: its prefix's move always fails the same way; the reset says so
+    after a few tries instead of twenty."""
+    import time
+
+    from surmount.envs.operator_mdp import SAME_FAILURE_LIMIT, make_env
+
+    env = make_env("PointRooms", "drop", novelty="Mirror")
+    t = time.perf_counter()
+    with pytest.raises(
+        RuntimeError, match=rf"failed {SAME_FAILURE_LIMIT} times: move/scripted on \(move home goal r\)"
+    ):
+        env.reset(seed=0)
+    assert time.perf_counter() - t < 5.0

@@ -45,7 +45,7 @@ def top_down(world, title: str | None = None, size_px: int = 900) -> np.ndarray:
     for loc in world.graph.locations:
         colour = {"x": "#1f77b4", "t": "#2ca02c", "i": "#9467bd"}[loc.kind]
         ax.add_patch(Circle(loc.centre, loc.radius_m, fill=False, edgecolor=colour, linestyle="--", lw=1))
-        ax.text(
+        ax.text(  # type: ignore[call-arg]
             *loc.centre, f"{loc.name}\n{loc.kind.upper()}", ha="center", va="center", fontsize=8, color=colour
         )
     if world.reference is not None:
@@ -63,6 +63,6 @@ def top_down(world, title: str | None = None, size_px: int = 900) -> np.ndarray:
     ax.set_title(title or f"{world.start} ({world.start_dir}) -> {world.goal}", fontsize=10)
     fig.tight_layout()
     fig.canvas.draw()
-    img = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
+    img = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()  # type: ignore[attr-defined]
     plt.close(fig)
     return img

@@ -256,7 +256,7 @@ class DrivingWorld:
         key = (self._episode, self._steps)
         if self._pose_key != key:
             self._pose, self._pose_key = self._perceive(self.true_pose()), key
-        return self._pose
+        return self._pose  # type: ignore[return-value]
 
     def _perceive(self, p: Pose) -> Pose:
         q = self.perception
@@ -386,14 +386,14 @@ class DrivingWorld:
         if (start is None) != (goal is None):
             raise ValidationError("fix_task needs both start and goal, or neither")
         if start is not None:
-            self.graph.location(start), self.graph.location(goal)
+            self.graph.location(start), self.graph.location(goal)  # type: ignore[arg-type]
         self._fixed = (start, start_dir, goal) if start is not None else None
 
     def _draw_task(self) -> tuple[str, str, str]:
         c = self.config
         fixed = self._fixed or (c.start, c.start_dir, c.goal)
         if fixed[0] is not None and fixed[2] is not None:
-            start, d, goal = fixed
+            start, d, goal = str(fixed[0]), fixed[1], str(fixed[2])
             d = d or self.graph.arrivals(start)[0]
             if self.graph.route(start, d, goal) is None:
                 raise ValidationError(f"no route from {start} facing {d} to {goal}")

@@ -37,6 +37,8 @@ What neither does is robosuite's bookkeeping that no observable reads (``robot.r
 
 from __future__ import annotations
 
+from typing import Any
+
 import mujoco
 import numpy as np
 import robosuite.utils.transform_utils as T
@@ -50,7 +52,7 @@ NULLSPACE_KP = 10.0
 """robosuite's ``nullspace_torques`` gain (``joint_kp=10``, critically damped)."""
 
 _dposv = lapack.dposv
-_clip = np.core.umath.clip  # np.clip's Python wrapper costs more than clipping 7 numbers
+_clip = np.core.umath.clip  # type: ignore[attr-defined]  # np.clip's Python wrapper costs more than clipping 7 numbers
 
 
 class FastOSCStep:
@@ -73,7 +75,8 @@ class FastOSCStep:
         self.env = env
         self.kernel = kernel
         self._torques = self._torques_robosuite if kernel == "robosuite" else self._torques_cholesky
-        self._data = None
+        self._data: Any = None
+        self._stale: Any = None
         self._bind()
         self._sync_episode()
 
