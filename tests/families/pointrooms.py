@@ -308,12 +308,6 @@ def _initiation(state: State) -> Conjunction[Atom]:
     return Conjunction(frozenset(a for a in state.atoms if a.predicate.name in ("at", "holding", "locked")))
 
 
-def _hold(action: np.ndarray) -> np.ndarray:
-    a = np.array(action, dtype=float, copy=True)
-    a[2] = 0.0
-    return a
-
-
 def _raw_goal(world, op: GroundOperator) -> tuple[np.ndarray, np.ndarray]:
     return world.pos.astype(np.float32), world.area(op.objects[1].name).astype(np.float32)
 
@@ -328,7 +322,7 @@ def make_family() -> EnvFamily:
         initiation=_initiation,
         goal_encoding=TABLE.goal_encoding,
         goal_predicates=("at", "holding", "locked", "token_at"),
-        action_constraint=lambda op: _hold if op == "move" else None,
+        held_actions=lambda op: {2: 0.0} if op == "move" else {},
         rewards=RewardConstants(1000.0, -1.0),
         novelty_order=("Gate", "Mirror", "Pillar"),
         gym_ids={

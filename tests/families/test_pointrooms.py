@@ -100,3 +100,33 @@ def test_a_prefix_that_cannot_succeed_fails_fast_with_its_reason():
     ):
         env.reset(seed=0)
     assert time.perf_counter() - t < 5.0
+
+
+def test_sac_breaks_the_mirror_impasse_in_seconds(tmp_path):
+    """The learning test of the test family: flat SAC on the move MDP, acting on the components
+    the operator does not hold (``free_actions``), converges within 5 000 steps. (With the
+    original's held component still in its output it does not within 6 000: BENCHMARKS.md.)"""
+    from surmount.experiments.harness import AdaptConfig, run_adaptation
+
+    cfg = AdaptConfig(
+        env="PointRooms",
+        novelty="Mirror",
+        agent="sac",
+        seed=0,
+        max_steps=5000,
+        eval_every=1000,
+        eval_episodes=10,
+        threshold=0.9,
+        agent_params={
+            "free_actions": True,
+            "learning_starts": 100,
+            "net_arch": [64, 64],
+            "buffer_size": 20000,
+            "batch_size": 64,
+            "max_episode_steps": 15,
+            "reward_success": 0.0,
+        },
+    )
+    summary = run_adaptation(cfg, tmp_path / "run", progress=False)
+    assert summary["converged"] and summary["success_post"] >= 0.9, summary
+    assert summary["T_adapt"] <= 5000

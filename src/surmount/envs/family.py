@@ -24,9 +24,6 @@ import numpy as np
 from surmount.registry import Registry
 from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State
 
-ActionConstraint = Callable[[np.ndarray], np.ndarray]
-"""Maps a policy's action to the action the world receives (e.g. the gripper held)."""
-
 
 @dataclass(frozen=True)
 class RewardConstants:
@@ -79,8 +76,8 @@ class ParametrisedExecutor:
         return {p.name: p.default for p in self.parameters}
 
 
-def _no_constraint(operator: str) -> ActionConstraint | None:
-    return None
+def _nothing_held(operator: str) -> Mapping[int, float]:
+    return {}
 
 
 @dataclass(frozen=True)
@@ -101,8 +98,9 @@ class EnvFamily:
     """``goal_encoding(mode="mask", reward_success=..., reward_step=...) -> GoalEncoding``."""
     goal_predicates: tuple[str, ...] = ()
     """Predicate names a symbolic goal may name (the plan's vocabulary, lasting conditions)."""
-    action_constraint: Callable[[str], ActionConstraint | None] = _no_constraint
-    """Per lifted operator name, the constraint on a learned policy's actions (or None)."""
+    held_actions: Callable[[str], Mapping[int, float]] = _nothing_held
+    """Per lifted operator name, the action components a learned policy does not control and
+    their fixed values (Pick&Place's *move*: ``{3: 0.0}``, the gripper holds the can, §2.1)."""
     rewards: RewardConstants = RewardConstants()
     novelty_order: tuple[str, ...] = ()
     """The family's novelties in the order of a novelty sequence and of tables."""

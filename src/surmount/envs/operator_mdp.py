@@ -53,6 +53,43 @@ class ObservationSpec:
             raise ValidationError(f"goals must be one of {', '.join(GOAL_MODES)}, got {self.goals!r}")
 
 
+@dataclass(frozen=True)
+class ActionMap:
+    """The policy's action -> the world's action, for one operator (training and deployment).
+
+    ``held``: components the operator holds fixed (the family's ``held_actions``). Faithfully
+    (``free_only=False``, §2.1) the policy still outputs them and they are overwritten; with
+    ``free_only`` the policy's action space has only the free components. An output the policy
+    cannot influence stays in SAC's entropy term, and on this code base's measurements a 2-D
+    reaching task that SAC learns in 4 000 steps is not learnt at all with a third, ignored
+    component (BENCHMARKS.md, "An action component the policy does not control").
+    """
+
+    held: tuple[tuple[int, float], ...] = ()
+    free_only: bool = False
+
+    @classmethod
+    def of(cls, held: Any, free_only: bool = False) -> ActionMap:
+        return cls(tuple(sorted(dict(held).items())), free_only)
+
+    def policy_dim(self, world_dim: int) -> int:
+        return world_dim - len(self.held) if self.free_only else world_dim
+
+    def to_world(self, action: np.ndarray) -> np.ndarray:
+        a = np.asarray(action, dtype=np.float64)
+        if not self.held:
+            return a
+        if self.free_only:
+            full = np.empty(len(a) + len(self.held))
+            held_idx = [i for i, _ in self.held]
+            full[[i for i in range(len(full)) if i not in held_idx]] = a
+        else:
+            full = a.copy()
+        for i, v in self.held:
+            full[i] = v
+        return full
+
+
 class ObservationBuilder:
     """Builds the observation of a world for one operator, in training and at deployment alike."""
 
@@ -127,6 +164,7 @@ class OperatorEnv(gym.Env):
         impasse: Any = None,
         library: Any = None,
         render_mode: str | None = None,
+        free_actions: bool = False,
     ):
         from surmount.agent import AgentConfig, PlanningAgent
         from surmount.planning import make_planner
@@ -152,7 +190,7 @@ class OperatorEnv(gym.Env):
         self.success_mode, self.start, self.impasse = success, start, impasse
         self.terminate_on_success, self.render_mode = terminate_on_success, render_mode
         self.max_episode_steps = max_episode_steps or (500 if operator else world.config.horizon)
-        self.constraint = family.action_constraint(operator) if operator else None
+        self.actions = ActionMap.of(family.held_actions(operator) if operator else {}, free_actions)
         self.observe = ObservationBuilder(family, self.obs_spec)
         self.encoding = self.observe.encoding
         self._prefix_agent = PlanningAgent(
@@ -163,7 +201,8 @@ class OperatorEnv(gym.Env):
         self._beta: Conjunction[Atom] | None = None
         self._t = 0
         self._desired: np.ndarray | None = None
-        self.action_space = spaces.Box(-1.0, 1.0, (world.action_dim,), dtype=np.float32)
+        dim = self.actions.policy_dim(world.action_dim)
+        self.action_space = spaces.Box(-1.0, 1.0, (dim,), dtype=np.float32)
         self.observation_space = self.observe.space(world)
 
     # ------------------------------------------------------------------ goals
@@ -247,9 +286,7 @@ class OperatorEnv(gym.Env):
         self._op, self._beta = op, self.world.expected_effects(op)
 
     def step(self, action):
-        a = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0)
-        if self.constraint is not None:
-            a = self.constraint(a)
+        a = self.actions.to_world(np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0))
         self.world.step(a)
         self._t += 1
         obs = self.observation()
@@ -316,6 +353,7 @@ def make_env(
     world: Any = None,
     start: str = "prefix",
     impasse: Any = None,
+    free_actions: bool = False,
 ) -> gym.Env:
     """An operator MDP of family ``env`` with the sparse task reward: the Gymnasium entry point.
 
@@ -347,6 +385,7 @@ def make_env(
         start=start,
         impasse=impasse,
         render_mode=render_mode,
+        free_actions=free_actions,
     )
     r_success = fam.rewards.success if reward_success is None else reward_success
     r_step = fam.rewards.step if reward_step is None else reward_step

@@ -83,15 +83,10 @@ def _goal_encoding(mode: str = "mask", reward_success: float = 1000.0, reward_st
     return goal_encoding(mode, reward_success, reward_step)
 
 
-def _hold_gripper(action: np.ndarray) -> np.ndarray:
-    a = np.array(action, dtype=np.float64, copy=True)
-    a[-1] = 0.0  # the gripper keeps its state (holds the can), §2.1
-    return a
-
-
-def _action_constraint(operator: str):
-    """§2.1: the learned MOVE holds the can; only the scripted pick and drop use the gripper."""
-    return _hold_gripper if operator == "move" else None
+def _held_actions(operator: str) -> dict[int, float]:
+    """§2.1: the learned MOVE holds the can (gripper command 0: it keeps its state); only the
+    scripted pick and drop use the gripper."""
+    return {3: 0.0} if operator == "move" else {}
 
 
 def _raw_goal(world, operator: GroundOperator) -> tuple[np.ndarray, np.ndarray]:
@@ -122,7 +117,7 @@ def make_family() -> EnvFamily:
         initiation=_initiation,
         goal_encoding=_goal_encoding,
         goal_predicates=tuple(dict.fromkeys(r.name for r in TABLE.rows if r.goal)),
-        action_constraint=_action_constraint,
+        held_actions=_held_actions,
         rewards=RewardConstants(1000.0, -1.0),
         novelty_order=NOVELTY_ORDER,
         gym_ids=_gym_ids(),

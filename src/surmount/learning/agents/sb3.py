@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from surmount.envs.operator_mdp import ObservationBuilder, ObservationSpec, OperatorEnv
+from surmount.envs.operator_mdp import ActionMap, ObservationBuilder, ObservationSpec, OperatorEnv
 from surmount.errors import ValidationError
 from surmount.experiments.checkpoint import load_buffer, load_rng, save_buffer, save_rng
 from surmount.learning.agents.base import AdaptationAgent, AdaptContext, StepCallback, register_agent
@@ -52,6 +52,9 @@ class SACConfig:
     ent_coef: str = "auto"
     max_episode_steps: int = 500
     """Episode cap of the operator MDP (the executor step cap of §5.2)."""
+    free_actions: bool = False
+    """The policy acts on the components the operator does not hold only (Pick&Place's move:
+    3-D, no gripper); False: the original's 4-D action with the gripper overwritten (§2.1)."""
     reward_success: float | None = None
     """The sparse reward on success (None: the family's, §6.1's +1000 for Pick&Place)."""
     reward_step: float | None = None
@@ -87,8 +90,8 @@ class Recipe:
 class SB3Policy:
     """π of a learned executor: an SB3 model acting on the training observation of the world."""
 
-    def __init__(self, model, observe: ObservationBuilder, constraint=None):
-        self.model, self.observe, self.constraint = model, observe, constraint
+    def __init__(self, model, observe: ObservationBuilder, actions: ActionMap | None = None):
+        self.model, self.observe, self.actions = model, observe, actions or ActionMap()
         self._operator = None
         self._desired: np.ndarray | None = None
 
@@ -100,8 +103,7 @@ class SB3Policy:
     def act(self, world):
         obs = self.observe(world, self._operator, self._desired)
         action, _ = self.model.predict(obs, deterministic=True)
-        action = np.asarray(action, dtype=np.float64).copy()
-        return self.constraint(action) if self.constraint is not None else action
+        return self.actions.to_world(np.asarray(action, dtype=np.float64).copy())
 
 
 class SB3Agent(AdaptationAgent):
@@ -140,6 +142,7 @@ class SB3Agent(AdaptationAgent):
             reward_step=c.reward_step,
             success=self.recipe.success,
             max_episode_steps=c.max_episode_steps,
+            free_actions=c.free_actions,
         )
         for wrap in self.recipe.wrappers:
             env = wrap(env, self)
@@ -281,7 +284,7 @@ class SB3Agent(AdaptationAgent):
         return Executor(
             name,
             operator.name,
-            SB3Policy(model, observe, family.action_constraint(operator.name)),
+            SB3Policy(model, observe, ActionMap.of(family.held_actions(operator.name), config.free_actions)),
             max_steps=config.max_episode_steps,
             initiation=initiation,
             novelty_pattern=frozenset((novelty or "").split("+")) - {""},

@@ -1,0 +1,14 @@
+max_steps: 20000
+eval_every: 1000
+eval_episodes: 10
+threshold: 0.8
+stop_at_convergence: true
+eval_seed: 100000
+env: PickPlaceCan
+novelty: Hole
+agent: unified
+seed: 0
+agent_params: {}
+world: {}
+prior_executors: []
+transfer: false
