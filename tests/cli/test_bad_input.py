@@ -82,7 +82,18 @@ def test_set_takes_several_pairs_after_one_flag(capsys, tmp_path):
     assert args.set == ["a=1", "b=2", "c=3"]
     # both pairs reach the validation: the second one's typo is the one reported
     out = tmp_path / "o"
-    argv = ["adapt", "--novelty", "Door", "--set", "learning_starts=5", "gama=0.9", "--out", str(out)]
+    argv = [
+        "adapt",
+        "--novelty",
+        "Door",
+        "--agent",
+        "sac",
+        "--set",
+        "learning_starts=5",
+        "gama=0.9",
+        "--out",
+        str(out),
+    ]
     one_line_error(capsys, argv, "did you mean 'gamma'")
     assert not out.exists()
 

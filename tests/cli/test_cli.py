@@ -81,7 +81,10 @@ def test_plan_malformed_file_exits_2(capsys, tmp_path):
         (["run", "--executor", "/nonexistent"], "no executor.json there"),
         (["adapt", "--novelty", "Dor"], "did you mean 'Door'"),
         (["adapt", "--novelty", "Door", "--set", "net_arch"], "--set takes KEY=VALUE"),
-        (["adapt", "--novelty", "Door", "--set", "learning_start=5"], "did you mean 'learning_starts'"),
+        (
+            ["adapt", "--novelty", "Door", "--agent", "sac", "--set", "learning_start=5"],
+            "did you mean 'learning_starts'",
+        ),
         (["adapt", "--novelty", "Door", "--eval-every", "-1"], "eval_every must be > 0"),
         (["sequence", "--agent", "hygol"], "did you mean 'hygoal'"),
         (["sequence", "--novelties", "Hole,Elevatd", "--transfer"], "did you mean 'Elevated'"),

@@ -149,7 +149,9 @@ def test_bad_configs_are_rejected_before_anything_is_written(tmp_path):
     with pytest.raises(
         ConfigError, match="unknown key 'agent_params.learning_rat'; did you mean 'learning_rate'"
     ):
-        run_adaptation(AdaptConfig(agent_params={"learning_rat": 1.0}), tmp_path / "x", progress=False)
+        run_adaptation(
+            AdaptConfig(agent="sac", agent_params={"learning_rat": 1.0}), tmp_path / "x", progress=False
+        )
     from surmount.errors import UnknownNameError
 
     with pytest.raises(UnknownNameError, match="did you mean 'hygoal'"):

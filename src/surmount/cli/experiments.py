@@ -64,7 +64,9 @@ def add_adapt_parser(sub) -> None:
     p.add_argument(
         "--novelty", required=True, help="novelty name(s) joined with + (see `surmount novelties`)"
     )
-    p.add_argument("--agent", default="sac", help="adaptation agent (see `surmount agents`; default sac)")
+    p.add_argument(
+        "--agent", default="unified", help="adaptation agent (see `surmount agents`; default unified)"
+    )
     _add_protocol_args(p, transfer_help="warm start from the closest --prior executor of the same operator")
     p.add_argument(
         "--agent-config",
@@ -122,11 +124,27 @@ def adapt(args: argparse.Namespace) -> int:
     cfg.validate()
     out = _out_dir(args.out) if args.out else Path("runs") / run_dir_name(cfg)
     summary = run_adaptation(cfg, out, progress=not args.quiet, eval_workers=args.eval_workers)
+    _print_story(summary)
     print(
         f"{out}: T_adapt={summary['T_adapt']} success_post={summary['success_post']:.2f} converged={summary['converged']} "
         f"steps={summary['steps']} wall={summary['wall_s']} s"
     )
     return 0
+
+
+def _print_story(summary: dict) -> None:
+    """impasse -> stages tried -> steps -> result, where the agent told it (``describe_run``)."""
+    if summary.get("operator") is None:
+        print("no impasse: the pre-novelty agent still reaches the goal")
+        return
+    print(f"impasse on {summary['operator']}")
+    for entry in summary.get("story") or []:
+        parts = ", ".join(f"{k} {v}" for k, v in entry.items() if k != "stage")
+        print(f"  {entry.get('stage', '?')}: {parts}")
+    if summary.get("stage_resolved"):
+        print(
+            f"resolved by {summary['stage_resolved']} ({summary.get('novelty_class')}; plan changed: {summary.get('plan_changed')})"
+        )
 
 
 def add_sweep_parser(sub) -> None:

@@ -57,7 +57,7 @@ class AdaptConfig(ProtocolConfig):
 
     env: str = "PickPlaceCan"
     novelty: str = "Door"
-    agent: str = "sac"
+    agent: str = "unified"
     seed: int = 0
     agent_params: dict[str, Any] = field(default_factory=dict)
     """Overrides of the agent's hyper-parameters (its Config dataclass; see `surmount agents`)."""
