@@ -14,7 +14,7 @@ def add_envs_parser(sub) -> None:
 
 def envs(args) -> int:
     from surmount.envs import environments
-    from surmount.envs.families import FAMILIES
+    from surmount.envs.family import FAMILIES
 
     print("Agent environments (surmount run --env NAME):")
     for name in FAMILIES.names():
