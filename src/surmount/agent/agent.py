@@ -120,8 +120,9 @@ class PlanningAgent:
         self.events = events or EventLog(None)
         self.novelty_patterns = novelty_patterns
         self.on_impasse = on_impasse
-        self.task = task if task is not None else world.task
-        """The agent's own model: the task it plans on (its domain can be replaced by a learned one)."""
+        self._task = task
+        self._domain: Domain | None = None
+        self._with_domain: tuple[Task, Task] | None = None
         self.transitions = transitions if transitions is not None else TransitionLog()
         """Every executor run: (state before, ground operator, state after, steps, executor)."""
         self._stop_at: str | None = None
@@ -130,9 +131,21 @@ class PlanningAgent:
 
     # ------------------------------------------------------------------ the model
 
+    @property
+    def task(self) -> Task:
+        """The agent's own model: the task it plans on. Its objects and goal are the world's current
+        task (a family may draw a new one per episode, e.g. a driving route); its domain is the
+        world's unless :meth:`replace_domain` gave another (e.g. one with learned operators)."""
+        base = self._task if self._task is not None else self.world.task
+        if self._domain is None:
+            return base
+        if self._with_domain is None or self._with_domain[0] is not base:
+            self._with_domain = (base, base.with_domain(self._domain))
+        return self._with_domain[1]
+
     def replace_domain(self, domain: Domain) -> None:
         """Plan from now on with ``domain`` (e.g. one with learned operators), same objects and goal."""
-        self.task = self.task.with_domain(domain)
+        self._domain, self._with_domain = domain, None
         self.events.emit("domain", operators=[o.name for o in domain.operators])
 
     # ------------------------------------------------------------------ episode
