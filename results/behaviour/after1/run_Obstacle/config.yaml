@@ -1,0 +1,14 @@
+env: PickPlaceCan
+episodes: 10
+seed: 0
+novelty: Obstacle
+inject_at: 0
+agent:
+  planner: pyperplan
+  planner_timeout_s: 10.0
+  max_replans: 3
+  use_prior_facts: true
+  snapshots: false
+  restriction: first_argument
+world: {}
+executors: []
