@@ -7,6 +7,14 @@ asks Optuna's TPE sampler (a maintained black-box optimiser) for one parameter s
 the operator MDP and tells it the episode's fitness (:func:`fitness`): 1 when β held, otherwise
 minus the unmet literals of β and the detector's distances to its positive atoms.
 
+**Start-up: near the nominal motion (default).** The pre-novelty executor worked until the
+novelty; a repair usually changes few of its parameters. The first ``startup_trials`` trials keep
+each parameter at its default with probability ``keep`` and draw it uniformly otherwise
+(``startup="sparse"``), so that a repair in one or two parameters is not drowned by random values
+of the others (a needle such as the release offset over a hole: 3 % of uniform draws). Optuna's TPE
+sampler, the same sampler as before, takes over after them. ``startup="uniform"`` is Optuna's own
+random start-up (the first version).
+
 Optuna's trials are data (parameters and values), so a run saves them as JSON and a resumed search
 re-adds them (the sampler's own random state is not restored: a resumed search differs from an
 uninterrupted one after the resume point, which only affects which parameters are tried next).
@@ -21,6 +29,9 @@ import numpy as np
 
 from surmount.envs.family import ParametrisedExecutor, SkillParameter
 from surmount.symbolic.structs import Atom, Conjunction
+
+STARTUPS = ("sparse", "uniform")
+"""How the search's first trials are drawn (see the module doc)."""
 
 MAX_DISTANCE_TERM = 1.0
 """A distance counts at most this much (a blinded detector's placeholder distances are large)."""
@@ -53,18 +64,47 @@ def _distribution(p: SkillParameter):
 class SkillSearch:
     """Optuna ask/tell over one :class:`ParametrisedExecutor`'s parameters (see the module doc)."""
 
-    def __init__(self, spec: ParametrisedExecutor, seed: int, startup_trials: int = 5):
+    def __init__(
+        self,
+        spec: ParametrisedExecutor,
+        seed: int,
+        startup_trials: int = 5,
+        startup: str = "sparse",
+        keep: float = 0.5,
+    ):
         import optuna
 
+        if startup not in STARTUPS:
+            raise ValueError(f"unknown search start-up {startup!r}; expected one of {', '.join(STARTUPS)}")
         optuna.logging.set_verbosity(optuna.logging.WARNING)
-        self.spec = spec
+        self.spec, self.startup, self.startup_trials, self.keep = spec, startup, startup_trials, keep
+        self._rng = np.random.default_rng(seed)
         sampler = optuna.samplers.TPESampler(seed=seed, n_startup_trials=startup_trials, multivariate=True)
         self.study = optuna.create_study(direction="maximize", sampler=sampler)
         self._trial: Any = None
         self.history: list[tuple[dict[str, Any], float]] = []
 
+    def _near_nominal(self) -> dict[str, Any]:
+        """Each parameter at its default with probability ``keep``, else drawn uniformly."""
+        out: dict[str, Any] = {}
+        for p in self.spec.parameters:
+            if p.active_if is not None and out.get(p.active_if[0]) != p.active_if[1]:
+                continue
+            if p.active_if is None and self._rng.random() < self.keep:
+                out[p.name] = p.default
+            elif p.choices:
+                out[p.name] = p.choices[int(self._rng.integers(len(p.choices)))]
+            elif p.step:
+                n = int(round((p.high - p.low) / p.step))
+                out[p.name] = round(p.low + p.step * int(self._rng.integers(n + 1)), 6)
+            else:
+                out[p.name] = float(self._rng.uniform(p.low, p.high))
+        return out
+
     def ask(self) -> dict[str, Any]:
         """The next parameters to try (inactive ones at their defaults)."""
+        if self.startup == "sparse" and len(self.history) < self.startup_trials:
+            self.study.enqueue_trial(self._near_nominal())
         self._trial = self.study.ask()
         params: dict[str, Any] = {}
         for p in self.spec.parameters:

@@ -20,6 +20,10 @@ TRANSPORT_Z = 1.05
 plate over bin 2 (0.95 m), but not the walls of a raised bin (1.05 m)."""
 MAX_SPEED = 0.6
 """Largest action component during transport (1.0 is 5 cm per step with OSC_POSITION)."""
+STALL_M = 0.005
+"""A move that gives up on a stall (the searched one) does so when its end effector moved less than
+this over its ``stall_steps``: blocked (a plate, a wall), it would only run out its phase limit."""
+STALL_STEPS = 15
 DESCEND_Z = {"drop": 0.12, "pick": 0.15}
 """Approach height above a bin's base for a move that ends at a bin; other areas: their centre."""
 
@@ -86,10 +90,12 @@ class MovePolicy:
         transport_z: float = TRANSPORT_Z,
         vias: tuple[tuple[float, float], ...] = (),
         release_offset: tuple[float, float] = (0.0, 0.0),
+        stall_steps: int | None = None,
     ):
         self.transport_z = transport_z
         self.vias = tuple(vias)
         self.release_offset = release_offset
+        self.stall_steps = stall_steps
 
     def reset(self, world, operator: GroundOperator) -> None:
         to = operator.objects[1].name
@@ -101,11 +107,22 @@ class MovePolicy:
         s = world.sensors()
         self.gripper = CLOSE if s.grasped or s.finger_gap < world.detector.open_gap_m else OPEN
         self.phase, self.t = "lift", 0
+        self._trail: list[np.ndarray] = []
+
+    def _stalled(self, eef: np.ndarray) -> bool:
+        """The end effector moved less than :data:`STALL_M` over the last ``stall_steps`` steps."""
+        if self.stall_steps is None:
+            return False
+        self._trail = [*self._trail[-self.stall_steps :], eef.copy()]
+        return (
+            len(self._trail) > self.stall_steps
+            and float(np.linalg.norm(self._trail[-1] - self._trail[0])) < STALL_M
+        )
 
     def act(self, world):
         s = world.sensors()
         self.t += 1
-        if self.t > self.PHASE_LIMIT:
+        if self.t > self.PHASE_LIMIT or self._stalled(s.eef):
             return None
         above = np.array([self.target[0], self.target[1], self.transport_z])
         if self.phase == "lift":
@@ -176,7 +193,10 @@ class _AreaVias(MovePolicy):
 
 
 def parametrised_move(name: str, params) -> Executor:
-    """The scripted move executor for ``params`` (see :data:`MOVE_PARAMETERS`; missing: defaults)."""
+    """The scripted move executor for ``params`` (see :data:`MOVE_PARAMETERS`; missing: defaults).
+
+    Unlike the pre-novelty move it gives up when it stalls (:data:`STALL_STEPS`): a search trial
+    that is blocked ends there instead of pushing against the obstacle until its phase limit."""
     p = {**{q.name: q.default for q in MOVE_PARAMETERS}, **params}
     vias: list = []
     for v in ("via1", "via2"):
@@ -185,7 +205,9 @@ def parametrised_move(name: str, params) -> Executor:
         elif p[v] != "none":
             vias.append(str(p[v]))
     offset = (float(p["release_dx"]), float(p["release_dy"]))
-    policy = _AreaVias(tuple(vias), transport_z=float(p["transport_z"]), release_offset=offset)
+    policy = _AreaVias(
+        tuple(vias), transport_z=float(p["transport_z"]), release_offset=offset, stall_steps=STALL_STEPS
+    )
     return Executor(name, "move", policy, max_steps=500)
 
 

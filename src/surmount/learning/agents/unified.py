@@ -40,7 +40,7 @@ from surmount.learning.discovery import (
     learn_specialised_domain,
     unspecialise,
 )
-from surmount.learning.skill_search import SkillSearch, as_json, fitness
+from surmount.learning.skill_search import STARTUPS, SkillSearch, as_json, fitness
 from surmount.symbolic.structs import GroundOperator, State
 
 STAGES = ("replan", "discovery", "search")
@@ -57,14 +57,22 @@ class UnifiedConfig:
     """Explored ground operators per exploration episode."""
     verify_episodes: int = 2
     """Episodes a found repair must succeed on (every one) before it is offered."""
-    search_startup_trials: int = 5
-    """Random trials before Optuna's TPE sampler models the fitness."""
+    search_startup_trials: int = 20
+    """Start-up trials before Optuna's TPE sampler models the fitness (the first version: 5)."""
+    search_startup: str = "sparse"
+    """``sparse``: start-up trials near the nominal motion (each parameter kept at its default with
+    probability 1/2); ``uniform``: Optuna's random start-up, the first version
+    (:mod:`surmount.learning.skill_search`)."""
     planner_timeout_s: float = 10.0
 
     def __post_init__(self) -> None:
         for name in ("discovery_episodes", "options_per_episode", "verify_episodes"):
             if getattr(self, name) <= 0:
                 raise ValidationError(f"{name} must be > 0, got {getattr(self, name)}")
+        if self.search_startup not in STARTUPS:
+            raise ValidationError(
+                f"search_startup must be one of {', '.join(STARTUPS)}, got {self.search_startup!r}"
+            )
 
 
 @register_agent(
@@ -277,11 +285,8 @@ class UnifiedAgent(AdaptationAgent):
     # ------------------------------------------------------------------ stage 2: search
 
     def _search_episode(self, target: int) -> bool:
-        ctx = self.context
         if self.search is None:
-            self.search = SkillSearch(
-                ctx.family.parametrised[ctx.operator.name], ctx.seed, self.config.search_startup_trials
-            )
+            self.search = self._new_search()
         op = self._start()
         if op is None:
             self._charge("search")
@@ -298,6 +303,15 @@ class UnifiedAgent(AdaptationAgent):
             return False
         self._offer("search", {"type": "parameters", "params": as_json(params)})
         return True
+
+    def _new_search(self) -> SkillSearch:
+        ctx, cfg = self.context, self.config
+        return SkillSearch(
+            ctx.family.parametrised[ctx.operator.name],
+            ctx.seed,
+            cfg.search_startup_trials,
+            startup=cfg.search_startup,
+        )
 
     def _parametrised_executor(self, name: str, params: dict[str, Any]) -> Executor:
         ctx = self.context
@@ -383,10 +397,7 @@ class UnifiedAgent(AdaptationAgent):
             self.context.task, self.context.operator.name, self.transitions
         )
         if s["search"] is not None:
-            ctx = self.context
-            self.search = SkillSearch(
-                ctx.family.parametrised[ctx.operator.name], ctx.seed, self.config.search_startup_trials
-            )
+            self.search = self._new_search()
             self.search.restore([(p, v) for p, v in s["search"]])
 
     def save_executor(self, path: Path) -> None:
