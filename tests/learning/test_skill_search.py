@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from surmount.envs.pickplace.executors import MOVE_PARAMETERS, parametrised_move
 from surmount.envs.family import ParametrisedExecutor
+from surmount.envs.pickplace.executors import MOVE_PARAMETERS, parametrised_move
 from surmount.learning.skill_search import SkillSearch
 
 SPEC = ParametrisedExecutor("move", MOVE_PARAMETERS, parametrised_move)

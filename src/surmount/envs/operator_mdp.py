@@ -89,6 +89,14 @@ class ActionMap:
             full[i] = v
         return full
 
+    def from_world(self, action: np.ndarray) -> np.ndarray:
+        """A world action in the policy's action space (the held components dropped if free_only)."""
+        a = np.asarray(action, dtype=np.float64)
+        if not (self.held and self.free_only):
+            return a.copy()
+        held_idx = {i for i, _ in self.held}
+        return a[[i for i in range(len(a)) if i not in held_idx]]
+
 
 class ObservationBuilder:
     """Builds the observation of a world for one operator, in training and at deployment alike."""

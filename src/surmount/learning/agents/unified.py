@@ -13,7 +13,17 @@
 2. **Skill-parameter search** (:mod:`surmount.learning.skill_search`): Optuna over the family's
    parametrised executor of the operator (``EnvFamily.parametrised``), one operator-MDP episode a
    trial, β as success and the detector's distances as fitness. Resolving here makes the novelty
-   **global** (a re-parametrised control executor).
+   **global** (a re-parametrised control executor). When a plan found in stage 1 failed its
+   verification at a step with a parametrised executor (under Door+Elevated, *move* from the
+   activate area to the raised bin), the search repairs that step inside the plan: each search
+   episode runs the plan's steps before it with the executors the agent has, then one trial of the
+   step. The repair is then the skill with that step re-parametrised (``discovery+search``: two
+   stages at work, the plan changed, and the class **global**).
+
+3. **Residual control learning** (:mod:`surmount.learning.agents.residual`): when ``search_trials``
+   trials found no verified executor, SAC learns a correction of the best searched executor (its
+   mean starts at zero: the policy starts as that executor). From here on the harness evaluates the
+   residual executor after every slice; resolving here is **global** (a new control executor).
 
 Every environment step of every stage (plan prefixes, exploration, verification, search) counts
 in :attr:`steps`. The agent reads the detector's states and distances only; the novelty's label
@@ -23,7 +33,7 @@ only tags the executor it returns (§5.2). :meth:`describe_run` goes into the ru
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -34,6 +44,7 @@ from surmount.executors.base import Executor
 from surmount.executors.skills import sequence_executor
 from surmount.io import atomic_write_json, atomic_write_text
 from surmount.learning.agents.base import AdaptationAgent, StepCallback, register_agent
+from surmount.learning.agents.residual import ResidualAgent, ResidualConfig
 from surmount.learning.discovery import (
     CuriosityExplorer,
     groundings,
@@ -43,8 +54,14 @@ from surmount.learning.discovery import (
 from surmount.learning.skill_search import STARTUPS, SkillSearch, as_json, fitness
 from surmount.symbolic.structs import GroundOperator, State
 
-STAGES = ("replan", "discovery", "search")
-NOVELTY_CLASS = {"replan": "local", "discovery": "local", "search": "global"}
+STAGES = ("replan", "discovery", "search", "residual")
+NOVELTY_CLASS = {
+    "replan": "local",
+    "discovery": "local",
+    "search": "global",
+    "discovery+search": "global",
+    "residual": "global",
+}
 
 
 @dataclass(frozen=True)
@@ -64,9 +81,15 @@ class UnifiedConfig:
     probability 1/2); ``uniform``: Optuna's random start-up, the first version
     (:mod:`surmount.learning.skill_search`)."""
     planner_timeout_s: float = 10.0
+    search_trials: int = 40
+    """Search trials without a verified executor before stage 3 (residual control learning)."""
+    residual: bool = True
+    """Escalate to stage 3 after the search; False: search until the cap."""
+    residual_sac: ResidualConfig = field(default_factory=ResidualConfig)
+    """Stage 3's SAC settings (:class:`~surmount.learning.agents.residual.ResidualConfig`)."""
 
     def __post_init__(self) -> None:
-        for name in ("discovery_episodes", "options_per_episode", "verify_episodes"):
+        for name in ("discovery_episodes", "options_per_episode", "verify_episodes", "search_trials"):
             if getattr(self, name) <= 0:
                 raise ValidationError(f"{name} must be > 0, got {getattr(self, name)}")
         if self.search_startup not in STARTUPS:
@@ -110,8 +133,13 @@ class UnifiedAgent(AdaptationAgent):
         ]
         self.resolved_by: str | None = None
         self._offered = False
+        self._last_result: Any = None
         self.found: dict[str, Any] | None = None
+        self.partial: dict[str, Any] | None = None
+        """A plan of stage 1 that failed its verification at a parametrised step: its ``options``
+        and the failed ``step``'s index (stage 2 then searches that step inside the plan)."""
         self.search: SkillSearch | None = None
+        self.residual: ResidualAgent | None = None
         self.episodes = 0
         self._discovery_episodes = 0
         self._learned: tuple[Any, Any] | None = None
@@ -142,6 +170,9 @@ class UnifiedAgent(AdaptationAgent):
     # ------------------------------------------------------------------ learn
 
     def learn(self, steps: int, callback: StepCallback | None = None) -> None:
+        if self.stage == "residual":
+            self._residual_slice(steps, callback)
+            return
         if self._offered:
             # learn() again after a repair was offered: the evaluation did not converge on it
             self._offered = False
@@ -156,6 +187,9 @@ class UnifiedAgent(AdaptationAgent):
             if callback is not None:
                 callback(self.steps, {"unified/stage": float(STAGES.index(self.stage))})
             if offered or self.steps == before:
+                return
+            if self.stage == "residual":  # the search gave up: stage 3 takes the rest of the slice
+                self._residual_slice(target - self.steps, callback)
                 return
 
     def _start(self) -> GroundOperator | None:
@@ -240,17 +274,45 @@ class UnifiedAgent(AdaptationAgent):
             return False
         skill = self._skill_executor("candidate", steps)
         ok = self._verify(lambda: skill, "discovery")
-        self.story.append({"stage": "discovery", "candidate": [str(s) for s in steps], "verified": ok})
+        entry: dict[str, Any] = {"stage": "discovery", "candidate": [str(s) for s in steps], "verified": ok}
         if ok:
-            # the plan the agent now executes: the failed step replaced by the skill's steps
-            i = self.plan_before.index(str(op)) if str(op) in self.plan_before else len(self.plan_before)
-            self.plan_after = [*self.plan_before[:i], *map(str, steps), *self.plan_before[i + 1 :]]
+            self.story.append(entry)
+            self._set_plan_after(steps)
             self._offer("discovery", {"type": "skill", "options": [str(s) for s in steps]})
-        return ok
+            return True
+        failed = self._failed_step()
+        if failed is not None and failed < len(steps) and steps[failed].name in ctx.family.parametrised:
+            self.partial = {"options": [str(s) for s in steps], "step": failed}
+            entry["failed_at"] = str(steps[failed])
+        self.story.append(entry)
+        return False
 
-    def _skill_executor(self, name: str, steps: list[GroundOperator]) -> Executor:
+    def _failed_step(self) -> int | None:
+        """Index of the first option that failed in the last verification episode of a skill."""
+        r = self._last_result
+        if r is None or not r.children:
+            return None
+        return next((i for i, c in enumerate(r.children) if not c.succeeded), None)
+
+    def _set_plan_after(self, steps: list[GroundOperator]) -> None:
+        """The plan the agent now executes: the failed step replaced by the skill's steps."""
+        op = str(self.context.operator)
+        i = self.plan_before.index(op) if op in self.plan_before else len(self.plan_before)
+        self.plan_after = [*self.plan_before[:i], *map(str, steps), *self.plan_before[i + 1 :]]
+
+    def _skill_executor(
+        self,
+        name: str,
+        steps: list[GroundOperator],
+        searched: tuple[int, dict[str, Any]] | None = None,
+    ) -> Executor:
+        """A skill over ``steps`` with the scripted executors; ``searched = (i, params)`` gives step
+        ``i`` the family's parametrised executor with ``params``."""
         scripted = {x.operator: x for x in self.context.family.make_library()}
         options = [(scripted[s.name], s) for s in steps]
+        if searched is not None:
+            i, params = searched
+            options[i] = (self._parametrised_executor(f"{name}/{i}", params, steps[i].name), steps[i])
         cap = max(1, sum(x.max_steps for x, _ in options))
         ctx = self.context
         return sequence_executor(
@@ -263,17 +325,22 @@ class UnifiedAgent(AdaptationAgent):
         )
 
     def _verify(self, make, stage: str) -> bool:
+        self._last_result = None
         for _ in range(self.config.verify_episodes):
             op = self._start()
-            ok = op is not None and make().execute(self.world, op, self.world.expected_effects(op)).succeeded
+            r = None if op is None else make().execute(self.world, op, self.world.expected_effects(op))
+            self._last_result = r
             self._charge(stage)
-            if not ok:
+            if r is None or not r.succeeded:
                 return False
         return True
 
     def _offer(self, stage: str, found: dict[str, Any]) -> None:
+        """Offer a verified repair; ``stage`` is the one that found it (``discovery+search``: the
+        search repaired a step of stage 1's plan)."""
         self.resolved_by, self.found, self._offered = stage, found, True
-        self.story.append({"stage": stage, "steps": self.stage_steps[stage], "outcome": "resolved"})
+        last = stage.split("+")[-1]
+        self.story.append({"stage": stage, "steps": self.stage_steps[last], "outcome": "resolved"})
 
     def _write_domain(self) -> None:
         from surmount.symbolic.pddl_io import domain_to_pddl
@@ -288,21 +355,83 @@ class UnifiedAgent(AdaptationAgent):
         if self.search is None:
             self.search = self._new_search()
         op = self._start()
-        if op is None:
+        step = op
+        if op is not None and self.partial is not None:
+            step = self._run_partial_prefix(op)
+        if step is None:
             self._charge("search")
             return False
         params = self.search.ask()
-        x = self._parametrised_executor("candidate", params)
-        beta = self.world.expected_effects(op)
-        r = x.execute(self.world, op, beta)
+        x = self._parametrised_executor("candidate", params, step.name)
+        beta = self.world.expected_effects(step)
+        r = x.execute(self.world, step, beta)
         self.search.tell(params, fitness(self.world, beta, r.succeeded))
         self._charge("search")
-        if not r.succeeded or not self._verify(
-            lambda: self._parametrised_executor("candidate", params), "search"
-        ):
+        if not r.succeeded:
+            if self.config.residual and len(self.search.history) >= self.config.search_trials:
+                self._start_residual()
             return False
-        self._offer("search", {"type": "parameters", "params": as_json(params)})
+        if self.partial is None:
+            if not self._verify(lambda: self._parametrised_executor("candidate", params), "search"):
+                return False
+            self._offer("search", {"type": "parameters", "params": as_json(params)})
+            return True
+        steps, i = self._partial_steps()
+        if not self._verify(lambda: self._skill_executor("candidate", steps, (i, params)), "search"):
+            return False
+        self._set_plan_after(steps)
+        found = {
+            "type": "skill",
+            "options": self.partial["options"],
+            "searched": {"step": i, "params": as_json(params)},
+        }
+        self._offer("discovery+search", found)
         return True
+
+    # ------------------------------------------------------------------ stage 3: residual
+
+    def _start_residual(self) -> None:
+        """Escalate to stage 3 on the best searched executor (the failed operator itself)."""
+        assert self.search is not None
+        best = self.search.best()
+        n = len(self.search.history)
+        self._escalate("residual", f"no verified executor in {n} search trials")
+        self._make_residual(best[0] if best is not None else {})
+        self.story.append({"stage": "residual", "base": self.residual.base_params})  # type: ignore[union-attr]
+
+    def _make_residual(self, base_params: dict[str, Any]) -> None:
+        self.residual = ResidualAgent(self.config.residual_sac, self.context)
+        self.residual.base_params = as_json(base_params)
+        self.residual.setup()
+
+    def _residual_slice(self, steps: int, callback: StepCallback | None) -> None:
+        """Train the residual for ``steps``; its executor is offered after every slice."""
+        assert self.residual is not None
+        done = self.steps - self.stage_steps["residual"]
+
+        def relay(n: int, metrics: dict[str, float]) -> bool:
+            return True if callback is None else callback(done + n, metrics)
+
+        if steps > 0:
+            self.residual.learn(steps, relay)
+        self.stage_steps["residual"] = self.residual.steps
+        self.resolved_by, self._offered = "residual", True
+        self.found = {"type": "residual", "base_params": self.residual.base_params}
+
+    def _partial_steps(self) -> tuple[list[GroundOperator], int]:
+        assert self.partial is not None
+        task = self.context.task
+        steps = [task.ground_operator(*s.strip("()").split()) for s in self.partial["options"]]
+        return steps, int(self.partial["step"])
+
+    def _run_partial_prefix(self, op: GroundOperator) -> GroundOperator | None:
+        """Run stage 1's plan up to its failed step; that step, or None when the prefix failed."""
+        steps, i = self._partial_steps()
+        if i > 0:
+            prefix = self._skill_executor("prefix", steps[:i])
+            if not prefix.execute(self.world, op, self.world.expected_effects(steps[i - 1])).succeeded:
+                return None
+        return steps[i]
 
     def _new_search(self) -> SkillSearch:
         ctx, cfg = self.context, self.config
@@ -313,12 +442,15 @@ class UnifiedAgent(AdaptationAgent):
             startup=cfg.search_startup,
         )
 
-    def _parametrised_executor(self, name: str, params: dict[str, Any]) -> Executor:
+    def _parametrised_executor(
+        self, name: str, params: dict[str, Any], operator: str | None = None
+    ) -> Executor:
         ctx = self.context
-        base = ctx.family.parametrised[ctx.operator.name].make(name, params)
+        operator = operator or ctx.operator.name
+        base = ctx.family.parametrised[operator].make(name, params)
         return Executor(
             name,
-            ctx.operator.name,
+            operator,
             base.policy,
             max_steps=base.max_steps,
             initiation=ctx.initiation,
@@ -332,9 +464,13 @@ class UnifiedAgent(AdaptationAgent):
         """The verified repair (a skill or a re-parametrised control executor); before one is found,
         an empty skill (see below)."""
         ctx = self.context
+        if self.residual is not None:
+            return self.residual.executor(name)
         if self.found is not None and self.found["type"] == "skill":
             steps = [ctx.task.ground_operator(*s.strip("()").split()) for s in self.found["options"]]
-            return self._skill_executor(name, steps)
+            searched = self.found.get("searched")
+            at = None if searched is None else (int(searched["step"]), searched["params"])
+            return self._skill_executor(name, steps, at)
         if self.found is not None:
             return self._parametrised_executor(name, self.found["params"])
         # no repair yet: a skill without options gives up at once (0 steps), so the agent is the
@@ -345,13 +481,14 @@ class UnifiedAgent(AdaptationAgent):
         """What the run's summary says about the adaptation (issue 11)."""
         # a repair the evaluation turned down (learn() was called again) resolved nothing
         stage = self.resolved_by if self.found is not None and self._offered else None
+        changed = stage is not None and self.found is not None and self.found["type"] == "skill"
         return {
             "stage_resolved": stage,
             "novelty_class": NOVELTY_CLASS.get(stage) if stage else None,
-            "plan_changed": stage == "discovery",
+            "plan_changed": changed,
             "steps_per_stage": dict(self.stage_steps),
             "plan_before": self.plan_before,
-            "plan_after": self.plan_after if stage == "discovery" else self.plan_before,
+            "plan_after": self.plan_after if changed else self.plan_before,
             "repair": self.found,
             "learned_domain": "learned_domain.pddl" if self._learned is not None else None,
             "story": self.story,
@@ -373,11 +510,15 @@ class UnifiedAgent(AdaptationAgent):
             "resolved_by": self.resolved_by,
             "offered": self._offered,
             "found": self.found,
+            "partial": self.partial,
             "plan_after": self.plan_after,
             "story": self.story,
             "transitions": [t.to_json() for t in self.transitions],
             "search": [[p, v] for p, v in self.search.history] if self.search is not None else None,
+            "residual_base": self.residual.base_params if self.residual is not None else None,
         }
+        if self.residual is not None:
+            self.residual.save(path / "residual")
         atomic_write_json(path / "unified.json", state)
 
     def load(self, path: Path) -> None:
@@ -390,6 +531,7 @@ class UnifiedAgent(AdaptationAgent):
             s["plan_after"],
             s["story"],
         )
+        self.partial = s.get("partial")
         self.transitions, self.explorer = [], CuriosityExplorer(self.context.seed)
         for d in s["transitions"]:
             self._record(Transition.from_json(d, self.context.task))
@@ -399,6 +541,9 @@ class UnifiedAgent(AdaptationAgent):
         if s["search"] is not None:
             self.search = self._new_search()
             self.search.restore([(p, v) for p, v in s["search"]])
+        if s.get("residual_base") is not None:
+            self._make_residual(s["residual_base"])
+            self.residual.load(path / "residual")  # type: ignore[union-attr]
 
     def save_executor(self, path: Path) -> None:
         """The repair through :mod:`surmount.executors.store` (reloadable) and the agent's sidecar."""
@@ -410,3 +555,5 @@ class UnifiedAgent(AdaptationAgent):
 
     def close(self) -> None:
         self.world.close()
+        if self.residual is not None:
+            self.residual.close()

@@ -1,0 +1,252 @@
+"""Residual control learning (issue 11, stage 3): SAC on top of an executor the agent already has.
+
+The learned policy outputs a correction ``r`` to a *base* executor's action ``b`` (the family's
+parametrised executor of the operator at the best searched parameters, or its nominal motion):
+
+    a = clip(b + residual_scale · r, −1, 1)
+
+- The actor's last layer (the mean) starts at zero, so the deterministic policy starts as the base
+  executor, step for step; its log-standard-deviation starts at ``initial_log_std`` so that the
+  first exploration stays near the base motion.
+- The observation is the operator MDP's with ``b`` appended (the base's phase is internal to it).
+- ``learning_starts = 0``: the first actions come from the actor (the base plus a little noise),
+  not from uniform random actions, so the replay buffer starts with the base executor's rollouts.
+  (RLPD's half-and-half sampling of prior and new data is not built: the prior data are these
+  same rollouts.)
+- The policy acts on the components the operator does not hold (``free_actions = True``): an
+  output the environment overwrites stops SAC learning on this code base's measurements.
+- ``residual_scale = 2`` lets the correction reach every action from every base action: the base is
+  a prior, not a constraint (a mirrored motor needs the opposite of the base's action).
+
+``residual`` is also an agent of its own (base: the nominal motion); the ``unified`` agent runs it
+as its stage 3 on the best executor its search found.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from surmount.envs.operator_mdp import ActionMap, ObservationBuilder, ObservationSpec
+from surmount.errors import ValidationError
+from surmount.learning.agents.base import register_agent
+from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent
+
+
+@dataclass(frozen=True)
+class ResidualConfig(SACConfig):
+    """SAC's settings for a residual on a base executor (see the module docstring)."""
+
+    learning_starts: int = 0
+    net_arch: tuple[int, ...] = (256, 256)
+    free_actions: bool = True
+    residual_scale: float = 2.0
+    """a = clip(base + residual_scale · r, −1, 1) with r in [−1, 1]."""
+    initial_log_std: float = -1.5
+    """The actor's log σ at the start (σ ≈ 0.22 before tanh): exploration near the base."""
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.residual_scale <= 0:
+            raise ValidationError(f"residual_scale must be > 0, got {self.residual_scale}")
+
+
+BaseFactory = Callable[[], Any]
+"""Makes a fresh base executor (its policy is stateful: one per episode)."""
+
+
+class BaseAction:
+    """The base executor's next action in the policy's action space (zeros once it gives up)."""
+
+    def __init__(self, make_base: BaseFactory, actions: ActionMap, world_dim: int):
+        self.make_base, self.actions, self.world_dim = make_base, actions, world_dim
+
+    def reset(self, world, operator) -> None:
+        self.policy = self.make_base().policy
+        self.policy.reset(world, operator)
+        self.done = False
+
+    def __call__(self, world) -> np.ndarray:
+        a = None if self.done else self.policy.act(world)
+        if not isinstance(a, np.ndarray):  # gave up (None) or handed over to an option: hold
+            self.done, a = True, np.zeros(self.world_dim)
+        return self.actions.from_world(np.clip(a, -1.0, 1.0))
+
+
+def combine(base: np.ndarray, residual: np.ndarray, scale: float) -> np.ndarray:
+    return np.clip(base + scale * np.asarray(residual, dtype=np.float64), -1.0, 1.0)
+
+
+class ResidualAction(gym.Wrapper):
+    """The operator MDP with the learner's action as a correction of the base executor's."""
+
+    def __init__(self, env, make_base: BaseFactory, scale: float):
+        super().__init__(env)
+        self.core = env.unwrapped
+        world = self.core.world
+        self.base = BaseAction(make_base, self.core.actions, world.action_dim)
+        obs, n = env.observation_space, env.action_space.shape[0]
+        if not isinstance(obs, gym.spaces.Box):
+            raise ValidationError("a residual policy takes flat (Box) observations, not goal dictionaries")
+        self.observation_space = gym.spaces.Box(
+            np.concatenate([obs.low, -np.ones(n)]).astype(np.float32),
+            np.concatenate([obs.high, np.ones(n)]).astype(np.float32),
+            dtype=np.float32,
+        )
+        self.scale = scale
+
+    def _obs(self, obs) -> np.ndarray:
+        return np.concatenate([obs, self._b]).astype(np.float32)
+
+    def reset(self, **kwargs):
+        obs, info = self.env.reset(**kwargs)
+        self.base.reset(self.core.world, self.core._op)
+        self._b = self.base(self.core.world)
+        return self._obs(obs), info
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self.env.step(combine(self._b, action, self.scale))
+        self._b = self.base(self.core.world)
+        return self._obs(obs), reward, terminated, truncated, info
+
+
+class ResidualPolicy:
+    """π of the learned executor: the base executor's action corrected by the SB3 model's."""
+
+    def __init__(
+        self, model, observe: ObservationBuilder, actions: ActionMap, make_base: BaseFactory, scale: float
+    ):
+        self.model, self.observe, self.actions, self.scale = model, observe, actions, scale
+        self.make_base = make_base
+
+    def reset(self, world, operator) -> None:
+        self._operator = operator
+        self.base = BaseAction(self.make_base, self.actions, world.action_dim)
+        self.base.reset(world, operator)
+
+    def act(self, world):
+        b = self.base(world)
+        obs = np.concatenate([self.observe(world, self._operator, None), b]).astype(np.float32)
+        r, _ = self.model.predict(obs, deterministic=True)
+        return self.actions.to_world(combine(b, r, self.scale))
+
+
+def _residual_wrap(env, agent: SB3Agent):
+    assert isinstance(agent, ResidualAgent)
+    return ResidualAction(env, agent.make_base, agent.config.residual_scale)
+
+
+@register_agent("residual", "SAC residual on the operator's parametrised executor (stage 3 of unified)")
+class ResidualAgent(SB3Agent):
+    """See the module docstring. ``base_params`` (set before :meth:`setup`) are the base
+    executor's parameters; empty: the nominal motion."""
+
+    name = "residual"
+    Config = ResidualConfig
+    config: ResidualConfig
+    recipe = Recipe(success="beta", wrappers=(_residual_wrap,))
+    base_params: dict[str, Any] = {}
+
+    def _spec(self):
+        ctx = self.context
+        spec = ctx.family.parametrised.get(ctx.operator.name)
+        if spec is None:
+            raise ValidationError(
+                f"agent 'residual' needs a parametrised executor of {ctx.operator.name!r}; "
+                f"family {ctx.family.name} has them for: {', '.join(sorted(ctx.family.parametrised)) or 'none'}"
+            )
+        return spec
+
+    def make_base(self):
+        return self._spec().make(f"{self.context.operator.name}/base", dict(self.base_params))
+
+    def setup(self) -> None:
+        import torch
+
+        self._spec()
+        super().setup()
+        actor = self.model.policy.actor
+        with torch.no_grad():
+            actor.mu.weight.zero_()
+            actor.mu.bias.zero_()
+            actor.log_std.weight.zero_()
+            actor.log_std.bias.fill_(self.config.initial_log_std)
+
+    def executor(self, name: str):
+        from surmount.executors import Executor
+
+        ctx, c = self.context, self.config
+        actions = ActionMap.of(ctx.family.held_actions(ctx.operator.name), c.free_actions)
+        return Executor(
+            name,
+            ctx.operator.name,
+            ResidualPolicy(
+                self.model,
+                ObservationBuilder(ctx.family, ObservationSpec()),
+                actions,
+                self.make_base,
+                c.residual_scale,
+            ),
+            max_steps=c.max_episode_steps,
+            initiation=ctx.initiation,
+            novelty_pattern=ctx.novelty_pattern,
+            meta=self.describe_executor(),
+        )
+
+    def describe_executor(self) -> dict[str, Any]:
+        return {**super().describe_executor(), "type": "residual", "base_params": dict(self.base_params)}
+
+    @classmethod
+    def load_executor(cls, path: Path, task, family, name: str | None = None):
+        from stable_baselines3.sac.policies import SACPolicy
+
+        from surmount.config import from_dict
+        from surmount.executors import Executor
+
+        meta = json.loads((Path(path) / "executor.json").read_text())
+        op = task.ground_operator(*meta["operator"].strip("()").split())
+        c = from_dict(ResidualConfig, meta["config"])
+        model = SACPolicy.load(str(Path(path) / "policy.pth"), device="cpu")
+        spec = family.parametrised[op.name]
+        params = dict(meta.get("base_params") or {})
+        return Executor(
+            name or f"{op.name}/residual/{meta['novelty']}",
+            op.name,
+            ResidualPolicy(
+                model,
+                ObservationBuilder(family, ObservationSpec()),
+                ActionMap.of(family.held_actions(op.name), c.free_actions),
+                lambda: spec.make(f"{op.name}/base", params),
+                c.residual_scale,
+            ),
+            max_steps=c.max_episode_steps,
+            meta=meta,
+        )
+
+
+def _save_residual(executor, path: Path) -> None:
+    """The store's saver of a residual executor: the policy in SB3's format and its sidecar."""
+    from surmount.io import atomic_write_json
+
+    path.mkdir(parents=True, exist_ok=True)
+    executor.policy.model.policy.save(str(path / "policy.pth"))
+    atomic_write_json(path / "executor.json", dict(executor.meta))
+
+
+def _load_residual(path: Path, meta: dict, task, family):
+    return ResidualAgent.load_executor(path, task, family)
+
+
+def _register_store() -> None:
+    from surmount.executors.store import register_executor_type
+
+    register_executor_type("residual", _load_residual, _save_residual)
+
+
+_register_store()
