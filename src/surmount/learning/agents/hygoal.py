@@ -26,6 +26,7 @@ import numpy as np
 from surmount.envs.operator_mdp import ObservationSpec
 from surmount.errors import ValidationError
 from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent, sb3_agent
+from surmount.learning.her_buffer import HER_DONES
 from surmount.symbolic.structs import State
 
 
@@ -35,6 +36,10 @@ class HERConfig(SACConfig):
 
     n_sampled_goal: int = 4
     goal_selection_strategy: str = "future"
+    her_dones: str = "goal"
+    """``goal``: a relabelled transition is terminal where its goal is reached; ``stored``: SB3's,
+    the done flag of the real transition, which lets the critic bootstrap past a reached goal
+    (the original; :mod:`surmount.learning.her_buffer`, issue 14)."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -42,6 +47,8 @@ class HERConfig(SACConfig):
             raise ValidationError(
                 f"HER samples whole episodes: learning_starts ({self.learning_starts}) must exceed max_episode_steps ({self.max_episode_steps})"
             )
+        if self.her_dones not in HER_DONES:
+            raise ValidationError(f"her_dones must be one of {', '.join(HER_DONES)}, got {self.her_dones!r}")
         if self.goal_selection_strategy not in ("future", "final", "episode"):
             raise ValidationError(
                 f"goal_selection_strategy must be future, final or episode, got {self.goal_selection_strategy!r}"
@@ -208,6 +215,19 @@ HyGOALIndex0Agent = sb3_agent(
     "HyGOAL with the original reward: only the family's first goal predicate, index 0 (§11 quirk 2)",
     HYGOAL,
     HyGOALIndex0Config,
+    _HyGOALBase,
+)
+
+@dataclass(frozen=True)
+class HyGOALStoredConfig(HyGOALConfig):
+    her_dones: str = "stored"
+
+
+HyGOALStoredAgent = sb3_agent(
+    "hygoal_stored",
+    "HyGOAL with SB3's stored done flags on relabelled transitions (the original; issue 14)",
+    HYGOAL,
+    HyGOALStoredConfig,
     _HyGOALBase,
 )
 

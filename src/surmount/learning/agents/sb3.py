@@ -167,7 +167,10 @@ class SB3Agent(AdaptationAgent):
         if self.recipe.her:
             from stable_baselines3 import HerReplayBuffer
 
-            kw["replay_buffer_class"] = HerReplayBuffer
+            from surmount.learning.her_buffer import GoalTerminalHerReplayBuffer
+
+            goal_terminal = c.her_dones == "goal"  # type: ignore[attr-defined]
+            kw["replay_buffer_class"] = GoalTerminalHerReplayBuffer if goal_terminal else HerReplayBuffer
             kw["replay_buffer_kwargs"] = {
                 "n_sampled_goal": c.n_sampled_goal,  # type: ignore[attr-defined]
                 "goal_selection_strategy": c.goal_selection_strategy,  # type: ignore[attr-defined]
