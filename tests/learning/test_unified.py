@@ -146,3 +146,29 @@ def test_pickplace_move_parameters_default_to_the_pre_novelty_motion():
     assert {p.name: p.default for p in MOVE_PARAMETERS}["transport_z"] == TRANSPORT_Z
     assert (x.policy.transport_z, x.policy._named, x.policy.release_offset) == (TRANSPORT_Z, (), (0.0, 0.0))
     assert x.max_steps == 500
+
+
+def test_step_zero_evaluates_the_pre_novelty_agent(tmp_path):
+    """An untrained executor's drift must not count as adaptation: before any training the
+    evaluation runs the pre-novelty agent, without asking the learner for an executor."""
+    from types import SimpleNamespace
+
+    from surmount.experiments.evaluator import Evaluator
+    from surmount.experiments.harness import _Adaptation
+    from surmount.experiments.rundir import RunDir
+
+    cfg = AdaptConfig(
+        env="PointRooms", novelty="Gate", agent="sac", max_steps=100, eval_every=100, eval_episodes=2
+    )
+    ad = _Adaptation(cfg, RunDir(tmp_path), progress=False)
+    ad.evaluator = Evaluator(cfg.evaluation_spec())
+
+    class Untrained:
+        steps, name = 0, "untrained"
+        context = SimpleNamespace(operator=SimpleNamespace(name="move"))
+
+        def executor(self, name):
+            raise AssertionError("step 0 asked for a learned executor")
+
+    scores = ad._scores(Untrained())
+    assert scores.success_rate == 0.0  # the pre-novelty agent meets the locked gate

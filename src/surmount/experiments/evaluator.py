@@ -159,13 +159,14 @@ class Evaluator:
         """A fresh library: the family's scripted executors, the prior ones, then ``extra``."""
         return self.priors.library(self._family.make_library, *extra)
 
-    def evaluate(self, executor: Executor | None = None) -> Scores:
+    def evaluate(self, executor: Executor | None = None, operator: str | None = None) -> Scores:
         """The whole agent with ``executor`` added to the library, on every episode of the spec.
 
-        The operator success rate is that of ``executor``'s operator (the task's success without one).
+        The operator success rate is that of ``executor``'s operator, or of ``operator`` (the
+        task's success without either).
         """
         agent = self._agent(self.library(*([executor] if executor is not None else [])))
-        operator = executor.operator if executor is not None else None
+        operator = executor.operator if executor is not None else operator
         outcomes = [self._episode(agent, i, operator) for i in range(self.spec.episodes)]
         return Scores.of(outcomes, self._family.rewards)
 

@@ -248,6 +248,11 @@ class _Adaptation:
         progress.evaluated(ev.success_rate)
 
     def _scores(self, agent: Any) -> Any:
+        if agent.steps == 0:
+            # Before any training the agent is the pre-novelty one: an untrained executor's drift
+            # must not count as adaptation (an SB3 policy's random motion through the activate
+            # area once "converged" Door at step 0).
+            return self.evaluator.evaluate(None, operator=agent.context.operator.name)
         if self.eval_workers == 1:
             return self.evaluator.evaluate(agent.executor(f"{agent.context.operator.name}/{agent.name}"))
         from surmount.envs.family import family

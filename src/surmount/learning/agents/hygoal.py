@@ -218,6 +218,7 @@ HyGOALIndex0Agent = sb3_agent(
     _HyGOALBase,
 )
 
+
 @dataclass(frozen=True)
 class HyGOALStoredConfig(HyGOALConfig):
     her_dones: str = "stored"
