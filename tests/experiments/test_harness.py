@@ -341,3 +341,18 @@ def test_progress_is_written_every_n_steps_of_a_training_slice(tmp_path):
     second = json.loads((tmp_path / "progress.json").read_text())
     assert second["steps"] == 200 and second["last_success"] == 0.25
     progress.close()
+
+
+def test_a_lent_world_passes_everything_through_but_close():
+    from types import SimpleNamespace
+
+    from surmount.experiments.harness import _LentWorld
+
+    closed = []
+    world = SimpleNamespace(steps=3, close=lambda: closed.append(1), reset=lambda seed: seed * 2)
+    lent = _LentWorld(world)
+    assert lent.steps == 3 and lent.reset(4) == 8
+    lent.gate = True
+    assert world.gate is True
+    lent.close()
+    assert closed == []

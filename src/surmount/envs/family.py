@@ -117,6 +117,9 @@ class EnvFamily:
     default_operator: str | None = None
     """The operator whose MDP the ``...-Move-v0``-style ids and examples use."""
     parametrised: Mapping[str, ParametrisedExecutor] = field(default_factory=dict)
+    one_world_per_process: bool = False
+    """The simulator allows one world per process (MetaDrive's engine): an adaptation agent then
+    trains in the harness's world, lent to it, instead of building its own."""
     """Per lifted operator, its scripted executor with searchable parameters (may be empty)."""
 
     def world(self, config: Any = None, seed: int | None = None, **overrides: Any) -> Any:

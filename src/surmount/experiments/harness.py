@@ -147,6 +147,22 @@ def meet_novelty(
     return result.impasses[0] if result.impasses and not result.success else None
 
 
+class _LentWorld:
+    """A world lent to an adaptation agent: everything passes through but ``close``."""
+
+    def __init__(self, world: Any):
+        object.__setattr__(self, "_world", world)
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._world, name)
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        setattr(self._world, name, value)
+
+    def close(self) -> None:
+        pass
+
+
 class _Adaptation:
     """One run of :func:`run_adaptation`: meet, learn in slices, evaluate, checkpoint, finish."""
 
@@ -207,7 +223,7 @@ class _Adaptation:
             initiation=fam.initiation(state),
             seed=cfg.seed,
             out=self.run.path,
-            make_world=cfg.evaluation_spec().world.build,
+            make_world=self._lend_world if fam.one_world_per_process else cfg.evaluation_spec().world.build,
             task=self.evaluator.world.task,
             novelty_label=cfg.novelty,
             impasse=impasse,
@@ -238,6 +254,11 @@ class _Adaptation:
 
     def _wall_s(self) -> float:
         return self.wall_before + time.perf_counter() - self.start
+
+    def _lend_world(self) -> Any:
+        """The evaluator's world, for a family with one world per process: the agent trains and
+        the harness evaluates in turns, each resetting it; the agent's ``close`` leaves it open."""
+        return _LentWorld(self.evaluator.world)
 
     def _evaluate(self, agent: Any, progress: Progress) -> None:
         ev = Evaluation.at(agent.steps, self._scores(agent), self._wall_s())

@@ -107,6 +107,7 @@ def make_family() -> EnvFamily:
             CliOption("goal", (), "goal location (default: drawn per episode)"),
         ),
         default_operator="goforward",
+        one_world_per_process=True,  # MetaDrive: one engine per process
     )
 
 
