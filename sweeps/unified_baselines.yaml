@@ -1,0 +1,16 @@
+# The issue's "hygoal and sac under the same evaluation" rows next to the unified agent
+# (sweeps/unified.yaml): one seed, every 1 000 steps on 20 full-task episodes, run to 7 000 steps
+# (the unified agent's largest T_adapt was 6 326), with the settings of impasse_comparison.yaml.
+name: unified-baselines
+env: PickPlaceCan
+agents: [sac, hygoal]
+novelties: [Door, Lightoff, Elevated, Obstacle, Hole]
+seeds: [0]
+max_steps: 7000
+eval_every: 1000
+eval_episodes: 20
+threshold: 0.9
+agent_params:
+  net_arch: [256, 256]
+  learning_starts: 1000
+  buffer_size: 200000
