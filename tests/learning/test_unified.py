@@ -172,3 +172,33 @@ def test_step_zero_evaluates_the_pre_novelty_agent(tmp_path):
 
     scores = ad._scores(Untrained())
     assert scores.success_rate == 0.0  # the pre-novelty agent meets the locked gate
+
+
+def test_discovery_leads_the_search_to_where_an_unknown_effect_happened(tmp_path):
+    """Entering the button area unlocks the gate, an effect no operator of the domain has: the
+    search's nominal via-point becomes the button (the lead of stage 1 for stage 2)."""
+    from surmount.envs import family
+    from surmount.learning.agents import AdaptContext
+    from surmount.learning.agents.unified import UnifiedAgent, UnifiedConfig
+    from surmount.novelties import apply_novelties
+
+    fam = family("PointRooms")
+
+    def make_world():
+        w = fam.world()
+        apply_novelties(w, "Gate", seed=0)
+        return w
+
+    from surmount.agent import PlanningAgent
+    from surmount.planning import make_planner
+
+    world = make_world()
+    world.reset(0)
+    op, _ = PlanningAgent(world, fam.make_library(), make_planner()).reach("move")
+    ctx = AdaptContext(fam, op, world.detect(), None, 0, tmp_path, make_world, world.task)
+    agent = UnifiedAgent(UnifiedConfig(), ctx)
+    agent.setup()
+    assert agent._search_anchor(fam.parametrised["move"]) == {}  # nothing learned yet
+    agent.learn(400)
+    assert agent.resolved_by == "discovery"
+    assert agent._search_anchor(fam.parametrised["move"]) == {"via": "button"}

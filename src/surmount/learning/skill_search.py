@@ -11,7 +11,9 @@ minus the unmet literals of β and the detector's distances to its positive atom
 novelty; a repair usually changes few of its parameters. The first ``startup_trials`` trials keep
 each parameter at its default with probability ``keep`` and draw it uniformly otherwise
 (``startup="sparse"``), so that a repair in one or two parameters is not drowned by random values
-of the others (a needle such as the release offset over a hole: 3 % of uniform draws). Optuna's TPE
+of the others (a needle such as the release offset over a hole: 3 % of uniform draws). An ``anchor`` moves
+that nominal point: the unified agent anchors a via-point at a location where stage 1 saw the
+operator have an effect no operator of its domain has (under Door+Elevated, the activate area). Optuna's TPE
 sampler, the same sampler as before, takes over after them. ``startup="uniform"`` is Optuna's own
 random start-up (the first version).
 
@@ -71,6 +73,7 @@ class SkillSearch:
         startup_trials: int = 5,
         startup: str = "sparse",
         keep: float = 0.5,
+        anchor: Mapping[str, Any] | None = None,
     ):
         import optuna
 
@@ -78,6 +81,8 @@ class SkillSearch:
             raise ValueError(f"unknown search start-up {startup!r}; expected one of {', '.join(STARTUPS)}")
         optuna.logging.set_verbosity(optuna.logging.WARNING)
         self.spec, self.startup, self.startup_trials, self.keep = spec, startup, startup_trials, keep
+        self.anchor = dict(anchor or {})
+        """Nominal values that replace the defaults in the sparse start-up (a lead of stage 1)."""
         self._rng = np.random.default_rng(seed)
         sampler = optuna.samplers.TPESampler(seed=seed, n_startup_trials=startup_trials, multivariate=True)
         self.study = optuna.create_study(direction="maximize", sampler=sampler)
@@ -91,7 +96,7 @@ class SkillSearch:
             if p.active_if is not None and out.get(p.active_if[0]) != p.active_if[1]:
                 continue
             if p.active_if is None and self._rng.random() < self.keep:
-                out[p.name] = p.default
+                out[p.name] = self.anchor.get(p.name, p.default)
             elif p.choices:
                 out[p.name] = p.choices[int(self._rng.integers(len(p.choices)))]
             elif p.step:

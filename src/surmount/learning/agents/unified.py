@@ -435,12 +435,34 @@ class UnifiedAgent(AdaptationAgent):
 
     def _new_search(self) -> SkillSearch:
         ctx, cfg = self.context, self.config
+        name = self.partial["options"][self.partial["step"]].strip("()").split()[0] if self.partial else None
+        spec = ctx.family.parametrised[name or ctx.operator.name]
+        anchor = {} if self.partial is not None else self._search_anchor(spec)
+        if anchor:
+            self.story.append({"stage": "search", "anchor": anchor})
         return SkillSearch(
-            ctx.family.parametrised[ctx.operator.name],
-            ctx.seed,
-            cfg.search_startup_trials,
-            startup=cfg.search_startup,
+            spec, ctx.seed, cfg.search_startup_trials, startup=cfg.search_startup, anchor=anchor
         )
+
+    def _search_anchor(self, spec) -> dict[str, Any]:
+        """Stage 1's lead for stage 2: a location where the failed operator had an effect that no
+        operator of the domain has (entering the activate area unlocked the door) becomes the
+        nominal value of a parameter that can name it (a via-point), for the search's start-up."""
+        if self._learned is None:
+            return {}
+        task = self.context.task
+        known = {a.predicate.name for o in task.domain.operators for a in (*o.add_effects, *o.delete_effects)}
+        leads = [
+            m.obj.name
+            for m in self._learned[1].models
+            if any(a.predicate.name not in known for a in (*m.add, *m.delete))
+        ]
+        anchor: dict[str, Any] = {}
+        for p in spec.parameters:
+            free = [x for x in leads if x in p.choices and x not in anchor.values()]
+            if p.active_if is None and free:
+                anchor[p.name] = free[0]
+        return anchor
 
     def _parametrised_executor(
         self, name: str, params: dict[str, Any], operator: str | None = None
