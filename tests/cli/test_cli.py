@@ -185,3 +185,13 @@ def test_render_writes_an_image(tmp_path):
         env=env,
     )
     assert bad.returncode == 2 and "must be a .png" in bad.stderr
+
+
+def test_agents_lists_every_registered_agent_with_its_defaults(capsys):
+    from surmount.cli.main import main
+
+    assert main(["agents", "-v"]) == 0
+    out = capsys.readouterr().out
+    for name in ("unified", "residual", "sac", "hygoal", "hygoal_stored", "her"):
+        assert f"  {name} " in out
+    assert "her_dones = 'goal'" in out and "search_trials = 60" in out

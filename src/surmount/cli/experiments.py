@@ -238,7 +238,7 @@ def add_agents_parser(sub) -> None:
 def agents(args: argparse.Namespace) -> int:
     import dataclasses
 
-    from surmount.experiments.agents import AGENTS
+    from surmount.learning.agents import AGENTS
 
     for name in AGENTS.names():
         cls = AGENTS.get(name)

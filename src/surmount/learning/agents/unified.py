@@ -100,13 +100,14 @@ class UnifiedConfig:
 
 
 @register_agent(
-    "unified", "cheapest repair first: re-plan, operator discovery (local), skill-parameter search (global)"
+    "unified",
+    "cheapest repair first: re-plan, operator discovery (local), skill-parameter search, residual SAC (global)",
 )
 class UnifiedAgent(AdaptationAgent):
     """See the module docstring."""
 
     name = "unified"
-    description = "re-plan → operator discovery → skill-parameter search"
+    description = "re-plan → operator discovery → skill-parameter search → residual control"
     Config = UnifiedConfig
     config: UnifiedConfig
 
