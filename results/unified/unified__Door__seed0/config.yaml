@@ -1,7 +1,7 @@
-max_steps: 20000
+max_steps: 30000
 eval_every: 1000
-eval_episodes: 10
-threshold: 0.8
+eval_episodes: 20
+threshold: 0.9
 stop_at_convergence: true
 eval_seed: 100000
 env: PickPlaceCan
