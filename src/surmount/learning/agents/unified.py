@@ -83,7 +83,7 @@ class UnifiedConfig:
     planner_timeout_s: float = 10.0
     search_trials: int = 60
     """Search trials without a verified executor before stage 3 (residual control learning). The
-    sparse search needed at most 33 trials on the Pick&Place novelties (25 runs, BENCHMARKS.md)."""
+    sparse search needed at most 45 trials on the Pick&Place novelties (25 runs, BENCHMARKS.md)."""
     residual: bool = True
     """Escalate to stage 3 after the search; False: search until the cap."""
     residual_sac: ResidualConfig = field(default_factory=ResidualConfig)
