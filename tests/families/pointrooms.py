@@ -392,3 +392,26 @@ def register() -> None:
 
 
 HERE = Path(__file__)
+
+
+def adapt_context(novelty: str, out: Path, seed: int = 0):
+    """An :class:`~surmount.learning.agents.AdaptContext` for *move* under ``novelty``, as the
+    harness makes one: its failure state is where move starts (the token picked), and every
+    training world has the novelty."""
+    from surmount.agent import PlanningAgent
+    from surmount.envs import family
+    from surmount.learning.agents import AdaptContext
+    from surmount.novelties import apply_novelties
+    from surmount.planning import make_planner
+
+    fam = family(NAME)
+
+    def make_world():
+        w = fam.world()
+        apply_novelties(w, novelty, seed=0)
+        return w
+
+    world = make_world()
+    world.reset(seed)
+    op, _ = PlanningAgent(world, fam.make_library(), make_planner()).reach("move")
+    return AdaptContext(fam, op, world.detect(), None, seed, out, make_world, world.task, novelty)

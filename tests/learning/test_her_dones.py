@@ -5,10 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from surmount.envs import family
-from surmount.learning.agents import AGENTS, AdaptContext
-from surmount.novelties import apply_novelties
-from tests.families.pointrooms import register
+from surmount.learning.agents import AGENTS
+from tests.families.pointrooms import adapt_context, register
 
 register()
 SMALL = {
@@ -21,16 +19,7 @@ SMALL = {
 
 
 def _trained(tmp_path, agent_name: str, steps: int = 600):
-    fam = family("PointRooms")
-
-    def make_world():
-        w = fam.world()
-        apply_novelties(w, "Gate", seed=0)
-        return w
-
-    world = make_world()
-    op = world.task.ground_operator("move", "home", "goal", "r")
-    ctx = AdaptContext(fam, op, world.detect(), None, 0, tmp_path, make_world, world.task, "Gate")
+    ctx = adapt_context("Gate", tmp_path)
     cls = AGENTS.get(agent_name)
     agent = cls(cls.Config(**SMALL), ctx)
     agent.setup()

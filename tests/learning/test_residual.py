@@ -8,25 +8,14 @@ import pytest
 from surmount.envs import family
 from surmount.learning.agents import AdaptContext
 from surmount.learning.agents.residual import ResidualAgent, ResidualConfig
-from surmount.novelties import apply_novelties
-from tests.families.pointrooms import register
+from tests.families.pointrooms import adapt_context, register
 
 register()
 SMALL = {"net_arch": (32, 32), "buffer_size": 5000, "batch_size": 32, "max_episode_steps": 15}
 
 
 def _agent(tmp_path, base_params: dict) -> ResidualAgent:
-    fam = family("PointRooms")
-
-    def make_world():
-        w = fam.world()
-        apply_novelties(w, "Mirror", seed=0)
-        return w
-
-    world = make_world()
-    task = world.task
-    op = task.ground_operator("move", "home", "goal", "r")
-    ctx = AdaptContext(fam, op, world.detect(), None, 0, tmp_path, make_world, task, "Mirror")
+    ctx = adapt_context("Mirror", tmp_path)
     agent = ResidualAgent(ResidualConfig(**SMALL), ctx)
     agent.base_params = base_params
     agent.setup()

@@ -178,24 +178,11 @@ def test_discovery_leads_the_search_to_where_an_unknown_effect_happened(tmp_path
     """Entering the button area unlocks the gate, an effect no operator of the domain has: the
     search's nominal via-point becomes the button (the lead of stage 1 for stage 2)."""
     from surmount.envs import family
-    from surmount.learning.agents import AdaptContext
     from surmount.learning.agents.unified import UnifiedAgent, UnifiedConfig
-    from surmount.novelties import apply_novelties
+    from tests.families.pointrooms import adapt_context
 
     fam = family("PointRooms")
-
-    def make_world():
-        w = fam.world()
-        apply_novelties(w, "Gate", seed=0)
-        return w
-
-    from surmount.agent import PlanningAgent
-    from surmount.planning import make_planner
-
-    world = make_world()
-    world.reset(0)
-    op, _ = PlanningAgent(world, fam.make_library(), make_planner()).reach("move")
-    ctx = AdaptContext(fam, op, world.detect(), None, 0, tmp_path, make_world, world.task)
+    ctx = adapt_context("Gate", tmp_path)
     agent = UnifiedAgent(UnifiedConfig(), ctx)
     agent.setup()
     assert agent._search_anchor(fam.parametrised["move"]) == {}  # nothing learned yet
