@@ -20,6 +20,9 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--cap", type=int, default=60)
     p.add_argument("--startup", default="sparse", choices=("sparse", "uniform"))
     p.add_argument("--startup-trials", type=int, default=20)
+    p.add_argument(
+        "--explore-every", type=int, default=0, help="after the start-up, every K-th trial near-nominal"
+    )
     args = p.parse_args(argv)
 
     from surmount.agent import PlanningAgent
@@ -36,7 +39,9 @@ def main(argv: list[str] | None = None) -> None:
     spec = ParametrisedExecutor("move", MOVE_PARAMETERS, parametrised_move)
     for seed in (int(s) for s in args.seeds.split(",")):
         t0, steps, found = time.perf_counter(), 0, None
-        search = SkillSearch(spec, seed, args.startup_trials, startup=args.startup)
+        search = SkillSearch(
+            spec, seed, args.startup_trials, startup=args.startup, explore_every=args.explore_every
+        )
         for trial in range(args.cap):
             world.reset(seed * 100_003 + trial)
             op, _ = agent.reach("move", trial)
@@ -49,7 +54,7 @@ def main(argv: list[str] | None = None) -> None:
                 found = trial + 1
                 break
         print(
-            f"{args.novelty} seed={seed} startup={args.startup}/{args.startup_trials} "
+            f"{args.novelty} seed={seed} startup={args.startup}/{args.startup_trials} explore_every={args.explore_every} "
             f"trials={found or f'>{args.cap}'} steps={steps} wall={time.perf_counter() - t0:.0f}s",
             flush=True,
         )

@@ -78,3 +78,12 @@ def test_the_searched_move_gives_up_when_blocked_by_the_plate(clean_world):
         assert not r.succeeded
         steps[name] = r.steps
     assert steps["searched"] < 200 < steps["scripted"]
+
+
+def test_explore_every_interleaves_near_nominal_draws_with_tpe():
+    search = SkillSearch(SPEC, 0, startup_trials=3, explore_every=2)
+    for i in range(9):
+        params = search.ask()
+        search.tell(params, float(-i))
+    fixed = ["fixed_params" in t.system_attrs for t in search.study.trials]
+    assert fixed == [True, True, True, False, True, False, True, False, True]

@@ -74,6 +74,7 @@ class SkillSearch:
         startup: str = "sparse",
         keep: float = 0.5,
         anchor: Mapping[str, Any] | None = None,
+        explore_every: int = 0,
     ):
         import optuna
 
@@ -81,6 +82,8 @@ class SkillSearch:
             raise ValueError(f"unknown search start-up {startup!r}; expected one of {', '.join(STARTUPS)}")
         optuna.logging.set_verbosity(optuna.logging.WARNING)
         self.spec, self.startup, self.startup_trials, self.keep = spec, startup, startup_trials, keep
+        self.explore_every = explore_every
+        """After the start-up, every ``explore_every``-th trial is a near-nominal draw (0: none)."""
         self.anchor = dict(anchor or {})
         """Nominal values that replace the defaults in the sparse start-up (a lead of stage 1)."""
         self._rng = np.random.default_rng(seed)
@@ -108,7 +111,12 @@ class SkillSearch:
 
     def ask(self) -> dict[str, Any]:
         """The next parameters to try (inactive ones at their defaults)."""
-        if self.startup == "sparse" and len(self.history) < self.startup_trials:
+        n = len(self.history)
+        late = self.explore_every > 0 and n >= self.startup_trials
+        if self.startup == "sparse" and (
+            n < self.startup_trials
+            or (late and (n - self.startup_trials) % self.explore_every == self.explore_every - 1)
+        ):
             self.study.enqueue_trial(self._near_nominal())
         self._trial = self.study.ask()
         params: dict[str, Any] = {}
