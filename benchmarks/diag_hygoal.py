@@ -39,31 +39,24 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=None, help="write the report as JSON here")
     args = p.parse_args(argv)
 
-    import importlib
-
     import torch
-    import yaml
 
+    from surmount.cli.experiments import _overrides
+    from surmount.errors import SurmountError
     from surmount.experiments.evaluator import Evaluator
-    from surmount.experiments.harness import AdaptConfig, _Adaptation, meet_novelty
+    from surmount.experiments.harness import _Adaptation, meet_novelty
     from surmount.experiments.rundir import RunDir
+    from surmount.plugins import load_plugins
 
     torch.set_num_threads(1)
-    for m in args.plugin:
-        importlib.import_module(m).register() if hasattr(importlib.import_module(m), "register") else None
-    params = {k: yaml.safe_load(v) for k, v in (s.split("=", 1) for s in args.set)}
-    cfg = AdaptConfig(
-        env=args.env,
-        novelty=args.novelty,
-        agent=args.agent,
-        seed=args.seed,
-        max_steps=args.steps,
-        eval_every=args.steps,
-        eval_episodes=1,
-        agent_params=params,
-    )
-    cfg.validate()
+    try:
+        load_plugins(args.plugin)
+        cfg = _config(args, _overrides(args.set))
+    except SurmountError as e:
+        print(f"diag_hygoal: error: {e}", file=sys.stderr)
+        return 2
     out = Path(tempfile.mkdtemp(prefix="diag_hygoal_"))
+
     run = RunDir(out)
     run.open(cfg)
     ad = _Adaptation(cfg, run, progress=False)
@@ -107,16 +100,30 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def _config(args, params: dict):
+    from surmount.experiments.harness import AdaptConfig
+
+    cfg = AdaptConfig(
+        env=args.env,
+        novelty=args.novelty,
+        agent=args.agent,
+        seed=args.seed,
+        max_steps=args.steps,
+        eval_every=args.steps,
+        eval_episodes=1,
+        agent_params=params,
+    )
+    cfg.validate()
+    return cfg
+
+
 def measure(agent, n: int, desired_is_beta: list[bool]) -> dict:
     import torch
 
     model, core = agent.model, agent.core
     buf = model.replay_buffer
-    r_success = float(core.family.rewards.success) if hasattr(core, "family") else 1000.0
-    top = agent.env
-    while hasattr(top, "env") and not hasattr(top, "success"):
-        top = top.env
-    r_success = float(getattr(top, "success", r_success))
+    configured = agent.config.reward_success
+    r_success = float(core.family.rewards.success if configured is None else configured)
     rng = np.random.default_rng(0)
     valid = np.flatnonzero(buf.ep_length[: buf.size() if not buf.full else buf.buffer_size, 0] > 0)
     idx = rng.choice(valid, size=min(n, len(valid)), replace=True)

@@ -80,7 +80,8 @@ def _common(executor: Executor) -> dict[str, Any]:
     }
 
 
-def _initiation(literals: list[str] | None, task: Task) -> Conjunction | None:
+def initiation_from_literals(literals: list[str] | None, task: Task) -> Conjunction | None:
+    """An executor's saved initiation condition (literals, ``(not ...)`` for negative ones)."""
     if literals is None:
         return None
     pos = [lit for lit in literals if not lit.startswith("(not ")]
@@ -122,7 +123,7 @@ def _load_sequence(path: Path, meta: dict, task: Task, family: Any) -> Executor:
         meta["operator"],
         SequencePolicy(options),
         max_steps=meta["max_steps"],
-        initiation=_initiation(meta.get("initiation"), task),
+        initiation=initiation_from_literals(meta.get("initiation"), task),
         novelty_pattern=frozenset(meta.get("novelty_pattern", ())),
         kind=meta.get("kind", "skill"),
         meta={"type": "sequence"},
@@ -146,7 +147,7 @@ def _load_parametrised(path: Path, meta: dict, task: Task, family: Any) -> Execu
         meta["operator"],
         base.policy,
         max_steps=meta["max_steps"],
-        initiation=_initiation(meta.get("initiation"), task),
+        initiation=initiation_from_literals(meta.get("initiation"), task),
         novelty_pattern=frozenset(meta.get("novelty_pattern", ())),
         kind=meta.get("kind", "control"),
         meta={"type": "parametrised", "params": meta["params"]},

@@ -208,6 +208,7 @@ class ResidualAgent(SB3Agent):
 
         from surmount.config import from_dict
         from surmount.executors import Executor
+        from surmount.executors.store import initiation_from_literals
 
         meta = json.loads((Path(path) / "executor.json").read_text())
         op = task.ground_operator(*meta["operator"].strip("()").split())
@@ -226,6 +227,8 @@ class ResidualAgent(SB3Agent):
                 c.residual_scale,
             ),
             max_steps=c.max_episode_steps,
+            initiation=initiation_from_literals(meta.get("initiation"), task),
+            novelty_pattern=frozenset((meta.get("novelty") or "").split("+")) - {""},
             meta=meta,
         )
 

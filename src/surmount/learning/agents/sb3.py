@@ -329,20 +329,13 @@ class SB3Agent(AdaptationAgent):
 
         from stable_baselines3.sac.policies import MultiInputPolicy, SACPolicy
 
-        from surmount.agent.transitions import state_from_literals
         from surmount.config import from_dict
-        from surmount.symbolic.structs import Conjunction
+        from surmount.executors.store import initiation_from_literals
 
         meta = json.loads((Path(path) / "executor.json").read_text())
         op = task.ground_operator(*meta["operator"].strip("()").split())
         config = from_dict(cls.Config, meta["config"])
-        initiation = None
-        if meta.get("initiation") is not None:
-            pos = [lit for lit in meta["initiation"] if not lit.startswith("(not ")]
-            neg = [lit[5:-1] for lit in meta["initiation"] if lit.startswith("(not ")]
-            initiation = Conjunction(
-                state_from_literals(pos, task).atoms, state_from_literals(neg, task).atoms
-            )
+        initiation = initiation_from_literals(meta.get("initiation"), task)
         goals = cls._spec_for(cls.recipe.observation, config).goals
         policy_cls: Any = SACPolicy if goals == "none" else MultiInputPolicy
         if config.algorithm == "crossq":

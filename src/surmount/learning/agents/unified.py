@@ -437,8 +437,8 @@ class UnifiedAgent(AdaptationAgent):
 
     def _new_search(self) -> SkillSearch:
         ctx, cfg = self.context, self.config
-        name = self.partial["options"][self.partial["step"]].strip("()").split()[0] if self.partial else None
-        spec = ctx.family.parametrised[name or ctx.operator.name]
+        step = self._partial_steps()[0][self.partial["step"]] if self.partial is not None else ctx.operator
+        spec = ctx.family.parametrised[step.name]
         anchor = {} if self.partial is not None else self._search_anchor(spec)
         if anchor:
             self.story.append({"stage": "search", "anchor": anchor})
