@@ -69,6 +69,13 @@ def add_adapt_parser(sub) -> None:
     )
     _add_protocol_args(p, transfer_help="warm start from the closest --prior executor of the same operator")
     p.add_argument(
+        "--no-eval-fallback",
+        dest="eval_fallback",
+        action="store_false",
+        help="evaluate the learned executor alone for its operator: no scripted executor is tried after it "
+        "fails (sweep key eval_fallback: false)",
+    )
+    p.add_argument(
         "--agent-config",
         default=None,
         help="YAML file of the agent's hyper-parameters (see `surmount agents -v`)",
@@ -115,6 +122,7 @@ def adapt(args: argparse.Namespace) -> int:
             "eval_every": args.eval_every,
             "eval_episodes": args.eval_episodes,
             "threshold": args.threshold,
+            "eval_fallback": args.eval_fallback,
             "agent_params": params,
             "world": world_overrides(args),
             "prior_executors": list(args.prior),

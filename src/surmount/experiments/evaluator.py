@@ -136,6 +136,9 @@ class EvaluationSpec:
     """The novelty names the agent is told (Q7 of §12: a supplied label)."""
     prior_executors: tuple[str, ...] = ()
     """Saved executors (``executor/`` folders) in the library besides the family's scripted ones."""
+    fallback: bool = True
+    """The evaluated executor's operator keeps its other executors, tried after it (see
+    :attr:`~surmount.experiments.protocol.ProtocolConfig.eval_fallback`)."""
 
 
 class Evaluator:
@@ -156,8 +159,19 @@ class Evaluator:
         self.priors = PriorExecutors.load(spec.prior_executors, self.world.task, self._family)
 
     def library(self, *extra: Executor) -> ExecutorLibrary:
-        """A fresh library: the family's scripted executors, the prior ones, then ``extra``."""
-        return self.priors.library(self._family.make_library, *extra)
+        """A fresh library: the family's scripted executors, the prior ones, then ``extra``.
+
+        Without :attr:`EvaluationSpec.fallback`, ``extra``'s executors are the only ones of their
+        operators.
+        """
+        library = self.priors.library(self._family.make_library, *extra)
+        if not self.spec.fallback:
+            keep = {id(x) for x in extra}
+            for operator in {x.operator for x in extra}:
+                for other in library.executors(operator):
+                    if id(other) not in keep:
+                        library.remove(other.name)
+        return library
 
     def evaluate(self, executor: Executor | None = None, operator: str | None = None) -> Scores:
         """The whole agent with ``executor`` added to the library, on every episode of the spec.

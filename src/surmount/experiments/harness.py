@@ -82,7 +82,12 @@ class AdaptConfig(ProtocolConfig):
         """The world under the novelty, and the evaluation episodes, of this run."""
         world = WorldSpec(self.env, dict(self.world), self.novelty, self.seed)
         return EvaluationSpec(
-            world, self.eval_episodes, self.eval_seed, self.novelty_patterns, self.prior_executors
+            world,
+            self.eval_episodes,
+            self.eval_seed,
+            self.novelty_patterns,
+            self.prior_executors,
+            self.eval_fallback,
         )
 
     def validate(self) -> None:

@@ -44,6 +44,11 @@ class ProtocolConfig:
     stop_at_convergence: bool = True
     eval_seed: int = 100_000
     """Evaluation episode i uses seed eval_seed + i, the same at every evaluation."""
+    eval_fallback: bool = True
+    """When the learned executor fails, the failed operator's other executors (the scripted one)
+    are tried after it, as in the agent's library (faithful). ``False`` evaluates the learned
+    executor alone for its operator, so that its side effects (a drift through the activate area
+    that unlocks the door) followed by the scripted executor do not count as adaptation."""
 
     def __post_init__(self) -> None:
         for name in ("max_steps", "eval_every", "eval_episodes"):

@@ -111,7 +111,14 @@ def _evaluate(run_cfg: AdaptConfig, index: int, phase: str, on: str | None) -> d
     """
     world = WorldSpec(run_cfg.env, dict(run_cfg.world), on, run_cfg.seed)
     patterns = frozenset((on or run_cfg.novelty).split("+"))
-    spec = EvaluationSpec(world, run_cfg.eval_episodes, run_cfg.eval_seed, patterns, run_cfg.prior_executors)
+    spec = EvaluationSpec(
+        world,
+        run_cfg.eval_episodes,
+        run_cfg.eval_seed,
+        patterns,
+        run_cfg.prior_executors,
+        run_cfg.eval_fallback,
+    )
     with Evaluator(spec) as evaluator:
         scores = evaluator.evaluate()
     return {
