@@ -117,6 +117,9 @@ class EnvFamily:
     default_operator: str | None = None
     """The operator whose MDP the ``...-Move-v0``-style ids and examples use."""
     parametrised: Mapping[str, ParametrisedExecutor] = field(default_factory=dict)
+    imagination: Callable[[GroundOperator, Any], Any] | None = None
+    """PRM&ICM's imagination goal of an operator (``imagination(operator, task) ->
+    ImaginationSpec`` of :mod:`surmount.learning.imagination`, or None for β's)."""
     one_world_per_process: bool = False
     """The simulator allows one world per process (MetaDrive's engine): an adaptation agent then
     trains in the harness's world, lent to it, instead of building its own."""

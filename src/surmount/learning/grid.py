@@ -251,9 +251,13 @@ class GridOperator:
     def to_pddl(self) -> str:
         """The operator in PDDL 2.1 (numeric fluents, as Metric-FF reads it; §6.3)."""
         params = " ".join(f"{p.name} - {p.type}" for p in self.parameters)
-        pre = self.precondition.literals() + [c.to_pddl() for c in sorted(self.numeric_precondition)]
+        pre = self.precondition.literals() + [
+            c.to_pddl() for c in sorted(self.numeric_precondition, key=lambda c: c.to_pddl())
+        ]
         eff = sorted(str(a) for a in self.add_effects) + sorted(f"(not {a})" for a in self.delete_effects)
-        eff += [e.to_pddl() for e in sorted(self.numeric_effects)] + [f"(increase (total-cost) {self.cost})"]
+        eff += [e.to_pddl() for e in sorted(self.numeric_effects, key=lambda e: e.to_pddl())] + [
+            f"(increase (total-cost) {self.cost})"
+        ]
         return (
             f"(:action {self.name}\n  :parameters ({params})\n  :precondition (and {' '.join(pre)})\n"
             f"  :effect (and {' '.join(eff)}))"

@@ -149,10 +149,10 @@ def _compile_operator(op: GridOperator, fl: dict[str, Predicate], max_cells: int
         cells.append(v)
         return v
 
-    for c in sorted(op.numeric_precondition):
+    for c in sorted(op.numeric_precondition, key=lambda c: c.to_pddl()):
         _compile_condition(c, fl, pos, neg, fresh, max_cells)
     known = {c.fluent: c.lo for c in op.numeric_precondition if c.lo == c.hi and not c.negated}
-    for e in sorted(op.numeric_effects):
+    for e in sorted(op.numeric_effects, key=lambda e: e.to_pddl()):
         step = {INCREASE: 1, ASSIGN: 0}.get(e.kind, -1)
         v = known.get(e.fluent)
         if v is not None and 0 <= v + step <= max_cells:

@@ -44,8 +44,12 @@ def ground_grid_task(task: GridTask) -> list[GroundGridOperator]:
     return out
 
 
-def grid_astar(task: GridTask, timeout_s: float = 30.0) -> GridPlanResult:
-    """A cost-optimal plan on the numeric grid (A* with the admissible heuristic above)."""
+def grid_astar(task: GridTask, timeout_s: float = 30.0, max_expanded: int | None = None) -> GridPlanResult:
+    """A cost-optimal plan on the numeric grid (A* with the admissible heuristic above).
+
+    ``max_expanded`` bounds the search by expansions (a TIMEOUT when spent): unlike the time
+    limit, the same on every machine, so a learner that plans inside training stays reproducible.
+    """
     start = time.perf_counter()
     ops = ground_grid_task(task)
     min_cost = min((op.cost for op in ops), default=1)
@@ -78,7 +82,7 @@ def grid_astar(task: GridTask, timeout_s: float = 30.0) -> GridPlanResult:
         if task.goal_reached(s):
             return GridPlanResult(PlanStatus.SOLVED, _path(parent, s), expanded, time.perf_counter() - start)
         expanded += 1
-        if time.perf_counter() - start > timeout_s:
+        if time.perf_counter() - start > timeout_s or (max_expanded is not None and expanded > max_expanded):
             return GridPlanResult(PlanStatus.TIMEOUT, (), expanded, time.perf_counter() - start)
         for op in ops:
             if not op.applicable(s, task.max_cells):
@@ -111,7 +115,7 @@ def validate_grid_plan(task: GridTask, plan) -> tuple[bool, str]:
 
 
 def solve_grid_task(
-    task: GridTask, planner: str = "numeric-astar", timeout_s: float = 30.0
+    task: GridTask, planner: str = "numeric-astar", timeout_s: float = 30.0, max_expanded: int | None = None
 ) -> GridPlanResult:
     """Plan on the grid with the numeric A* (default, Q14) or a STRIPS planner on the compilation.
 
@@ -119,7 +123,7 @@ def solve_grid_task(
     (``pyperplan``, ``fast-downward``); the compiled plan is decoded back to grid operators.
     """
     if planner == "numeric-astar":
-        return grid_astar(task, timeout_s)
+        return grid_astar(task, timeout_s, max_expanded)
     from surmount.learning.grid_compile import compile_task
     from surmount.planning import make_planner
 

@@ -96,6 +96,12 @@ def learn_operator(
                 conds[f] = NumericCondition.ne(f, v) if (add or delete) else NumericCondition.eq(f, v)
     cost = steps + config.effect_cost * (len(add) + len(delete) + len(effects))
     lift = _Lifter(() if reached else generalisable)
+    lift.number(
+        o
+        for atoms in (before.true, before.false, after.true, after.false, (f for f, _ in before.values))
+        for a in atoms
+        for o in a.objects
+    )
     return _build(
         name,
         Conjunction(frozenset(map(lift, before.true)), frozenset(map(lift, before.false))),
@@ -128,6 +134,12 @@ class _Lifter:
     def __init__(self, generalisable: Collection[str]):
         self.generalisable = set(generalisable)
         self.table: dict[Object, Variable] = {}
+
+    def number(self, objects: Iterable[Object]) -> None:
+        """Number the generalisable ``objects`` by name (not in the order a set yields them, which
+        changes with Python's hash seed and would rename variables from one process to the next)."""
+        for o in sorted(set(objects), key=lambda o: o.name):
+            self.term(o)
 
     def term(self, o):
         if isinstance(o, Variable) or o.name not in self.generalisable:
@@ -169,7 +181,10 @@ def split_operator(op: GridOperator) -> list[GridOperator]:
     parts: list[tuple[frozenset, frozenset, frozenset]] = []
     parts += [(frozenset({a}), frozenset(), frozenset()) for a in sorted(op.add_effects, key=str)]
     parts += [(frozenset(), frozenset({a}), frozenset()) for a in sorted(op.delete_effects, key=str)]
-    parts += [(frozenset(), frozenset(), frozenset({e})) for e in sorted(op.numeric_effects)]
+    parts += [
+        (frozenset(), frozenset(), frozenset({e}))
+        for e in sorted(op.numeric_effects, key=lambda e: e.to_pddl())
+    ]
     return [
         _build(f"{op.name}_{k}", op.precondition, op.numeric_precondition, add, dele, num, op.cost)
         for k, (add, dele, num) in enumerate(parts)

@@ -41,7 +41,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Protocol
 
 import gymnasium as gym
 import numpy as np
@@ -55,6 +55,16 @@ GOAL_MACHINES_CAP = 1024
 """At most this many relabelled-goal machines are cached (the oldest goes first)."""
 NOTHING_REQUIRED: Conjunction[Atom] = Conjunction()
 """The empty condition (always holds): a machine that never gives the violation reward."""
+
+
+class Label(Protocol):
+    """What a machine label (and its ``required`` condition) is: a test on a state, and its text.
+    A :class:`Conjunction` on symbolic states, or a grid label on grid states
+    (:mod:`surmount.learning.imagination`)."""
+
+    def holds(self, state: Any) -> bool: ...
+
+    def literals(self) -> list[str]: ...
 
 
 def imagination_reset(n: int) -> bool:
@@ -98,8 +108,8 @@ class PlanMachineConfig:
 class PlanMachine:
     """A plan's label sequence and its progress-shaped reward; see the module docstring."""
 
-    labels: tuple[Conjunction[Atom], ...]
-    required: Conjunction[Atom] = NOTHING_REQUIRED
+    labels: tuple[Label, ...]
+    required: Label = NOTHING_REQUIRED
     config: PlanMachineConfig = PlanMachineConfig()
 
     @classmethod

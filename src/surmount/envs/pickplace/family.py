@@ -103,6 +103,23 @@ def _env_success(world, operator: GroundOperator, state: State) -> bool | None:
     return world.task.atom("at", "can", operator.objects[1].name) in state
 
 
+def _imagination(operator: GroundOperator, task):
+    """§3.5/§6.4: the learned *move* plans toward ``at(can, drop)`` within one 5 cm cell with the
+    can grasped; losing the grasp is the −2 violation. The original lifts pick, drop, gripper."""
+    if operator.name != "move":
+        return None
+    from surmount.learning.imagination import GridLabel, ImaginationSpec
+    from surmount.symbolic.structs import Conjunction
+
+    grasped = task.atom("grasped", "can")
+    return ImaginationSpec(
+        Conjunction(frozenset({grasped})),
+        {task.atom("at", "can", operator.objects[1].name): (0.0, 0.10)},
+        GridLabel(frozenset({grasped})),
+        frozenset({"pick", "drop", "gripper"}),
+    )
+
+
 def make_family() -> EnvFamily:
     from surmount.envs.pickplace.detector import TABLE
     from surmount.envs.pickplace.executors import MOVE_PARAMETERS, parametrised_move
@@ -125,6 +142,7 @@ def make_family() -> EnvFamily:
         raw_goal=_raw_goal,
         raw_goal_radius=0.15,
         env_success=_env_success,
+        imagination=_imagination,
         default_operator="move",
         parametrised={"move": ParametrisedExecutor("move", MOVE_PARAMETERS, parametrised_move)},
     )

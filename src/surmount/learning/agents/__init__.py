@@ -1,6 +1,7 @@
 """Adaptation agents (plug-ins): ``surmount agents`` lists them."""
 
 from surmount.learning.agents import hygoal as _hygoal  # noqa: F401  (registers hygoal, hygoal_index0, hygoal_stored, her)
+from surmount.learning.agents import prm_icm as _prm_icm  # noqa: F401  (registers prm_icm, icm, prm)
 from surmount.learning.agents import residual as _residual  # noqa: F401  (registers residual)
 from surmount.learning.agents import sb3 as _sb3  # noqa: F401  (registers sac, sac_augmented, rapid)
 from surmount.learning.agents import unified as _unified  # noqa: F401  (registers unified)

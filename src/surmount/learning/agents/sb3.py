@@ -247,11 +247,15 @@ class SB3Agent(AdaptationAgent):
         self._end_episode()
         self.model.learn(
             total_timesteps=steps,
-            callback=_Step(),
+            callback=[_Step(), *self.callbacks()],
             reset_num_timesteps=False,
             tb_log_name="sac",
             progress_bar=False,
         )
+
+    def callbacks(self) -> list[Any]:
+        """SB3 callbacks of the agent's own (e.g. the ICM's training), run at every step."""
+        return []
 
     def _end_episode(self) -> None:
         self.model._last_obs = None

@@ -1,0 +1,176 @@
+"""PRM&ICM (seed §IV-C, prior-work-notes §6): curiosity, imagination and plan reward machines.
+
+The paper's runs (§6.1) train ``sac_augmented`` (the observation extended with the detector
+vector, the family's own success test, +1000 / −1) inside two reward terms:
+
+- the **plan reward machine** (:class:`~surmount.learning.imagination.GridPlanRewardMachine`):
+  every abstract transition of the grid state is learned as operators; on the logarithmic reset
+  schedule the agent plans in that learned domain to its goal and the plan's partial states reward
+  progress, ``max(r_env, −1 + 0.8 · progress)``, −2 when the held object is lost;
+- **curiosity** (:class:`~surmount.learning.icm.CuriosityReward`): ``0.5 · η · L_fwd`` of the ICM,
+  trained from the replay buffer (faithful: every 1 000 steps with a fresh Adam;
+  ``icm_schedule=frequent``: a small batch every 8 steps, one Adam).
+
+Registered: ``prm_icm`` (both, the paper's), and the ablations ``icm`` and ``prm``. Each learns from
+scratch per novelty (``--no_transfer`` of the paper runs); ``surmount sequence --transfer`` warm
+starts the policy from the previous executor, as for every SB3 agent.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from surmount.envs.operator_mdp import ObservationSpec
+from surmount.errors import ValidationError
+from surmount.io import atomic_write_json
+from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent, sb3_agent
+
+SCHEDULES = ("faithful", "frequent")
+
+
+@dataclass(frozen=True)
+class PRMICMConfig(SACConfig):
+    """SAC (§10) with the paper runs' ``learning_starts`` (§6.1), and the ICM and machine settings."""
+
+    learning_starts: int = 1000
+    icm_schedule: str = "faithful"
+    """``faithful`` (every 1 000 steps, 1 000 samples, a fresh Adam; §6.2) or ``frequent``."""
+    icm_eta: float = 10.0
+    """η of the intrinsic reward (the original's ``--small_icm_ratio``: 1.0)."""
+    prm_monotonic: bool = True
+    """The machine advances monotonically (Q11); False: the original's first match (quirk 6)."""
+    imagination_expansions: int = 300
+    """Search budget of one imagined plan (A* expansions: the same on every machine, so runs
+    resume exactly; the original gave Metric-FF 30 s)."""
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.icm_schedule not in SCHEDULES:
+            from surmount.errors import UnknownNameError
+
+            raise UnknownNameError("icm_schedule", self.icm_schedule, SCHEDULES)
+        if self.icm_eta < 0 or self.imagination_expansions < 1:
+            raise ValidationError("icm_eta must be >= 0 and imagination_expansions >= 1")
+
+
+def _with_machine(env: Any, agent: Any) -> Any:
+    from surmount.learning.imagination import GridPlanRewardMachine, imagination_for
+    from surmount.learning.reward_machine import PlanMachineConfig
+
+    ctx, core = agent.context, env.unwrapped
+    agent.imagination = imagination_for(
+        ctx.family, core.world, ctx.operator, max_expanded=agent.config.imagination_expansions
+    )
+    agent.machine = GridPlanRewardMachine(
+        env,
+        agent.imagination,
+        lambda: core.world.detector,
+        PlanMachineConfig(monotonic=agent.config.prm_monotonic),
+    )
+    return agent.machine
+
+
+def _with_curiosity(env: Any, agent: Any) -> Any:
+    from surmount.learning.icm import ICM, CuriosityReward, ICMConfig, ICMTrainer
+
+    obs_dim = int(np.prod(env.observation_space.shape))
+    act_dim = int(np.prod(env.action_space.shape))
+    config = ICMConfig.schedule(agent.config.icm_schedule, eta=agent.config.icm_eta)
+    agent.icm = ICM(obs_dim, act_dim, config, seed=agent.context.seed)
+    agent.icm_trainer = ICMTrainer(agent.icm, seed=agent.context.seed)
+    return CuriosityReward(env, agent.icm)
+
+
+class PRMICMAgent(SB3Agent):
+    """SAC with the recipe's reward terms; checkpoints hold the ICM and the learned model too."""
+
+    Config = PRMICMConfig
+
+    def __init__(self, config: PRMICMConfig, context):
+        super().__init__(config, context)
+        self.imagination: Any = None
+        self.machine: Any = None
+        self.icm: Any = None
+        self.icm_trainer: Any = None
+
+    def callbacks(self) -> list[Any]:
+        from surmount.learning.icm import ICMCallback
+
+        return [ICMCallback(self.icm_trainer)] if self.icm_trainer is not None else []
+
+    def save(self, path: Path) -> None:
+        super().save(path)
+        state: dict[str, Any] = {}
+        if self.icm is not None:
+            self.icm.save(path / "icm.pt")
+            state["icm_rng"] = self.icm_trainer.rng.bit_generator.state
+            opt = self.icm_trainer.optimizer
+            if opt is not None and not self.icm.config.fresh_optimizer:
+                torch.save(opt.state_dict(), path / "icm_optimizer.pt")
+        if self.imagination is not None:
+            self.imagination.save(path / "imagination.json")
+            state["machine"] = self.machine.to_json()
+        atomic_write_json(path / "prm_icm.json", state)
+
+    def load(self, path: Path) -> None:
+        super().load(path)
+        state = json.loads((path / "prm_icm.json").read_text())
+        if self.icm is not None:
+            # Weights into the existing module: building a new one would draw from torch's
+            # generator, which super().load just restored.
+            self.icm.load_state_dict(torch.load(path / "icm.pt", weights_only=True))
+            self.icm.updates = int(json.loads((path / "icm.json").read_text())["updates"])
+            self.icm_trainer.rng.bit_generator.state = state["icm_rng"]
+            if (path / "icm_optimizer.pt").exists():
+                opt = torch.optim.Adam(self.icm.parameters(), lr=self.icm.config.lr)
+                opt.load_state_dict(torch.load(path / "icm_optimizer.pt", weights_only=True))
+                self.icm_trainer._optimizer = opt
+        if self.imagination is not None:
+            self.imagination.load(path / "imagination.json")
+            self.machine.load_json(state["machine"], self.context.task)
+
+    def save_executor(self, path: Path) -> None:
+        super().save_executor(path)
+        if self.imagination is not None:  # the learned operators, as plain PDDL (STYLE habit 7)
+            (path / "learned_domain.pddl").write_text(self.imagination.domain_pddl())
+
+    def describe_executor(self) -> dict[str, Any]:
+        out = super().describe_executor()
+        if self.imagination is not None:
+            out["imagination"] = {
+                "operators": len(self.imagination.learner.operators),
+                "transitions": len(self.imagination.history),
+                "plans": self.imagination.plans,
+            }
+        return out
+
+
+_AUGMENTED = ObservationSpec(augment_detector=True)
+
+PRMICM = sb3_agent(
+    "prm_icm",
+    "PRM&ICM (§6.1): sac_augmented with the plan reward machine of imagined plans and ICM curiosity",
+    Recipe(_AUGMENTED, success="env", wrappers=(_with_machine, _with_curiosity)),
+    PRMICMConfig,
+    PRMICMAgent,
+)
+ICMOnly = sb3_agent(
+    "icm",
+    "ablation of prm_icm: sac_augmented with ICM curiosity only",
+    Recipe(_AUGMENTED, success="env", wrappers=(_with_curiosity,)),
+    PRMICMConfig,
+    PRMICMAgent,
+)
+PRMOnly = sb3_agent(
+    "prm",
+    "ablation of prm_icm: sac_augmented with the plan reward machine of imagined plans only",
+    Recipe(_AUGMENTED, success="env", wrappers=(_with_machine,)),
+    PRMICMConfig,
+    PRMICMAgent,
+)

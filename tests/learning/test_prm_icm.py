@@ -1,0 +1,196 @@
+"""PRM&ICM's imagination (grid states, goals, learned plans, machine labels) and its agents."""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from surmount.envs.family import family
+from surmount.learning.grid import GridConfig, GridState
+from surmount.learning.imagination import (
+    GridLabel,
+    GridPlanRewardMachine,
+    Imagination,
+    grid_state,
+    imagination_for,
+    signature,
+)
+from surmount.learning.reward_machine import PlanMachine
+from tests.families.pointrooms import register
+
+register()
+
+
+@pytest.fixture
+def world():
+    w = family("PointRooms").world()
+    w.reset(0)
+    yield w
+    w.close()
+
+
+def test_grid_state_reads_booleans_and_distances_in_cells(world):
+    task = world.task
+    state = grid_state(world.detector, GridConfig())
+    values = state.value_of
+    # distances are fluents in 5 cm cells: the robot starts in the home area (within 0.1 m)
+    assert values[task.atom("at", "r", "home")] <= 1
+    assert (
+        values[task.atom("at", "r", "goal")] == int(0.3 // 0.05) or values[task.atom("at", "r", "goal")] >= 5
+    )
+    assert task.atom("locked") in state.false and task.atom("holding", "t") in state.false
+    names = {p.name for p in signature(task, world.detector.table).fluents}
+    assert names == {"at", "token_at"}
+
+
+def test_a_family_without_its_own_spec_plans_toward_beta(world):
+    op = world.task.ground_operator("move", "home", "goal", "r")
+    im = imagination_for(family("PointRooms"), world, op)
+    at = world.task.atom
+    assert im.spec.distances == {at("at", "r", "goal"): (0.0, 0.1), at("at", "r", "home"): (0.1, math.inf)}
+    goal = {c.fluent: (c.lo, c.hi) for c in im.spec.numeric_goal(im.grid)}
+    assert goal == {at("at", "r", "goal"): (0, 1), at("at", "r", "home"): (2, 200)}
+    assert im.spec.generalisable == {"home", "goal", "r"} and not im.spec.required
+
+
+def test_pickplace_move_plans_to_the_original_goal():
+    from surmount.envs.pickplace.world import base_task
+
+    task = base_task()
+    spec = family("PickPlaceCan").imagination(task.ground_operator("move", "pick", "drop", "gripper"), task)
+    assert spec.distances == {task.atom("at", "can", "drop"): (0.0, 0.10)}
+    assert {c.lo for c in spec.numeric_goal(GridConfig())} == {0}
+    assert {c.hi for c in spec.numeric_goal(GridConfig())} == {1}  # §3.5: at(can, drop) = 1 cell
+    assert spec.required == GridLabel(frozenset({task.atom("grasped", "can")}))
+    assert (
+        family("PickPlaceCan").imagination(task.ground_operator("pick", "can", "pick", "gripper"), task)
+        is None
+    )
+
+
+def _walk(task, n=6):
+    """The robot carries the token from home toward the goal, one cell a step."""
+    at, holding = task.atom, task.atom("holding", "t")
+    return [
+        GridState.of(
+            {holding}, {task.atom("locked")}, {at("at", "r", "goal"): n - i, at("at", "r", "home"): i}
+        )
+        for i in range(n + 1)
+    ]
+
+
+def _learned(world):
+    """The imagination of move(home, goal) after one walk, and the walk."""
+    op = world.task.ground_operator("move", "home", "goal", "r")
+    im = imagination_for(family("PointRooms"), world, op)
+    walk = _walk(world.task)
+    im.start(walk[0])
+    for s in walk[1:]:
+        im.observe(s)
+    return im, walk
+
+
+def test_learned_operators_give_a_plan_whose_labels_reward_progress(world):
+    im, walk = _learned(world)
+    assert len(im.history) == 6 and im.learner.operators
+    plan = im.plan(walk[0])
+    assert plan, "no plan in the learned domain"
+    labels = im.labels(walk[0], plan)
+    assert len(labels) == len(plan)  # every step has an effect, none names a required atom
+    machine = PlanMachine(labels, GridLabel())
+    # Along the imagined plan's own states the reward rises to full progress, -1 + 0.8.
+    rewards, index, state = [], 0, walk[0]
+    for op in plan:
+        state = op.apply(state, im.grid.max_cells)
+        index, r = machine.step(index, state)
+        rewards.append(r)
+    assert rewards == sorted(set(rewards)) and rewards[-1] == pytest.approx(-0.2)
+    assert machine.step(0, walk[0])[1] == -1.0  # no label holds at the start
+    assert im.goal_task(state).goal_reached(state)
+
+
+def test_the_model_is_saved_as_data_and_replayed_exactly(world, tmp_path):
+    im, _ = _learned(world)
+    im.save(tmp_path / "imagination.json")
+    again = imagination_for(
+        family("PointRooms"), world, world.task.ground_operator("move", "home", "goal", "r")
+    )
+    again.load(tmp_path / "imagination.json")
+    assert again.history == im.history
+    assert again.learner.domain() == im.learner.domain()
+    assert "(:functions (at ?x0 - robot ?x1 - location)" in again.domain_pddl()
+
+
+def test_the_machine_term_gives_minus_two_when_the_required_condition_fails(world):
+    import gymnasium as gym
+
+    from surmount.envs.operator_mdp import make_env
+    from surmount.learning.imagination import ImaginationSpec
+
+    env = make_env("PointRooms", "move", world=world, max_episode_steps=20)
+    spec = ImaginationSpec(required=GridLabel(frozenset({world.task.atom("locked")})))
+    im = Imagination(world.task, spec, signature(world.task, world.detector.table))
+    term = GridPlanRewardMachine(env, im, lambda: world.detector)
+    assert isinstance(term, gym.Wrapper)
+    term.reset(seed=0)
+    _, reward, *_ = term.step(term.action_space.sample())
+    assert reward == -2.0  # the door is not locked in the pre-novelty world: the condition fails
+    assert im._state is not None  # the step fed the learner
+
+
+SCRIPT = """
+import sys
+from pathlib import Path
+from tests.families.pointrooms import register
+register()
+from surmount.experiments.harness import AdaptConfig, run_adaptation
+params = {"learning_starts": 40, "net_arch": [16, 16], "buffer_size": 2000, "batch_size": 16,
+          "max_episode_steps": 40, "icm_schedule": "frequent", "imagination_expansions": 30, "free_actions": True}
+cfg = AdaptConfig(env="PointRooms", novelty="Mirror", agent="prm_icm", seed=3, max_steps=360, eval_every=120,
+                  eval_episodes=2, agent_params=params)
+run_adaptation(cfg, Path(sys.argv[1]), progress=False)
+"""
+
+
+def _rows(run: Path) -> list[dict]:
+    with open(run / "results.csv") as f:
+        return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(f)]
+
+
+@pytest.mark.integration
+def test_prm_icm_trains_writes_its_model_and_resumes_a_kill_exactly(tmp_path):
+    root = Path(__file__).resolve().parents[2]
+    script = tmp_path / "run.py"
+    script.write_text(SCRIPT)
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "PYTHONPATH": str(root)}
+    run = [sys.executable, str(script)]
+    subprocess.run([*run, str(tmp_path / "a")], check=True, env=env, capture_output=True, cwd=root)
+    proc = subprocess.Popen(
+        [*run, str(tmp_path / "b")], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=root
+    )
+    marker = tmp_path / "b" / "checkpoints" / "latest" / "harness.json"
+    deadline = time.time() + 300
+    while not marker.exists() and time.time() < deadline and proc.poll() is None:
+        time.sleep(0.05)
+    assert marker.exists(), "no checkpoint was written"
+    time.sleep(0.5)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    subprocess.run([*run, str(tmp_path / "b")], check=True, env=env, capture_output=True, cwd=root)
+    a, b = _rows(tmp_path / "a"), _rows(tmp_path / "b")
+    assert [r["steps"] for r in a] == ["0", "120", "240", "360"] and a == b
+    ckpt = tmp_path / "a" / "checkpoints" / "latest"
+    assert {"icm.pt", "imagination.json", "prm_icm.json"} <= {p.name for p in ckpt.iterdir()}
+    for run_dir in ("a", "b"):
+        assert (tmp_path / run_dir / "executor" / "learned_domain.pddl").read_text() == (
+            tmp_path / "a" / "executor" / "learned_domain.pddl"
+        ).read_text()
+    assert "(:action" in (tmp_path / "a" / "executor" / "learned_domain.pddl").read_text()
