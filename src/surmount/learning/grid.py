@@ -63,6 +63,17 @@ class GridState:
         object.__setattr__(self, "values", tuple(sorted(dict(self.values).items())))
 
     @classmethod
+    def _trusted(
+        cls, true: frozenset[Atom], false: frozenset[Atom], values: tuple[tuple[Atom, int], ...]
+    ) -> GridState:
+        """A state built from parts already valid and sorted (a search's successors): no checks."""
+        state = object.__new__(cls)
+        object.__setattr__(state, "true", true)
+        object.__setattr__(state, "false", false)
+        object.__setattr__(state, "values", values)
+        return state
+
+    @classmethod
     def of(
         cls,
         true: Iterable[Atom] = (),
@@ -302,6 +313,8 @@ class GroundGridOperator:
             values[e.fluent] = new  # type: ignore[index]
         true = (state.true - self.delete_effects) | self.add_effects
         false = (state.false | self.delete_effects) - self.add_effects
+        if len(values) == len(state.values):  # the same fluents: keep their (sorted) order
+            return GridState._trusted(true, false, tuple((f, values[f]) for f, _ in state.values))
         return GridState(true, false, tuple(values.items()))
 
     def __str__(self) -> str:

@@ -163,6 +163,19 @@ class Atom:
     def _text(self) -> str:
         return "(" + " ".join([self.predicate.name, *(o.name for o in self.objects)]) + ")"
 
+    @cached_property
+    def _hash(self) -> int:
+        return hash((self.predicate, self.objects))
+
+    def __hash__(self) -> int:
+        # Cached: a search hashes the same atoms millions of times (states, dict keys), and the
+        # generated hash walks predicate, types and objects each time.
+        return self._hash
+
+    def __getstate__(self) -> dict:
+        # A string's hash differs between processes (hash seed): never ship a cached one.
+        return {k: v for k, v in self.__dict__.items() if k != "_hash"}
+
     def __str__(self) -> str:
         return self._text
 
