@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import csv
-import math
 import os
 import signal
 import subprocess
@@ -55,9 +54,9 @@ def test_a_family_without_its_own_spec_plans_toward_beta(world):
     op = world.task.ground_operator("move", "home", "goal", "r")
     im = imagination_for(family("PointRooms"), world, op)
     at = world.task.atom
-    assert im.spec.distances == {at("at", "r", "goal"): (0.0, 0.1), at("at", "r", "home"): (0.1, math.inf)}
+    assert im.spec.distances == {at("at", "r", "goal"): (0.0, 0.1)}  # ¬at(r, home) is left out
     goal = {c.fluent: (c.lo, c.hi) for c in im.spec.numeric_goal(im.grid)}
-    assert goal == {at("at", "r", "goal"): (0, 1), at("at", "r", "home"): (2, 200)}
+    assert goal == {at("at", "r", "goal"): (0, 1)}
     assert im.spec.generalisable == {"home", "goal", "r"} and not im.spec.required
 
 

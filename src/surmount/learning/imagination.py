@@ -134,8 +134,11 @@ class ImaginationSpec:
 def spec_from_expected_effects(
     beta: Conjunction[Atom], table: Any, operator: GroundOperator
 ) -> ImaginationSpec:
-    """A family without its own spec: plan toward β. A distance atom that must hold is a fluent
-    below (or above) its row's threshold; booleans stay literals; nothing is required."""
+    """A family without its own spec: plan toward β. A distance atom that must hold becomes its
+    fluent below the row's threshold (above it for a row that holds above); booleans stay literals;
+    a distance atom that must *not* hold is left out (leaving an area is implied by reaching
+    another, and a conjunction of ranges on fluents that one learned operator moves one at a time
+    makes the search grow by the product). Nothing is required."""
     by_key = {r.key: r for r in table.rows}
     fluents = fluent_predicates(table)
     distances: dict[Atom, tuple[float, float]] = {}
@@ -146,10 +149,9 @@ def spec_from_expected_effects(
             (pos if wanted else neg).add(atom)
             continue
         row = by_key.get(_key(atom))
-        if row is None or not row.has_distance:
+        if not wanted or row is None or not row.has_distance:
             continue
-        inside = wanted == row.below  # "holds" is below the threshold for a below-row
-        distances[atom] = (0.0, row.threshold) if inside else (row.threshold, math.inf)
+        distances[atom] = (0.0, row.threshold) if row.below else (row.threshold, math.inf)
     return ImaginationSpec(
         Conjunction(frozenset(pos), frozenset(neg)),
         distances,
