@@ -5,6 +5,8 @@ All in one process, on the move operator's MDP under the given novelty, after `l
 the same environment class with the same hyper-parameters; "framework" is the harness's agent
 (slices, callbacks, the goal set). Usage:
     python benchmarks/bench_training_rates.py --steps 1500 [--agents sac,rapid,hygoal,her]
+    python benchmarks/bench_training_rates.py --agents sac,sac_crossq,sac_augmented,icm,prm,prm_icm \
+        --out benchmarks/results/training_rates_prm_icm.json
 """
 
 from __future__ import annotations
@@ -65,9 +67,14 @@ def main() -> None:
     results = {}
     tmp = Path(tempfile.mkdtemp())
     for name in args.agents.split(","):
-        # hygoal_nogrow: HyGOAL with the goal set frozen (no planner calls), to isolate their cost
-        cls = AGENTS.get(name.replace("_nogrow", ""))
-        params = {**PARAMS, **({"grow_goals": False} if name.endswith("_nogrow") else {})}
+        # hygoal_nogrow: HyGOAL with the goal set frozen (no planner calls), to isolate their cost;
+        # AGENT_crossq: the agent with sb3-contrib's CrossQ in place of SAC
+        base, variant = (
+            (name.rsplit("_", 1) + [""])[:2] if name.endswith(("_nogrow", "_crossq")) else (name, "")
+        )
+        cls = AGENTS.get(base)
+        extra = {"nogrow": {"grow_goals": False}, "crossq": {"algorithm": "crossq"}}.get(variant, {})
+        params = {**PARAMS, **extra}
         agent = cls(from_dict(cls.Config, params), context(args.novelty, 0, tmp / name))
         agent.setup()
         agent.learn(PARAMS["learning_starts"])  # fill the buffer; updates start here
@@ -94,6 +101,18 @@ def main() -> None:
         results["hygoal_vs_sac"] = round(
             results["hygoal"]["framework_steps_per_s"] / results["sac"]["framework_steps_per_s"], 3
         )
+    for name in list(results):
+        if name.endswith("_crossq") and name[: -len("_crossq")] in results:
+            results[f"{name}_vs_sac"] = round(
+                results[name]["framework_steps_per_s"]
+                / results[name[: -len("_crossq")]]["framework_steps_per_s"],
+                3,
+            )
+    for name in ("icm", "prm", "prm_icm"):
+        if name in results and "sac_augmented" in results:
+            results[f"{name}_vs_sac_augmented"] = round(
+                results[name]["framework_steps_per_s"] / results["sac_augmented"]["framework_steps_per_s"], 3
+            )
     if "hygoal" in results and "hygoal_nogrow" in results:
         results["hygoal_planner_overhead"] = round(
             1
