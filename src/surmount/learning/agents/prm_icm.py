@@ -45,6 +45,9 @@ class PRMICMConfig(SACConfig):
     """η of the intrinsic reward (the original's ``--small_icm_ratio``: 1.0)."""
     prm_monotonic: bool = True
     """The machine advances monotonically (Q11); False: the original's first match (quirk 6)."""
+    imagination_assign_jumps: bool = True
+    """The learner turns a fluent's jump of more than one cell into ``(assign f v)``
+    (``LearnerConfig.assign_jumps``); False: the original, which drops jumps (§6.3)."""
     imagination_expansions: int = 300
     """Search budget of one imagined plan (A* expansions: the same on every machine, so runs
     resume exactly; the original gave Metric-FF 30 s)."""
@@ -61,11 +64,16 @@ class PRMICMConfig(SACConfig):
 
 def _with_machine(env: Any, agent: Any) -> Any:
     from surmount.learning.imagination import GridPlanRewardMachine, imagination_for
+    from surmount.learning.operators import LearnerConfig
     from surmount.learning.reward_machine import PlanMachineConfig
 
     ctx, core = agent.context, env.unwrapped
     agent.imagination = imagination_for(
-        ctx.family, core.world, ctx.operator, max_expanded=agent.config.imagination_expansions
+        ctx.family,
+        core.world,
+        ctx.operator,
+        learner_config=LearnerConfig(assign_jumps=agent.config.imagination_assign_jumps),
+        max_expanded=agent.config.imagination_expansions,
     )
     agent.machine = GridPlanRewardMachine(
         env,
