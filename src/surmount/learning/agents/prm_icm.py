@@ -28,7 +28,7 @@ import torch
 
 from surmount.envs.operator_mdp import ObservationSpec
 from surmount.errors import ValidationError
-from surmount.io import atomic_write_json
+from surmount.io import atomic_write_json, atomic_write_text
 from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent, sb3_agent
 
 SCHEDULES = ("faithful", "frequent")
@@ -146,7 +146,9 @@ class PRMICMAgent(SB3Agent):
     def save_executor(self, path: Path) -> None:
         super().save_executor(path)
         if self.imagination is not None:  # the learned operators, as plain PDDL (STYLE habit 7)
-            (path / "learned_domain.pddl").write_text(self.imagination.domain_pddl())
+            text = self.imagination.domain_pddl()
+            (path / "learned_domain.pddl").write_text(text)
+            atomic_write_text(self.context.out / "learned_domain.pddl", text)  # kept with the run's results
 
     def describe_executor(self) -> dict[str, Any]:
         out = super().describe_executor()
