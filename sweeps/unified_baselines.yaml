@@ -1,6 +1,9 @@
 # The issue's "hygoal and sac under the same evaluation" rows next to the unified agent
 # (sweeps/unified.yaml): one seed, every 1 000 steps on 20 full-task episodes, run to 7 000 steps
 # (the unified agent's largest T_adapt was 6 326), with the settings of impasse_comparison.yaml.
+# The learned executor is evaluated alone (eval_fallback: false): with the scripted move tried after
+# it, an untrained SAC drift through the activate area unlocked the door and Door "converged" at
+# 1 000 steps.
 name: unified-baselines
 env: PickPlaceCan
 agents: [sac, hygoal]
@@ -10,6 +13,7 @@ max_steps: 7000
 eval_every: 1000
 eval_episodes: 20
 threshold: 0.9
+eval_fallback: false
 agent_params:
   net_arch: [256, 256]
   learning_starts: 1000

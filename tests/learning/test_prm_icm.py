@@ -193,3 +193,36 @@ def test_prm_icm_trains_writes_its_model_and_resumes_a_kill_exactly(tmp_path):
             tmp_path / "a" / "executor" / "learned_domain.pddl"
         ).read_text()
     assert "(:action" in (tmp_path / "a" / "executor" / "learned_domain.pddl").read_text()
+
+
+LEARN = """
+import gzip, json, sys
+from tests.families.pointrooms import register
+register()
+from surmount.envs.family import family
+from surmount.learning.imagination import imagination_for
+w = family("PointRooms").world()
+w.reset(0)
+im = imagination_for(family("PointRooms"), w, w.task.ground_operator("move", "home", "goal", "r"))
+im.load_json(json.loads(gzip.open(sys.argv[1]).read()))
+print(im.domain_pddl())
+"""
+HISTORY = Path(__file__).resolve().parents[1] / "fixtures/imagination/pointrooms_gate_450.json.gz"
+"""The first 450 abstract transitions of a prm run on Gate (sweeps/prm_icm_pointrooms.yaml, seed 0):
+before canonical forms broke ties by text, they learned different domains under different hash seeds."""
+
+
+def test_the_learned_domain_does_not_depend_on_the_hash_seed():
+    root = Path(__file__).resolve().parents[2]
+    texts = {
+        subprocess.run(
+            [sys.executable, "-c", LEARN, str(HISTORY)],
+            env={**os.environ, "PYTHONHASHSEED": str(seed), "PYTHONPATH": str(root)},
+            cwd=root,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
+        for seed in (1, 2, 3, 4)
+    }
+    assert len(texts) == 1 and "(:action" in texts.pop()

@@ -195,8 +195,14 @@ def split_operator(op: GridOperator) -> list[GridOperator]:
 
 
 def _masked(atom: Atom | LiftedAtom) -> tuple:
+    """Sort key up to variable names; ties (``at(?r, ?l0)`` and ``at(?r, ?l1)``) broken by the text,
+    not left to the order a set yields them in, which changes with Python's hash seed."""
     terms = atom.terms if isinstance(atom, LiftedAtom) else atom.objects
-    return (atom.predicate.name, tuple(t.type.name if isinstance(t, Variable) else t.name for t in terms))
+    return (
+        atom.predicate.name,
+        tuple(t.type.name if isinstance(t, Variable) else t.name for t in terms),
+        str(atom),
+    )
 
 
 @functools.lru_cache(maxsize=8192)  # called for every stored operator on every new one
