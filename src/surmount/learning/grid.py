@@ -24,6 +24,7 @@ from surmount.symbolic.structs import (
     Predicate,
     Type,
     Variable,
+    cached_hash,
 )
 
 INCREASE, DECREASE, ASSIGN = "increase", "decrease", "assign"
@@ -221,6 +222,24 @@ class GridOperator:
         fluents = [e.fluent for e in self.numeric_effects]
         if len(set(fluents)) != len(fluents):
             raise ValidationError(f"operator {self.name!r} changes one fluent twice")
+
+    def __hash__(self) -> int:
+        return cached_hash(
+            self,
+            (
+                self.name,
+                self.parameters,
+                self.precondition,
+                self.numeric_precondition,
+                self.add_effects,
+                self.delete_effects,
+                self.numeric_effects,
+                self.cost,
+            ),
+        )
+
+    def __getstate__(self) -> dict:
+        return {k: v for k, v in self.__dict__.items() if k != "_hash"}
 
     def lifted_terms(self) -> list[LiftedAtom]:
         out: list = [*self.precondition.positive, *self.precondition.negative, *self.add_effects]

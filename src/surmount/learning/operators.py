@@ -252,8 +252,13 @@ def rename(
 
 
 def _effect_key(op: GridOperator) -> tuple:
-    c = canonical(op)
-    return (c.add_effects, c.delete_effects, c.numeric_effects)
+    """The canonical effects, kept on the operator: the learner compares every new operator with
+    every stored one."""
+    key = op.__dict__.get("_effect_key")
+    if key is None:
+        c = canonical(op)
+        key = op.__dict__["_effect_key"] = (c.add_effects, c.delete_effects, c.numeric_effects)
+    return key
 
 
 def _numeric_by_fluent(op: GridOperator) -> dict[tuple, NumericCondition]:

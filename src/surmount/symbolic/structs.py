@@ -183,6 +183,18 @@ class Atom:
         return f"Atom{self._text}"
 
 
+def cached_hash(obj: object, key: tuple) -> int:
+    """``hash(key)``, computed once per (immutable) object and kept in its ``__dict__``.
+
+    For values a search hashes over and over (atoms in states, operators in caches); the class
+    must also leave ``_hash`` out of ``__getstate__``: a string's hash differs between processes.
+    """
+    h = obj.__dict__.get("_hash")
+    if h is None:
+        h = obj.__dict__["_hash"] = hash(key)
+    return h
+
+
 @dataclass(frozen=True, order=True)
 class LiftedAtom:
     """An atom over variables and constants, as in an operator schema."""
@@ -192,6 +204,12 @@ class LiftedAtom:
 
     def __post_init__(self) -> None:
         _check_terms(self.predicate, self.terms)
+
+    def __hash__(self) -> int:
+        return cached_hash(self, (self.predicate, self.terms))
+
+    def __getstate__(self) -> dict:
+        return {k: v for k, v in self.__dict__.items() if k != "_hash"}
 
     def ground(self, binding: Mapping[Variable, Object]) -> Atom:
         """Substitute the variables; constants stay."""
