@@ -331,8 +331,11 @@ class GridPlanRewardMachine(PlanRewardMachine):
         )
         self.imagination = imagination
         self._detector = detector
+        self._step_state: GridState | None = None
 
     def _state(self, info: Mapping[str, Any]) -> GridState:  # type: ignore[override]
+        if self._step_state is not None:  # read once per step (term), used twice
+            return self._step_state
         return grid_state(self._detector(), self.imagination.grid)
 
     def build(self, init: Any, plan: Any) -> PlanMachine | None:
@@ -347,8 +350,12 @@ class GridPlanRewardMachine(PlanRewardMachine):
         return obs, info
 
     def term(self, obs: Any, action: Any, info: dict[str, Any]) -> float:
-        self.imagination.observe(self._state(info))
-        return super().term(obs, action, info)
+        self._step_state = grid_state(self._detector(), self.imagination.grid)
+        try:
+            self.imagination.observe(self._step_state)
+            return super().term(obs, action, info)
+        finally:
+            self._step_state = None
 
     # ------------------------------------------------------------------ persistence
 
