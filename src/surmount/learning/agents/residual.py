@@ -10,9 +10,11 @@ parametrised executor of the operator at the best searched parameters, or its no
   first exploration stays near the base motion.
 - The observation is the operator MDP's with ``b`` appended (the base's phase is internal to it).
 - ``learning_starts = 0``: the first actions come from the actor (the base plus a little noise),
-  not from uniform random actions, so the replay buffer starts with the base executor's rollouts.
-  (RLPD's half-and-half sampling of prior and new data is not built: the prior data are these
-  same rollouts.)
+  not from uniform random actions, so the replay buffer starts near the base executor's rollouts.
+- ``prior_steps > 0`` (RLPD, :mod:`surmount.learning.prior_buffer`): the first ``prior_steps``
+  environment steps are the base executor alone (a zero correction, stored as such), and every
+  batch then draws ``prior_ratio`` of its transitions from them. They count in T_adapt like every
+  other step. 0 (the default) is the first version: one buffer, sampled uniformly.
 - The policy acts on the components the operator does not hold (``free_actions = True``): an
   output the environment overwrites stops SAC learning on this code base's measurements.
 - ``residual_scale = 2`` lets the correction reach every action from every base action: the base is
@@ -50,11 +52,23 @@ class ResidualConfig(SACConfig):
     """a = clip(base + residual_scale · r, −1, 1) with r in [−1, 1]."""
     initial_log_std: float = -1.5
     """The actor's log σ at the start (σ ≈ 0.22 before tanh): exploration near the base."""
+    prior_steps: int = 0
+    """RLPD: the first steps act with the base executor alone; they are the prior data."""
+    prior_ratio: float = 0.5
+    """RLPD: the share of every batch drawn from the prior data (with ``prior_steps > 0``)."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.residual_scale <= 0:
             raise ValidationError(f"residual_scale must be > 0, got {self.residual_scale}")
+        if self.prior_steps < 0 or not 0.0 <= self.prior_ratio <= 1.0:
+            raise ValidationError(
+                f"prior_steps must be >= 0 and prior_ratio in [0, 1], got {self.prior_steps} and {self.prior_ratio}"
+            )
+        if self.prior_steps >= self.buffer_size:
+            raise ValidationError(
+                f"prior_steps ({self.prior_steps}) must be below buffer_size ({self.buffer_size})"
+            )
 
 
 BaseFactory = Callable[[], Any]
@@ -166,6 +180,18 @@ class ResidualAgent(SB3Agent):
     def make_base(self):
         return self._spec().make(f"{self.context.operator.name}/base", dict(self.base_params))
 
+    def model_kwargs(self) -> dict[str, Any]:
+        kw = super().model_kwargs()
+        if self.config.prior_steps > 0:
+            from surmount.learning.prior_buffer import PriorReplayBuffer
+
+            kw["replay_buffer_class"] = PriorReplayBuffer
+            kw["replay_buffer_kwargs"] = {
+                "prior_steps": self.config.prior_steps,
+                "prior_ratio": self.config.prior_ratio,
+            }
+        return kw
+
     def setup(self) -> None:
         import torch
 
@@ -177,6 +203,27 @@ class ResidualAgent(SB3Agent):
             actor.mu.bias.zero_()
             actor.log_std.weight.zero_()
             actor.log_std.bias.fill_(self.config.initial_log_std)
+        self._base_first()
+
+    def load(self, path: Path) -> None:
+        super().load(path)
+        self._base_first()
+
+    def _base_first(self) -> None:
+        """The first ``prior_steps`` steps take a zero correction (the base alone) and store it."""
+        n = self.config.prior_steps
+        if n == 0:
+            return
+        model = self.model
+        sample = model._sample_action
+
+        def sample_action(learning_starts, action_noise=None, n_envs=1):
+            if model.num_timesteps < n:
+                zero = np.zeros((n_envs, *model.action_space.shape), dtype=np.float32)
+                return zero, zero
+            return sample(learning_starts, action_noise, n_envs)
+
+        model._sample_action = sample_action
 
     def executor(self, name: str):
         from surmount.executors import Executor
@@ -213,7 +260,12 @@ class ResidualAgent(SB3Agent):
         meta = json.loads((Path(path) / "executor.json").read_text())
         op = task.ground_operator(*meta["operator"].strip("()").split())
         c = from_dict(ResidualConfig, meta["config"])
-        model = SACPolicy.load(str(Path(path) / "policy.pth"), device="cpu")
+        policy_cls: Any = SACPolicy
+        if c.algorithm == "crossq":
+            from sb3_contrib.crossq.policies import CrossQPolicy
+
+            policy_cls = CrossQPolicy
+        model = policy_cls.load(str(Path(path) / "policy.pth"), device="cpu")
         spec = family.parametrised[op.name]
         params = dict(meta.get("base_params") or {})
         return Executor(

@@ -49,6 +49,10 @@ class SACConfig:
     train_freq: int = 1
     gradient_steps: int = 1
     net_arch: tuple[int, ...] = (512, 512, 256)
+    layer_norm: bool = False
+    """Layer normalisation (no learned scale) before every hidden activation of the actor and the
+    critics: the "SAC with LayerNorm critics" of RLPD, which keeps Q bounded at update-to-data
+    ratios above one (``gradient_steps > train_freq``)."""
     ent_coef: str = "auto"
     max_episode_steps: int = 500
     """Episode cap of the operator MDP (the executor step cap of §5.2)."""
@@ -162,6 +166,10 @@ class SB3Agent(AdaptationAgent):
             ent_coef=c.ent_coef,
             policy_kwargs={"net_arch": list(c.net_arch)},
         )
+        if c.layer_norm:
+            from surmount.learning.nets import LayerNormReLU
+
+            kw["policy_kwargs"]["activation_fn"] = LayerNormReLU
         if c.algorithm == "sac":
             kw["tau"] = c.tau  # CrossQ has no target networks
         if self.recipe.her:
