@@ -1,5 +1,5 @@
 """Which learner makes the residual (stage 3 of ``unified``) fastest: SAC, RLPD's prior sampling,
-LayerNorm networks at two updates per step, CrossQ (issue 11, stage 3).
+LayerNorm networks at two updates per step, CrossQ, the plan reward machine (issue 11, stage 3).
 
 Runs the ``residual`` agent (base: the nominal move) on PointRooms' Mirror, where no plan and no
 via-point helps and only a new control does, once per variant and seed, as ``surmount adapt`` does,
@@ -30,6 +30,8 @@ VARIANTS: dict[str, dict] = {
     "sac_layernorm_utd2": {"layer_norm": True, "gradient_steps": 2},
     "rlpd": {"prior_steps": 300, "layer_norm": True, "gradient_steps": 2},
     "crossq": {"algorithm": "crossq"},
+    "sac_plan": {"shaping": "plan"},
+    "rlpd_plan": {"prior_steps": 300, "layer_norm": True, "gradient_steps": 2, "shaping": "plan"},
 }
 """``prior_steps=300`` is 20 episodes of the base alone (15 steps each)."""
 

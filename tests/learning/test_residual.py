@@ -112,6 +112,12 @@ def test_the_prior_steps_are_the_base_alone_and_half_of_every_batch(tmp_path):
     drawn = buf.sample(4000).rewards.numpy().ravel()
     assert abs(np.mean(drawn < 40) - 0.5) < 0.03
     assert drawn.max() >= 150  # the new data are sampled too
+    agent.save(tmp_path / "ckpt")  # and a resumed run keeps both
+    again = ResidualAgent(agent.config, adapt_context("Mirror", tmp_path / "b"))
+    again.setup()
+    again.load(tmp_path / "ckpt")
+    assert again.model.replay_buffer.prior_steps == 40 and again.model.replay_buffer.pos == 200
+    assert "_sample_action" in vars(again.model)
 
 
 def test_the_prior_buffer_samples_uniformly_without_prior_steps():
@@ -143,3 +149,27 @@ def test_layer_norm_networks_train_and_the_executor_reloads(tmp_path):
     fam = family("PointRooms")
     y = load_executor(tmp_path / "x", fam.world().task, fam)
     assert any(isinstance(m, LayerNormReLU) for m in y.policy.model.modules())
+
+
+def test_plan_shaping_learns_operators_and_its_state_survives_a_checkpoint(tmp_path):
+    """shaping=plan: the residual's reward goes through the plan reward machine of imagined
+    plans; the learned transitions and the machine's state are saved and loaded as data."""
+    ctx = adapt_context("Mirror", tmp_path)
+    config = ResidualConfig(**SMALL, shaping="plan")
+    agent = ResidualAgent(config, ctx)
+    agent.setup()
+    agent.learn(300)
+    assert agent.imagination.history and agent.imagination.learner.operators
+    agent.save(tmp_path / "ckpt")
+    again = ResidualAgent(config, adapt_context("Mirror", tmp_path / "b"))
+    again.setup()
+    again.load(tmp_path / "ckpt")
+    assert again.imagination.to_json() == agent.imagination.to_json()
+    assert again.machine.to_json() == agent.machine.to_json()
+
+
+def test_an_unknown_shaping_is_refused():
+    from surmount.errors import SurmountError
+
+    with pytest.raises(SurmountError, match="shaping"):
+        ResidualConfig(shaping="dense")

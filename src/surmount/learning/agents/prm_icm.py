@@ -63,6 +63,17 @@ class PRMICMConfig(SACConfig):
 
 
 def _with_machine(env: Any, agent: Any) -> Any:
+    c = agent.config
+    return attach_plan_machine(
+        env, agent, c.imagination_assign_jumps, c.imagination_expansions, c.prm_monotonic
+    )
+
+
+def attach_plan_machine(
+    env: Any, agent: Any, assign_jumps: bool = True, expansions: int = 300, monotonic: bool = True
+) -> Any:
+    """Wrap ``env`` in the plan reward machine of imagined plans; the agent keeps the
+    imagination and the machine as ``agent.imagination`` and ``agent.machine``."""
     from surmount.learning.imagination import GridPlanRewardMachine, imagination_for
     from surmount.learning.operators import LearnerConfig
     from surmount.learning.reward_machine import PlanMachineConfig
@@ -72,14 +83,11 @@ def _with_machine(env: Any, agent: Any) -> Any:
         ctx.family,
         core.world,
         ctx.operator,
-        learner_config=LearnerConfig(assign_jumps=agent.config.imagination_assign_jumps),
-        max_expanded=agent.config.imagination_expansions,
+        learner_config=LearnerConfig(assign_jumps=assign_jumps),
+        max_expanded=expansions,
     )
     agent.machine = GridPlanRewardMachine(
-        env,
-        agent.imagination,
-        lambda: core.world.detector,
-        PlanMachineConfig(monotonic=agent.config.prm_monotonic),
+        env, agent.imagination, lambda: core.world.detector, PlanMachineConfig(monotonic=monotonic)
     )
     return agent.machine
 

@@ -15,6 +15,9 @@ parametrised executor of the operator at the best searched parameters, or its no
   environment steps are the base executor alone (a zero correction, stored as such), and every
   batch then draws ``prior_ratio`` of its transitions from them. They count in T_adapt like every
   other step. 0 (the default) is the first version: one buffer, sampled uniformly.
+- ``shaping = "plan"``: the reward is shaped by the plan reward machine of PRM&ICM (the agent
+  learns operators from its abstract transitions and rewards progress along the plan it imagines
+  in them, :func:`~surmount.learning.agents.prm_icm.attach_plan_machine`); ``none``: β alone.
 - The policy acts on the components the operator does not hold (``free_actions = True``): an
   output the environment overwrites stops SAC learning on this code base's measurements.
 - ``residual_scale = 2`` lets the correction reach every action from every base action: the base is
@@ -40,6 +43,8 @@ from surmount.errors import ValidationError
 from surmount.learning.agents.base import register_agent
 from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent
 
+SHAPINGS = ("none", "plan")
+
 
 @dataclass(frozen=True)
 class ResidualConfig(SACConfig):
@@ -56,6 +61,8 @@ class ResidualConfig(SACConfig):
     """RLPD: the first steps act with the base executor alone; they are the prior data."""
     prior_ratio: float = 0.5
     """RLPD: the share of every batch drawn from the prior data (with ``prior_steps > 0``)."""
+    shaping: str = "none"
+    """``none``: the sparse β reward; ``plan``: shaped by the plan reward machine (PRM&ICM)."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -65,6 +72,10 @@ class ResidualConfig(SACConfig):
             raise ValidationError(
                 f"prior_steps must be >= 0 and prior_ratio in [0, 1], got {self.prior_steps} and {self.prior_ratio}"
             )
+        if self.shaping not in SHAPINGS:
+            from surmount.errors import UnknownNameError
+
+            raise UnknownNameError("shaping", self.shaping, SHAPINGS)
         if self.prior_steps >= self.buffer_size:
             raise ValidationError(
                 f"prior_steps ({self.prior_steps}) must be below buffer_size ({self.buffer_size})"
@@ -156,6 +167,14 @@ def _residual_wrap(env, agent: SB3Agent):
     return ResidualAction(env, agent.make_base, agent.config.residual_scale)
 
 
+def _shaping(env, agent: SB3Agent):
+    if agent.config.shaping == "plan":  # type: ignore[attr-defined]
+        from surmount.learning.agents.prm_icm import attach_plan_machine
+
+        return attach_plan_machine(env, agent)
+    return env
+
+
 @register_agent("residual", "SAC residual on the operator's parametrised executor (stage 3 of unified)")
 class ResidualAgent(SB3Agent):
     """See the module docstring. ``base_params`` (set before :meth:`setup`) are the base
@@ -164,8 +183,10 @@ class ResidualAgent(SB3Agent):
     name = "residual"
     Config = ResidualConfig
     config: ResidualConfig
-    recipe = Recipe(success="beta", wrappers=(_residual_wrap,))
+    recipe = Recipe(success="beta", wrappers=(_residual_wrap, _shaping))
     base_params: dict[str, Any] = {}
+    imagination: Any = None
+    machine: Any = None
 
     def _spec(self):
         ctx = self.context
@@ -205,9 +226,26 @@ class ResidualAgent(SB3Agent):
             actor.log_std.bias.fill_(self.config.initial_log_std)
         self._base_first()
 
+    def save(self, path: Path) -> None:
+        from surmount.io import atomic_write_json
+
+        # SB3 pickles the model's attributes: not the prior phase's sampler (it holds the env).
+        sampler = self.model.__dict__.pop("_sample_action", None)
+        try:
+            super().save(path)
+        finally:
+            if sampler is not None:
+                self.model._sample_action = sampler
+        if self.machine is not None:
+            self.imagination.save(path / "imagination.json")
+            atomic_write_json(path / "machine.json", self.machine.to_json())
+
     def load(self, path: Path) -> None:
         super().load(path)
         self._base_first()
+        if self.machine is not None:
+            self.imagination.load(path / "imagination.json")
+            self.machine.load_json(json.loads((path / "machine.json").read_text()), self.context.task)
 
     def _base_first(self) -> None:
         """The first ``prior_steps`` steps take a zero correction (the base alone) and store it."""
