@@ -356,3 +356,29 @@ def test_a_lent_world_passes_everything_through_but_close():
     assert world.gate is True
     lent.close()
     assert closed == []
+
+
+def test_an_agent_that_takes_no_step_stops_the_run_instead_of_evaluating_forever(tmp_path, monkeypatch):
+    """A slice without an environment step is evaluated again and again otherwise (seen on
+    Driving, when the unified agent's trials could not start: every one was NOT_APPLICABLE)."""
+    from surmount.experiments import harness
+    from surmount.learning.agents.sb3 import SB3Agent
+    from tests.families.pointrooms import register
+
+    register()
+    monkeypatch.setattr(SB3Agent, "learn", lambda self, steps, callback=None: None)
+    cfg = AdaptConfig(
+        env="PointRooms",
+        novelty="Gate",
+        agent="sac",
+        max_steps=500,
+        eval_every=100,
+        eval_episodes=1,
+        agent_params=TINY,
+    )
+    with pytest.raises(RuntimeError, match=f"no environment step in {harness.STALL_SLICES} learning slices"):
+        run_adaptation(cfg, tmp_path / "run", progress=False)
+    with open(tmp_path / "run" / "results.csv") as f:
+        assert (
+            len(list(csv.DictReader(f))) == harness.STALL_SLICES
+        )  # the first evaluation, then the stalls before the last

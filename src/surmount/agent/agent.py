@@ -126,6 +126,7 @@ class PlanningAgent:
         self.transitions = transitions if transitions is not None else TransitionLog()
         """Every executor run: (state before, ground operator, state after, steps, executor)."""
         self._stop_at: str | None = None
+        self._stop_where: Callable[[State], bool] | None = None
         self._reached: GroundOperator | None = None
         self._snapshots = self.config.snapshots and isinstance(world, RestorableWorld)
 
@@ -171,18 +172,22 @@ class PlanningAgent:
         )
         return result
 
-    def reach(self, operator: str, episode: int = 0) -> tuple[GroundOperator | None, EpisodeResult]:
-        """Act from the world's current state until the plan's next operator is ``operator``.
+    def reach(
+        self, operator: str, episode: int = 0, where: Callable[[State], bool] | None = None
+    ) -> tuple[GroundOperator | None, EpisodeResult]:
+        """Act from the world's current state until the plan's next operator is ``operator``
+        (and, with ``where``, the detected state there passes ``where``; an operator of that name
+        met elsewhere is executed as usual).
 
         The operator MDPs start this way (the plan prefix, run by this same loop); returns the
         ground operator reached (None if the prefix failed or the plan has no such operator).
         """
         result = EpisodeResult(episode, None, False, 0, 0.0)
-        self._stop_at, self._reached = operator, None
+        self._stop_at, self._stop_where, self._reached = operator, where, None
         try:
             result.reason = self._pursue(self.task, self._start_state(), result)
         finally:
-            self._stop_at = None
+            self._stop_at, self._stop_where = None, None
         result.steps = self.world.steps
         return self._reached, result
 
@@ -242,7 +247,11 @@ class PlanningAgent:
         for planned in plan:
             # Plans of a restricted task name re-typed objects; act with the agent's own operator.
             op = self.task.ground_operator(planned.name, *(o.name for o in planned.objects))
-            if self._stop_at is not None and op.name == self._stop_at:
+            if (
+                self._stop_at is not None
+                and op.name == self._stop_at
+                and (self._stop_where is None or self._stop_where(self.world.detect()))
+            ):
                 self._reached = op
                 return None
             snapshot = self.world.save_state() if self._snapshots else None  # type: ignore[attr-defined]

@@ -48,6 +48,9 @@ __all__ = [
 ]
 
 PROGRESS_EVERY_STEPS = 500
+STALL_SLICES = 3
+"""Learning slices in a row without an environment step after which a run stops (an agent that
+cannot start its episodes would otherwise be evaluated forever)."""
 """How often (training steps, a multiple of 50) a run rewrites its ``progress.json``."""
 
 
@@ -199,8 +202,16 @@ class _Adaptation:
         try:
             if not self.evaluations:
                 self._evaluate(agent, progress)
+            stalled = 0
             while not cfg.done(agent.steps, self.evaluations):
+                before = agent.steps
                 agent.learn(cfg.next_slice(agent.steps), progress.callback())
+                stalled = stalled + 1 if agent.steps == before else 0
+                if stalled >= STALL_SLICES:
+                    raise RuntimeError(
+                        f"agent {cfg.agent!r} took no environment step in {STALL_SLICES} learning slices "
+                        f"in a row (at {agent.steps} steps); the run stops instead of evaluating forever"
+                    )
                 self._evaluate(agent, progress)
                 self._checkpoint(agent)
                 progress.show_evaluation()

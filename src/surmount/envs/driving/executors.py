@@ -19,6 +19,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from surmount.envs.family import SkillParameter
 from surmount.executors.base import Executor, ExecutorLibrary
 from surmount.symbolic.structs import GroundOperator
 
@@ -183,3 +184,35 @@ def oracle_settings(spec: str) -> DriveSettings:
 def oracle_library(spec: str) -> ExecutorLibrary:
     """A scripted oracle for a novelty spec: shows the novelty solvable by control alone."""
     return scripted_library(oracle_settings(spec), tag="oracle")
+
+
+DRIVE_PARAMETERS = (
+    SkillParameter("cruise_mps", PRE_NOVELTY.cruise_mps, 3.0, 16.0, 0.5),
+    SkillParameter("approach_mps", PRE_NOVELTY.approach_mps, 2.0, 12.0, 0.5),
+    SkillParameter("approach_m", PRE_NOVELTY.approach_m, 10.0, 50.0, 5.0),
+    SkillParameter("turn_mps", PRE_NOVELTY.turn_mps, 2.0, 12.0, 0.5),
+    SkillParameter("speed_gain", PRE_NOVELTY.speed_gain, 0.1, 1.0, 0.05),
+    SkillParameter("avoid_obstacles", PRE_NOVELTY.avoid_obstacles, choices=(False, True)),
+    SkillParameter(
+        "avoid_lateral_m", PRE_NOVELTY.avoid_lateral_m, 2.0, 5.0, 0.25, active_if=("avoid_obstacles", True)
+    ),
+    SkillParameter(
+        "avoid_before_m", PRE_NOVELTY.avoid_before_m, 10.0, 50.0, 5.0, active_if=("avoid_obstacles", True)
+    ),
+    SkillParameter("avoid_mps", PRE_NOVELTY.avoid_mps, 2.0, 12.0, 0.5, active_if=("avoid_obstacles", True)),
+)
+"""The scripted controller's searchable settings (issue 11 stage 2 on Driving): its speeds, how
+hard it throttles and brakes, and whether and how it passes an obstacle its sensor sees. The
+ranges are the controller's, the same for every novelty; the defaults are the pre-novelty
+controller's."""
+
+
+def parametrised_drive(operator: str):
+    """``make(name, params)`` of the Driving family's parametrised executor of ``operator``."""
+
+    def make(name: str, params) -> Executor:
+        return Executor(
+            name, operator, PathPolicy(replace(PRE_NOVELTY, **dict(params))), max_steps=MAX_STEPS[operator]
+        )
+
+    return make

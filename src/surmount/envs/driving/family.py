@@ -72,6 +72,13 @@ def _initiation(state: State):
     return initiation_from_failure(state)
 
 
+def _parametrised() -> dict[str, Any]:
+    from surmount.envs.driving.executors import DRIVE_PARAMETERS, MAX_STEPS, parametrised_drive
+    from surmount.envs.family import ParametrisedExecutor
+
+    return {op: ParametrisedExecutor(op, DRIVE_PARAMETERS, parametrised_drive(op)) for op in MAX_STEPS}
+
+
 def goal_encoding(mode: str = "mask", reward_success: float = 1000.0, reward_step: float = -1.0):
     """The goal encoding over the detector's table of the last world built (see the module docstring)."""
     from surmount.envs.driving.detector import predicate_table
@@ -108,6 +115,7 @@ def make_family() -> EnvFamily:
         ),
         default_operator="goforward",
         one_world_per_process=True,  # MetaDrive: one engine per process
+        parametrised=_parametrised(),
     )
 
 

@@ -195,10 +195,14 @@ class UnifiedAgent(AdaptationAgent):
                 return
 
     def _start(self) -> GroundOperator | None:
-        """A fresh episode up to where the failed operator starts (the plan prefix, counted)."""
+        """A fresh episode up to where the failed operator starts (the plan prefix, counted): the
+        first step of the plan with the failed operator's name where I of the impasse holds (on
+        Driving the plan drives through other goforwards first)."""
         self.world.reset(self.context.seed * 100_003 + self.episodes)
         self.episodes += 1
-        op, _ = self.agent.reach(self.context.operator.name, self.episodes)
+        initiation = self.context.initiation
+        where = None if initiation is None else initiation.holds
+        op, _ = self.agent.reach(self.context.operator.name, self.episodes, where)
         return op
 
     def _charge(self, stage: str) -> None:

@@ -1,0 +1,45 @@
+"""The Driving family's parametrised executors (stage 2 of the unified agent on a second domain)."""
+
+from __future__ import annotations
+
+from surmount.agent import PlanningAgent
+from surmount.envs import family
+from surmount.envs.driving.executors import DRIVE_PARAMETERS, scripted_library
+from surmount.planning import make_planner
+
+
+def _agent(world) -> PlanningAgent:
+    return PlanningAgent(world, scripted_library(), make_planner(), task=world.task)
+
+
+def test_reach_with_where_passes_operators_of_that_name_elsewhere(clean_world):
+    """reach(name, where=...) drives through the plan's earlier goforwards to the one where
+    ``where`` holds (the unified agent starts its trials where I of the impasse holds)."""
+    world = clean_world
+    world.fix_task("s4", "e", "s3")  # the plan: goforward s4 j3, then goforward j3 s3
+    try:
+        world.reset(0)
+        first, _ = _agent(world).reach("goforward")
+        world.reset(0)
+        at_j3 = world.task.atom("at", "j3")
+        second, result = _agent(world).reach("goforward", where=lambda s: at_j3 in s.atoms)
+    finally:
+        world.fix_task()
+    assert str(first) == "(goforward s4 j3 e e)"
+    assert str(second) == "(goforward j3 s3 e e)" and result.steps > 0
+
+
+def test_the_parametrised_goforward_at_its_defaults_is_the_scripted_one(clean_world):
+    world = clean_world
+    spec = family("Driving").parametrised["goforward"]
+    assert {p.name for p in spec.parameters} == {p.name for p in DRIVE_PARAMETERS}
+    runs = []
+    for executor in (
+        scripted_library().candidates("goforward", world.detect(), frozenset())[0],
+        spec.make("x", {}),
+    ):
+        world.reset(2000)
+        op, _ = _agent(world).reach("goforward")
+        r = executor.execute(world, op, world.expected_effects(op))
+        runs.append((r.status, r.steps, world.pose().x, world.pose().y))
+    assert runs[0] == runs[1]
