@@ -24,16 +24,20 @@ BASE = {
 }
 """The settings of the residual in tests/learning/test_residual.py (the unified agent's Mirror run)."""
 
+FIRST = {"layer_norm": False, "gradient_steps": 1}
+"""The residual's first version: SAC, one update per step."""
 VARIANTS: dict[str, dict] = {
-    "sac": {},
-    "sac_prior": {"prior_steps": 300},
+    "sac": FIRST,
+    "sac_prior": {**FIRST, "prior_steps": 300},
     "sac_layernorm_utd2": {"layer_norm": True, "gradient_steps": 2},
     "rlpd": {"prior_steps": 300, "layer_norm": True, "gradient_steps": 2},
-    "crossq": {"algorithm": "crossq"},
-    "sac_plan": {"shaping": "plan"},
+    "crossq": {**FIRST, "algorithm": "crossq"},
+    "sac_plan": {**FIRST, "shaping": "plan"},
     "rlpd_plan": {"prior_steps": 300, "layer_norm": True, "gradient_steps": 2, "shaping": "plan"},
 }
-"""``prior_steps=300`` is 20 episodes of the base alone (15 steps each)."""
+"""Each variant names every setting it measures, so that a rerun does not depend on the
+defaults (the residual's default became ``sac_layernorm_utd2`` after this measurement).
+``prior_steps=300`` is 20 episodes of the base alone (15 steps each)."""
 
 
 def main(argv: list[str] | None = None) -> int:
