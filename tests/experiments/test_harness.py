@@ -382,3 +382,35 @@ def test_an_agent_that_takes_no_step_stops_the_run_instead_of_evaluating_forever
         assert (
             len(list(csv.DictReader(f))) == harness.STALL_SLICES
         )  # the first evaluation, then the stalls before the last
+
+
+@pytest.mark.parametrize("passing", [2, 99])
+def test_meet_novelty_runs_more_episodes_until_one_ends_in_an_impasse(monkeypatch, passing):
+    """A novelty that breaks only some tasks (a short drive on ice may pass) is met on a later
+    episode instead of being reported as no impasse; the seeds are fixed, so a resume meets it again."""
+    from surmount.agent import EventLog, PlanningAgent
+    from surmount.experiments import harness
+    from surmount.experiments.evaluator import Evaluator
+    from tests.families.pointrooms import register
+
+    register()
+    seeds: list[int] = []
+    real = PlanningAgent.run_episode
+
+    def run_episode(self, episode, seed=None):
+        seeds.append(seed)
+        result = real(self, episode, seed=seed)
+        if len(seeds) <= passing:  # pretend this task passed the novelty
+            result.impasses.clear()
+            result.success = True
+        return result
+
+    monkeypatch.setattr(PlanningAgent, "run_episode", run_episode)
+    with Evaluator(AdaptConfig(env="PointRooms", novelty="Gate", seed=3).evaluation_spec()) as ev:
+        impasse = harness.meet_novelty(ev, EventLog(None), "Gate", 3)
+    stride = harness.MEET_SEED_STRIDE
+    if passing < harness.MEET_ATTEMPTS:
+        assert impasse is not None and impasse.operator.name == "move"
+        assert seeds == [3 + stride * k for k in range(passing + 1)]
+    else:
+        assert impasse is None and len(seeds) == harness.MEET_ATTEMPTS

@@ -48,6 +48,10 @@ __all__ = [
 ]
 
 PROGRESS_EVERY_STEPS = 500
+MEET_ATTEMPTS = 10
+"""Episodes of the pre-novelty agent that :func:`meet_novelty` runs, at most, to meet an impasse."""
+MEET_SEED_STRIDE = 7919
+"""Seed step between those episodes (a prime, away from the evaluation seeds' consecutive block)."""
 STALL_SLICES = 3
 """Learning slices in a row without an environment step after which a run stops (an agent that
 cannot start its episodes would otherwise be evaluated forever)."""
@@ -138,7 +142,9 @@ def meet_novelty(
     the novelty: the impasse it hits, if any, with a snapshot of where its operator started (where
     the world can save one). Its executed transitions go to ``transitions`` (JSON lines).
 
-    An impasse that the restricted re-plan got around needs no new executor (§5.3).
+    An impasse that the restricted re-plan got around needs no new executor (§5.3). Where a
+    novelty breaks only some tasks (a short drive on ice may pass), up to ``MEET_ATTEMPTS``
+    episodes are run, the first with seed ``seed``, until one ends in an impasse.
     """
     patterns = evaluator.spec.novelty_patterns
     agent = PlanningAgent(
@@ -151,8 +157,11 @@ def meet_novelty(
         transitions=TransitionLog(transitions),
     )
     events.emit("meet_novelty", novelty=novelty)
-    result = agent.run_episode(-1, seed=seed)
-    return result.impasses[0] if result.impasses and not result.success else None
+    for attempt in range(MEET_ATTEMPTS):
+        result = agent.run_episode(-1, seed=seed + MEET_SEED_STRIDE * attempt)
+        if result.impasses and not result.success:
+            return result.impasses[0]
+    return None
 
 
 class _LentWorld:
