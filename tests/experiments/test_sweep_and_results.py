@@ -228,3 +228,13 @@ def test_ray_sweep_survives_a_killed_worker(tmp_path):
         assert "2/2 runs finished" in stdout
     finally:
         subprocess.run([str(ray_bin), "stop", "--force"], env=env, capture_output=True, timeout=120)
+
+
+def test_a_family_with_one_world_per_process_gets_a_fresh_process_per_run():
+    """MetaDrive's engine cannot start twice in one process: even one worker runs each driving
+    run in a process of its own (a second in-process run failed with "Can not call this API
+    after engine initialization")."""
+    from surmount.experiments.sweep import _fresh_process_per_run
+
+    assert _fresh_process_per_run([({"env": "Driving"}, "a", ())])
+    assert not _fresh_process_per_run([({"env": "PickPlaceCan"}, "a", ())])

@@ -158,7 +158,7 @@ def _run_local(
         raise ValidationError(f"--workers must be >= 1, got {workers}")
     results = []
     start = time.perf_counter()
-    if workers == 1:
+    if workers == 1 and not _fresh_process_per_run(jobs):
         for i, job in enumerate(jobs, 1):
             results.append(_safe_run_one(job))
             path, summary, err = results[-1]
@@ -176,6 +176,14 @@ def _run_local(
             results.append(res)
             _report(res[0], res[1], len(results), len(jobs), start, res[2])
     return results
+
+
+def _fresh_process_per_run(jobs: list[tuple[dict, str, tuple[PluginSpec, ...]]]) -> bool:
+    """True when a run's family allows one world per process (MetaDrive's engine cannot start
+    twice in one process), so that even one worker runs each run in a process of its own."""
+    from surmount.envs.family import family
+
+    return any(family(job[0].get("env", "PickPlaceCan")).one_world_per_process for job in jobs)
 
 
 PROGRESS_EVERY_S = 300.0

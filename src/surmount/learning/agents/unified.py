@@ -55,6 +55,9 @@ from surmount.learning.skill_search import STARTUPS, SkillSearch, as_json, fitne
 from surmount.symbolic.structs import GroundOperator, State
 
 STAGES = ("replan", "discovery", "search", "residual")
+IDLE_EPISODES = 20
+"""Episodes in a row without a step (the failed operator's situation not reached, an executor
+that gives up at once) after which a slice ends; the harness stops a run after three such slices."""
 NOVELTY_CLASS = {
     "replan": "local",
     "discovery": "local",
@@ -120,9 +123,9 @@ class UnifiedAgent(AdaptationAgent):
         self.world = ctx.make_world()
         self.planner = make_planner()
         self.library = ctx.family.make_library()
-        self.agent = PlanningAgent(
-            self.world, self.library, self.planner, task=ctx.task, events=EventLog(None)
-        )
+        # No fixed task: the agent plans on the world's current one, which a family may draw
+        # anew at every reset (a driving route); Pick&Place's is the same in every episode.
+        self.agent = PlanningAgent(self.world, self.library, self.planner, events=EventLog(None))
         self.explorer = CuriosityExplorer(ctx.seed)
         self._groundings: list[GroundOperator] | None = None
         self.transitions: list[Transition] = []
@@ -182,13 +185,15 @@ class UnifiedAgent(AdaptationAgent):
             if self.resolved_by == "discovery" and self._can_search():
                 self._escalate("search", "repair not enough under evaluation")
         target = self.steps + steps
+        idle = 0
         while self.steps < target:
             before = self.steps
             run = self._search_episode if self.stage == "search" else self._discovery_episode
             offered = run(target)
             if callback is not None:
                 callback(self.steps, {"unified/stage": float(STAGES.index(self.stage))})
-            if offered or self.steps == before:
+            idle = idle + 1 if self.steps == before else 0
+            if offered or idle >= IDLE_EPISODES:
                 return
             if self.stage == "residual":  # the search gave up: stage 3 takes the rest of the slice
                 self._residual_slice(target - self.steps, callback)
