@@ -43,9 +43,6 @@ def main(argv: list[str] | None = None) -> int:
 
     from surmount.cli.experiments import _overrides
     from surmount.errors import SurmountError
-    from surmount.experiments.evaluator import Evaluator
-    from surmount.experiments.harness import _Adaptation, meet_novelty
-    from surmount.experiments.rundir import RunDir
     from surmount.plugins import load_plugins
 
     torch.set_num_threads(1)
@@ -55,17 +52,9 @@ def main(argv: list[str] | None = None) -> int:
     except SurmountError as e:
         print(f"diag_hygoal: error: {e}", file=sys.stderr)
         return 2
-    out = Path(tempfile.mkdtemp(prefix="diag_hygoal_"))
-
-    run = RunDir(out)
-    run.open(cfg)
-    ad = _Adaptation(cfg, run, progress=False)
-    ad.evaluator = Evaluator(cfg.evaluation_spec())
-    impasse = meet_novelty(ad.evaluator, ad.events, cfg.novelty, cfg.seed)
-    if impasse is None:
-        print("no impasse", file=sys.stderr)
+    agent = adaptation_agent(cfg, "diag_hygoal")
+    if agent is None:
         return 1
-    agent = ad._make_agent(impasse)
 
     desired_is_beta: list[bool] = []
     core = agent.core
@@ -98,6 +87,24 @@ def main(argv: list[str] | None = None) -> int:
         args.out.write_text(text + "\n")
     agent.close()
     return 0
+
+
+def adaptation_agent(cfg, prog: str):
+    """The adaptation agent ``surmount adapt`` would train for ``cfg`` (set up, in a scratch run
+    directory), or None when the novelty gives no impasse."""
+    from surmount.experiments.evaluator import Evaluator
+    from surmount.experiments.harness import _Adaptation, meet_novelty
+    from surmount.experiments.rundir import RunDir
+
+    run = RunDir(Path(tempfile.mkdtemp(prefix=f"{prog}_")))
+    run.open(cfg)
+    ad = _Adaptation(cfg, run, progress=False)
+    ad.evaluator = Evaluator(cfg.evaluation_spec())
+    impasse = meet_novelty(ad.evaluator, ad.events, cfg.novelty, cfg.seed)
+    if impasse is None:
+        print(f"{prog}: no impasse", file=sys.stderr)
+        return None
+    return ad._make_agent(impasse)
 
 
 def _config(args, params: dict):

@@ -22,7 +22,6 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -37,11 +36,10 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
 
     import torch
+    from diag_hygoal import adaptation_agent
 
     from surmount.config import from_dict, load_yaml
-    from surmount.experiments.evaluator import Evaluator
-    from surmount.experiments.harness import AdaptConfig, _Adaptation, meet_novelty
-    from surmount.experiments.rundir import RunDir
+    from surmount.experiments.harness import AdaptConfig
 
     torch.set_num_threads(1)
     ckpt = args.run / "checkpoints" / "latest"
@@ -51,15 +49,9 @@ def main(argv: list[str] | None = None) -> int:
         )
         return 2
     cfg = from_dict(AdaptConfig, load_yaml(args.run / "config.yaml"))
-    run = RunDir(Path(tempfile.mkdtemp(prefix="diag_hygoal_run_")))
-    run.open(cfg)
-    ad = _Adaptation(cfg, run, progress=False)
-    ad.evaluator = Evaluator(cfg.evaluation_spec())
-    impasse = meet_novelty(ad.evaluator, ad.events, cfg.novelty, cfg.seed)
-    if impasse is None:
-        print("diag_hygoal_run: no impasse", file=sys.stderr)
+    agent = adaptation_agent(cfg, "diag_hygoal_run")
+    if agent is None:
         return 1
-    agent = ad._make_agent(impasse)
     agent.load(ckpt)
     report = {"run": str(args.run), "steps_in_buffer": int(agent.model.replay_buffer.size())}
     report.update(measure_buffer(agent, args.window))
