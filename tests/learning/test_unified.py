@@ -189,3 +189,26 @@ def test_discovery_leads_the_search_to_where_an_unknown_effect_happened(tmp_path
     agent.learn(400)
     assert agent.resolved_by == "discovery"
     assert agent._search_anchor(fam.parametrised["move"]) == {"via": "button"}
+
+
+@pytest.mark.parametrize("where", ["failure", "any"])
+def test_the_searched_repair_applies_where_repair_initiation_says(tmp_path, where):
+    """``failure``: I of the impasse (the default); ``any``: every grounding of the operator (a
+    novelty on every road, like ice). The search and its verification are the same."""
+    from surmount.envs import family
+    from surmount.executors.store import load_executor
+
+    cfg = AdaptConfig(
+        env="PointRooms",
+        novelty="Pillar",
+        agent="unified",
+        max_steps=3000,
+        eval_every=200,
+        eval_episodes=5,
+        agent_params={"repair_initiation": where},
+    )
+    s = run_adaptation(cfg, tmp_path / "run", progress=False)
+    assert s["stage_resolved"] == "search"
+    fam = family("PointRooms")
+    x = load_executor(tmp_path / "run" / "executor", fam.world().task, fam)
+    assert (x.initiation is None) == (where == "any")

@@ -87,6 +87,10 @@ class UnifiedConfig:
     search_trials: int = 60
     """Search trials without a verified executor before stage 3 (residual control learning). The
     sparse search needed at most 45 trials on the Pick&Place novelties (25 runs, BENCHMARKS.md)."""
+    repair_initiation: str = "failure"
+    """I of a re-parametrised executor the search found: ``failure``, the impasse's (where the
+    car was, where the gripper held the can); ``any``, every grounding of the operator (ice is on
+    every road). Its trials and verification start where the impasse's I holds either way."""
     residual: bool = True
     """Escalate to stage 3 after the search; False: search until the cap."""
     residual_sac: ResidualConfig = field(default_factory=ResidualConfig)
@@ -96,6 +100,8 @@ class UnifiedConfig:
         for name in ("discovery_episodes", "options_per_episode", "verify_episodes", "search_trials"):
             if getattr(self, name) <= 0:
                 raise ValidationError(f"{name} must be > 0, got {getattr(self, name)}")
+        if self.repair_initiation not in ("failure", "any"):
+            raise ValidationError(f"repair_initiation must be failure or any, got {self.repair_initiation!r}")
         if self.search_startup not in STARTUPS:
             raise ValidationError(
                 f"search_startup must be one of {', '.join(STARTUPS)}, got {self.search_startup!r}"
@@ -476,7 +482,7 @@ class UnifiedAgent(AdaptationAgent):
         return anchor
 
     def _parametrised_executor(
-        self, name: str, params: dict[str, Any], operator: str | None = None
+        self, name: str, params: dict[str, Any], operator: str | None = None, anywhere: bool = False
     ) -> Executor:
         ctx = self.context
         operator = operator or ctx.operator.name
@@ -486,7 +492,7 @@ class UnifiedAgent(AdaptationAgent):
             operator,
             base.policy,
             max_steps=base.max_steps,
-            initiation=ctx.initiation,
+            initiation=None if anywhere else ctx.initiation,
             novelty_pattern=ctx.novelty_pattern,
             meta={"type": "parametrised", "params": as_json(params)},
         )
@@ -505,7 +511,8 @@ class UnifiedAgent(AdaptationAgent):
             at = None if searched is None else (int(searched["step"]), searched["params"])
             return self._skill_executor(name, steps, at)
         if self.found is not None:
-            return self._parametrised_executor(name, self.found["params"])
+            anywhere = self.config.repair_initiation == "any"
+            return self._parametrised_executor(name, self.found["params"], anywhere=anywhere)
         # no repair yet: a skill without options gives up at once (0 steps), so the agent is the
         # pre-novelty one and an evaluation does not run the failing scripted motion twice
         return self._skill_executor(name, [])
