@@ -201,3 +201,50 @@ def test_a_plugin_reaches_ray_tasks_on_a_local_head(tmp_path):
         assert_sweep_finished(r, out)
     finally:
         subprocess.run([str(ray_bin), "stop", "--force"], env=env, capture_output=True, timeout=120)
+
+
+# A plug-in novelty that kills the process that applies it, as MetaDrive's engine sometimes does
+# (on the fast test family, so that the sweep's other run takes seconds).
+CRASH = """
+import os
+import signal
+
+from surmount.novelties import register_novelty
+from tests.families.pointrooms import Gate, register
+
+register()
+
+
+@register_novelty("Crash", "kills the worker process that applies it")
+class Crash(Gate):
+    def _apply(self, world):
+        os.kill(os.getpid(), signal.SIGSEGV)
+"""
+
+
+@pytest.mark.integration
+def test_a_sweep_worker_that_dies_fails_its_run_and_the_others_finish(tmp_path):
+    """A dead worker breaks a process pool; the sweep must not hang on it (it did, with
+    multiprocessing.Pool), must rerun the runs that the broken pool stopped, and must report
+    the run that kills its worker every time as failed."""
+    (tmp_path / "crash_plugin.py").write_text(CRASH)
+    sweep = tmp_path / "s.yaml"
+    sweep.write_text(
+        "name: crash\nenv: PointRooms\nagents: [sac]\nnovelties: [Crash, Gate]\nseeds: [0]\n"
+        "max_steps: 60\neval_every: 60\neval_episodes: 1\n"
+        "agent_params: {learning_starts: 20, net_arch: [16, 16], buffer_size: 500, batch_size: 16, max_episode_steps: 15}\n"
+    )
+    out = tmp_path / "out"
+    root = str(Path(__file__).resolve().parents[2])
+    r = subprocess.run(
+        [sys.executable, "-m", "surmount.cli", "sweep", str(sweep), "--plugin", "./crash_plugin.py"]
+        + ["--out", str(out), "--workers", "2"],
+        cwd=tmp_path,
+        env={**os.environ, "OMP_NUM_THREADS": "1", "PYTHONPATH": root},
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert "sac__Crash__seed0: FAILED: its worker process died 2 times" in r.stdout, r.stdout + r.stderr
+    summary = json.loads((out / "sac__Gate__seed0" / "summary.json").read_text())
+    assert summary["steps"] == 60

@@ -164,18 +164,72 @@ def _run_local(
             path, summary, err = results[-1]
             _report(path, summary, i, len(jobs), start, err)
         return results
-    ctx = mp.get_context("spawn")
-    with ctx.Pool(workers, maxtasksperchild=1) as pool:
-        it = pool.imap_unordered(_safe_run_one, jobs)
-        while len(results) < len(jobs):
-            try:
-                res = it.next(timeout=PROGRESS_EVERY_S)
-            except mp.TimeoutError:
-                print(progress_line([j[1] for j in jobs], len(results), len(jobs), start), flush=True)
-                continue
-            results.append(res)
-            _report(res[0], res[1], len(results), len(jobs), start, res[2])
+    todo, crashes = list(jobs), dict.fromkeys((j[1] for j in jobs), 0)
+    while todo:
+        before = len(results) + sum(crashes.values())
+        todo, broken = _run_pool(todo, workers, results, len(jobs), start, crashes)
+        if broken and workers > 1:  # which run killed its worker is unknown: go on one at a time
+            print("a worker process died; the sweep goes on with 1 worker", flush=True)
+            workers = 1
+        elif todo and len(results) + sum(crashes.values()) == before:
+            for job in todo:  # a pool of one worker that died before any run started
+                results.append((job[1], None, "not run: its worker process died before it started"))
+                _report(job[1], None, len(results), len(jobs), start, results[-1][2])
+            break
     return results
+
+
+CRASHES_PER_RUN = 2
+"""Times a run may kill its worker (alone in its pool) before the sweep reports it failed."""
+
+
+def _run_pool(
+    jobs: list[tuple[dict, str, tuple[PluginSpec, ...]]],
+    workers: int,
+    results: list[tuple[str, dict | None, str | None]],
+    total: int,
+    start: float,
+    crashes: dict[str, int],
+) -> tuple[list[tuple[dict, str, tuple[PluginSpec, ...]]], bool]:
+    """Run ``jobs`` in a pool of fresh processes (one per run), appending to ``results``; return
+    the jobs still to run and whether the pool broke. A worker that dies (MetaDrive's engine can
+    segfault at start-up) breaks the pool and stops every run in it; they go on, resumed, in the
+    next pool. With one worker the run that died is known (the first one not done): after
+    ``CRASHES_PER_RUN`` deaths it is reported failed."""
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+    from concurrent.futures.process import BrokenProcessPool
+
+    ctx = mp.get_context("spawn")
+    broken = False
+    with ProcessPoolExecutor(workers, mp_context=ctx, max_tasks_per_child=1) as pool:
+        order = [(pool.submit(_safe_run_one, job), job) for job in jobs]
+        pending = dict(order)
+        while pending and not broken:
+            done, _ = wait(pending, timeout=PROGRESS_EVERY_S, return_when=FIRST_COMPLETED)
+            if not done:
+                print(progress_line([j[1] for j in jobs], len(results), total, start), flush=True)
+                continue
+            for future, job in order:
+                if future not in done or future not in pending:
+                    continue
+                del pending[future]
+                try:
+                    res = future.result()
+                except BrokenProcessPool:
+                    if workers == 1 and not broken:
+                        crashes[job[1]] += 1
+                    broken = True
+                    if crashes[job[1]] < CRASHES_PER_RUN:
+                        continue
+                    res = (
+                        job[1],
+                        None,
+                        f"its worker process died {CRASHES_PER_RUN} times (a crash in the simulator?)",
+                    )
+                results.append(res)
+                _report(res[0], res[1], len(results), total, start, res[2])
+    finished = {r[0] for r in results}
+    return [j for j in jobs if j[1] not in finished], broken
 
 
 def _fresh_process_per_run(jobs: list[tuple[dict, str, tuple[PluginSpec, ...]]]) -> bool:
