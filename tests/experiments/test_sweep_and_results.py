@@ -238,3 +238,25 @@ def test_a_family_with_one_world_per_process_gets_a_fresh_process_per_run():
 
     assert _fresh_process_per_run([({"env": "Driving"}, "a", ())])
     assert not _fresh_process_per_run([({"env": "PickPlaceCan"}, "a", ())])
+
+
+def test_a_run_that_another_live_process_runs_is_not_run_twice(tmp_path):
+    """Two sweeps on one directory ran the same run side by side, interleaving its events; the
+    second now refuses while the first one's process lives, and takes over once it is dead."""
+    import subprocess
+    import sys
+
+    from surmount.experiments.sweep import _live_claim
+
+    pid_file = tmp_path / "run" / "worker.pid"
+    pid_file.parent.mkdir()
+    sleeper = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    try:
+        pid_file.write_text(str(sleeper.pid))
+        assert _live_claim(pid_file) == sleeper.pid
+    finally:
+        sleeper.kill()
+        sleeper.wait()
+    assert _live_claim(pid_file) is None  # its process is gone: a resume may take the run
+    pid_file.write_text(str(os.getpid()))
+    assert _live_claim(pid_file) is None  # this process's own claim

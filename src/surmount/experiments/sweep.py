@@ -96,8 +96,36 @@ def _run_one(cfg_dict: dict[str, Any], out: str, plugins: tuple[PluginSpec, ...]
     import_plugins(plugins)
     cfg = from_dict(AdaptConfig, cfg_dict)
     Path(out).mkdir(parents=True, exist_ok=True)
-    (Path(out) / "worker.pid").write_text(str(os.getpid()))
+    pid_file = Path(out) / "worker.pid"
+    other = _live_claim(pid_file)
+    if other is not None:
+        raise ValidationError(
+            f"{out} is being run by process {other} (another sweep on the same directory); not run twice"
+        )
+    pid_file.write_text(str(os.getpid()))
     return run_adaptation(cfg, Path(out), progress=False)
+
+
+def _live_claim(pid_file: Path) -> int | None:
+    """The live process, other than this one, that wrote ``pid_file`` for an unfinished run, if
+    any. (Process ids are this host's: a Ray task on another node is not seen.)"""
+    import os
+
+    if not pid_file.exists() or status(pid_file.parent) == "finished":
+        return None
+    try:
+        pid = int(pid_file.read_text())
+    except ValueError:
+        return None
+    if pid == os.getpid():
+        return None
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return None
+    except PermissionError:
+        return pid
+    return pid
 
 
 def _safe_run_one(
