@@ -14,8 +14,6 @@ novelties:
 - Door
 - Lightoff
 - Elevated
-- Obstacle
-- Hole
 seeds:
 - 0
 agent_params:

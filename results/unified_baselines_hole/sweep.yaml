@@ -1,0 +1,24 @@
+max_steps: 10000
+eval_every: 1000
+eval_episodes: 20
+threshold: 0.9
+stop_at_convergence: true
+eval_seed: 100000
+eval_fallback: false
+name: unified-baselines-hole
+env: PickPlaceCan
+agents:
+- sac
+- hygoal
+novelties:
+- Hole
+seeds:
+- 0
+agent_params:
+  net_arch:
+  - 256
+  - 256
+  learning_starts: 1000
+  buffer_size: 200000
+agent_overrides: {}
+world: {}
