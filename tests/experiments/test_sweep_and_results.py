@@ -25,6 +25,9 @@ def write(path: Path, text: str) -> Path:
 
 
 def test_sweep_files_in_the_repo_load():
+    from tests.families.pointrooms import register
+
+    register()  # the PointRooms sweeps name the test family (alone, nothing else registers it)
     for f in sorted((REPO / "sweeps").glob("*.yaml")):
         cfg = load_sweep(f)
         assert cfg.runs(), f
