@@ -80,13 +80,18 @@ def main(argv: list[str] | None = None) -> int:
         steps=agent.steps,
         wall_s=round(wall, 1),
     )
-    text = json.dumps(report, indent=2)
-    print(text)
-    if args.out is not None:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(text + "\n")
+    write_report(report, args.out)
     agent.close()
     return 0
+
+
+def write_report(report: dict, out: Path | None) -> None:
+    """Print ``report`` as JSON, and write it to ``out`` when given."""
+    text = json.dumps(report, indent=2)
+    print(text)
+    if out is not None:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text + "\n")
 
 
 def adaptation_agent(cfg, prog: str):

@@ -20,7 +20,6 @@ buffer, goal set) the way a resume does, and reports:
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
@@ -36,7 +35,7 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
 
     import torch
-    from diag_hygoal import adaptation_agent
+    from diag_hygoal import adaptation_agent, write_report
 
     from surmount.config import from_dict, load_yaml
     from surmount.experiments.harness import AdaptConfig
@@ -56,11 +55,7 @@ def main(argv: list[str] | None = None) -> int:
     report = {"run": str(args.run), "steps_in_buffer": int(agent.model.replay_buffer.size())}
     report.update(measure_buffer(agent, args.window))
     report.update(measure_policy(agent, args.episodes))
-    text = json.dumps(report, indent=2)
-    print(text)
-    if args.out is not None:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(text + "\n")
+    write_report(report, args.out)
     agent.close()
     return 0
 
