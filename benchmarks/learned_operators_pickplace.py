@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 WATCHED = ("locked", "light_off")
@@ -32,13 +33,18 @@ def main(argv: list[str] | None = None) -> int:
     from surmount.envs import family
     from surmount.envs.pickplace.executors import scripted_library
     from surmount.envs.pickplace.world import PickPlaceWorld
+    from surmount.errors import SurmountError
     from surmount.learning.imagination import grid_state, imagination_for
     from surmount.novelties import apply_novelties
     from surmount.planning import make_planner
 
     fam = family("PickPlaceCan")
     world = PickPlaceWorld(seed=args.seed)
-    apply_novelties(world, args.novelty, seed=args.seed)
+    try:
+        apply_novelties(world, args.novelty, seed=args.seed)
+    except SurmountError as e:
+        print(f"learned_operators_pickplace: error: {e}", file=sys.stderr)
+        return 2
     library = scripted_library()
     move = world.task.ground_operator("move", "pick", "drop", "gripper")
     im = imagination_for(fam, world, move)
