@@ -22,6 +22,9 @@ from surmount.symbolic.structs import Domain, GroundOperator, State, Task
 from surmount.symbolic.transforms import restrict, restrict_ground
 from surmount.world import RestorableWorld, World
 
+NOT_ON_PLAN = "the plan does not reach"
+"""The reason :meth:`PlanningAgent.reach` gives when the plan never gets where it was asked."""
+
 
 @dataclass(frozen=True)
 class AgentConfig:
@@ -177,7 +180,8 @@ class PlanningAgent:
     ) -> tuple[GroundOperator | None, EpisodeResult]:
         """Act from the world's current state until the plan's next operator is ``operator``
         (and, with ``where``, the detected state there passes ``where``; an operator of that name
-        met elsewhere is executed as usual).
+        met elsewhere is executed as usual). A plan that, followed in the model, never gets there
+        is not executed: the episode ends at once, without a step.
 
         The operator MDPs start this way (the plan prefix, run by this same loop); returns the
         ground operator reached (None if the prefix failed or the plan has no such operator).
@@ -203,6 +207,8 @@ class PlanningAgent:
             plan = self._plan(task.with_init(state), result, "initial" if result.plans == 0 else "replan")
             if not plan.solved:
                 return f"no plan ({plan.status.value})"
+            if self._stop_where is not None and not self._passes(plan.plan, state):
+                return f"{NOT_ON_PLAN} {self._stop_at} where asked"
             impasse = self._execute(plan.plan, task, result)
             if self._reached is not None:
                 return f"reached {self._reached}"
@@ -216,6 +222,17 @@ class PlanningAgent:
             if impasse is not None:
                 task = self._restrict(task, impasse.operator)
             state = self.world.detect()
+
+    def _passes(self, plan, state: State) -> bool:
+        """Whether the plan, followed in the model from ``state``, reaches an operator named
+        ``_stop_at`` in a state that passes ``_stop_where`` (then :meth:`reach` need not drive a
+        route that never gets there)."""
+        assert self._stop_where is not None
+        for op in plan:
+            if op.name == self._stop_at and self._stop_where(state):
+                return True
+            state = op.apply(state)
+        return False
 
     def _restrict(self, task: Task, op: GroundOperator) -> Task:
         if self.config.restriction == "ground":

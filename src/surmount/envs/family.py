@@ -15,7 +15,7 @@ simulator) only when the family is first asked for::
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -117,13 +117,17 @@ class EnvFamily:
     default_operator: str | None = None
     """The operator whose MDP the ``...-Move-v0``-style ids and examples use."""
     parametrised: Mapping[str, ParametrisedExecutor] = field(default_factory=dict)
+    """Per lifted operator, its scripted executor with searchable parameters (may be empty)."""
     imagination: Callable[[GroundOperator, Any], Any] | None = None
     """PRM&ICM's imagination goal of an operator (``imagination(operator, task) ->
     ImaginationSpec`` of :mod:`surmount.learning.imagination`, or None for β's)."""
+    skill_options: Callable[[str], Sequence[Any]] | None = None
+    """The executors a learned skill of a lifted operator chooses among (its options, seed §IV-A;
+    ``skill_options(operator) -> [Executor]``, each run for the failed ground operator); None: the
+    family has no learned skills."""
     one_world_per_process: bool = False
     """The simulator allows one world per process (MetaDrive's engine): an adaptation agent then
     trains in the harness's world, lent to it, instead of building its own."""
-    """Per lifted operator, its scripted executor with searchable parameters (may be empty)."""
 
     def world(self, config: Any = None, seed: int | None = None, **overrides: Any) -> Any:
         """A world from a config dataclass, a dict of settings, or the defaults."""

@@ -30,6 +30,9 @@ from surmount.symbolic.structs import Atom, Conjunction, GroundOperator
 from surmount.world import RestorableWorld
 
 PREFIX_RETRIES = 20
+MISSES_LIMIT = 1000
+"""Drawn tasks whose plan never passes where the episode must start (``where``), before a reset
+gives up: each costs a world reset and a plan, no step."""
 SAME_FAILURE_LIMIT = 3
 """A prefix that fails this many times in a row for the same reason fails the reset at once."""
 
@@ -173,6 +176,7 @@ class OperatorEnv(gym.Env):
         library: Any = None,
         render_mode: str | None = None,
         free_actions: bool = False,
+        where: Conjunction[Atom] | None = None,
     ):
         from surmount.agent import AgentConfig, PlanningAgent
         from surmount.planning import make_planner
@@ -197,6 +201,9 @@ class OperatorEnv(gym.Env):
         self.obs_spec = observation or ObservationSpec()
         self.success_mode, self.start, self.impasse = success, start, impasse
         self.terminate_on_success, self.render_mode = terminate_on_success, render_mode
+        self.where = where
+        """With ``start="prefix"``: the episode starts at the first step of the plan with the
+        operator's name where this holds (I of an impasse: the failure's place); None: the first."""
         self.max_episode_steps = max_episode_steps or (500 if operator else world.config.horizon)
         self.actions = ActionMap.of(family.held_actions(operator) if operator else {}, free_actions)
         self.observe = ObservationBuilder(family, self.obs_spec)
@@ -274,15 +281,27 @@ class OperatorEnv(gym.Env):
         return self.observation(), {"is_success": False}
 
     def _start_by_prefix(self, world_seed: int) -> None:
+        from surmount.agent.agent import NOT_ON_PLAN
+
         reasons: list[str] = []
-        for attempt in range(PREFIX_RETRIES):
+        where = None if self.where is None else self.where.holds
+        attempt = misses = 0
+        while len(reasons) < PREFIX_RETRIES:
             self.world.reset(world_seed + attempt)
+            attempt += 1
             if self.operator_name is None:
                 return
-            op, result = self._prefix_agent.reach(self.operator_name)
+            op, result = self._prefix_agent.reach(self.operator_name, where=where)
             if op is not None:
                 self._set_operator(op)
                 return
+            if result.reason.startswith(NOT_ON_PLAN):  # a task that never gets there: draw another
+                misses += 1
+                if misses >= MISSES_LIMIT:
+                    raise RuntimeError(
+                        f"none of {misses} drawn tasks has a plan that reaches {self.operator_name!r} where {self.where} holds"
+                    )
+                continue
             reasons.append(_failure_reason(result))
             if len(reasons) >= SAME_FAILURE_LIMIT and len(set(reasons[-SAME_FAILURE_LIMIT:])) == 1:
                 break
@@ -362,6 +381,7 @@ def make_env(
     start: str = "prefix",
     impasse: Any = None,
     free_actions: bool = False,
+    where: Conjunction[Atom] | None = None,
 ) -> gym.Env:
     """An operator MDP of family ``env`` with the sparse task reward: the Gymnasium entry point.
 
@@ -394,6 +414,7 @@ def make_env(
         impasse=impasse,
         render_mode=render_mode,
         free_actions=free_actions,
+        where=where,
     )
     r_success = fam.rewards.success if reward_success is None else reward_success
     r_step = fam.rewards.step if reward_step is None else reward_step

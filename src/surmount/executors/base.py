@@ -7,7 +7,7 @@ soon as β, the operator's expected effects, holds (quirk 1 of §11: the origina
 Executors are options (seed §IV-A, the nested hierarchy): a *control* executor's policy returns
 primitive actions; a *skill* executor's policy returns an :class:`Option` (hand over to a
 sub-executor for a ground operator until that one's β holds or it stops), and its result nests the
-results of its children.
+results of its children. A skill fails with an option that gave up or could not start.
 """
 
 from __future__ import annotations
@@ -157,10 +157,22 @@ class Executor:
                 child = self._run_option(world, decision, cap - steps)
                 children.append(child)
                 steps += max(child.steps, 1)  # an option that did nothing still costs a decision
-            else:
-                self._check_kind("control", "a primitive action")
-                world.step(decision)
-                steps += 1
+                state = world.detect()
+                if beta.holds(state):
+                    return self._result(
+                        operator, ExecutorStatus.SUCCEEDED, steps, before, state, "", children
+                    )
+                if child.status in (ExecutorStatus.FAILED, ExecutorStatus.NOT_APPLICABLE):
+                    # an option that gave up (crashed, stalled) or could not start leaves the skill
+                    # where it cannot go on: the skill fails with it
+                    reason = f"option {child.executor} {child.status.value}: {child.reason}"
+                    return self._result(
+                        operator, ExecutorStatus.FAILED, steps, before, state, reason, children
+                    )
+                continue
+            self._check_kind("control", "a primitive action")
+            world.step(decision)
+            steps += 1
             state = world.detect()
             if beta.holds(state):  # stop as soon as β holds (§11 quirk 1)
                 return self._result(operator, ExecutorStatus.SUCCEEDED, steps, before, state, "", children)

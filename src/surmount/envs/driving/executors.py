@@ -53,6 +53,9 @@ class DriveSettings:
     avoid_after_m: float = 10.0
     avoid_mps: float = 8.0
     """Speed while passing an obstacle."""
+    lane_shift: int = 0
+    """Drive this many lanes to the left (+) or right (−) of the operator's lane (the options of
+    a learned skill, :func:`lane_options`)."""
 
 
 PRE_NOVELTY = DriveSettings()
@@ -71,6 +74,7 @@ class PathPolicy:
         self.stalled = 0
         self.t = 0
         self.avoid_until_s = -math.inf
+        self.offset_m = self.settings.lane_shift * world.config.lane_width_m
         world.set_reference(self.path, self._speed_target(0.0))
 
     def _arrival_s(self, world, operator: GroundOperator) -> float:
@@ -102,7 +106,7 @@ class PathPolicy:
         world.set_reference(self.path, world.target_speed)
         i, err = world.projection()
         s_now = float(self.path.s[i])
-        if world.crashed() or err > c.max_path_error_m:
+        if world.crashed() or err > c.max_path_error_m + abs(self.offset_m):
             return None
         self.stalled = self.stalled + 1 if pose.speed < 0.3 and self.t > 20 else 0
         if self.stalled > c.stall_steps:
@@ -111,6 +115,7 @@ class PathPolicy:
         lateral = self._avoidance(world, s_now)
         if lateral:
             v_target = min(v_target, c.avoid_mps)
+        lateral += self.offset_m
         world.set_reference(self.path, v_target)
         look = max(c.lookahead_min_m, c.lookahead_s * pose.speed)
         j = min(int(np.searchsorted(self.path.s, s_now + look)), len(self.path.s) - 1)
@@ -146,6 +151,22 @@ def scripted_library(settings: DriveSettings = PRE_NOVELTY, tag: str = "scripted
     return ExecutorLibrary(
         [Executor(f"{op}/{tag}", op, PathPolicy(settings), max_steps=n) for op, n in MAX_STEPS.items()]
     )
+
+
+LANE_OPTIONS = (("goforward", 0), ("turnleft", 1), ("turnright", -1))
+"""The options of a learned skill (§7.3, Q10): the CARLA original's skill chose, every 10 control
+steps, among the executors of goForward, turnLeft and turnRight, which there are lane-relative
+policies (follow the lane, steer left, steer right). Here each is the pre-novelty controller on
+the failed operator's path, in its lane, one lane to the left or one to the right."""
+
+
+def lane_options(operator: str) -> list[Executor]:
+    """The skill options of ``operator`` (see :data:`LANE_OPTIONS`), each run for the operator's
+    grounding."""
+    return [
+        Executor(f"{operator}/{name}", operator, PathPolicy(replace(PRE_NOVELTY, lane_shift=shift)))
+        for name, shift in LANE_OPTIONS
+    ]
 
 
 ORACLE_SETTINGS: dict[str, DriveSettings] = {

@@ -79,6 +79,12 @@ def _parametrised() -> dict[str, Any]:
     return {op: ParametrisedExecutor(op, DRIVE_PARAMETERS, parametrised_drive(op)) for op in MAX_STEPS}
 
 
+def _skill_options(operator: str):
+    from surmount.envs.driving.executors import lane_options
+
+    return lane_options(operator)
+
+
 def goal_encoding(mode: str = "mask", reward_success: float = 1000.0, reward_step: float = -1.0):
     """The goal encoding over the detector's table of the last world built (see the module docstring)."""
     from surmount.envs.driving.detector import predicate_table
@@ -116,6 +122,7 @@ def make_family() -> EnvFamily:
         default_operator="goforward",
         one_world_per_process=True,  # MetaDrive: one engine per process
         parametrised=_parametrised(),
+        skill_options=_skill_options,
     )
 
 

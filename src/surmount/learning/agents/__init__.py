@@ -4,6 +4,7 @@ from surmount.learning.agents import hygoal as _hygoal  # noqa: F401  (registers
 from surmount.learning.agents import prm_icm as _prm_icm  # noqa: F401  (registers prm_icm, icm, prm)
 from surmount.learning.agents import residual as _residual  # noqa: F401  (registers residual)
 from surmount.learning.agents import sb3 as _sb3  # noqa: F401  (registers sac, sac_augmented, rapid)
+from surmount.learning.agents import skill as _skill  # noqa: F401  (registers skill, hierarchy)
 from surmount.learning.agents import unified as _unified  # noqa: F401  (registers unified)
 from surmount.learning.agents.base import AGENTS, AdaptationAgent, AdaptContext, register_agent
 

@@ -100,9 +100,19 @@ class AdaptationAgent(ABC):
         raise NotImplementedError(f"agent {cls.name!r} cannot load saved executors")
 
     def describe_executor(self) -> dict[str, Any]:
-        """The JSON sidecar saved with the final executor (what it was trained for)."""
+        """The JSON sidecar saved with the final executor: what it was trained for (STYLE habit 7)."""
+        from surmount.config import to_dict
+
         ctx = self.context
-        return {"agent": self.name, "operator": str(ctx.operator), "novelty": ctx.novelty_label}
+        return {
+            "agent": self.name,
+            "family": ctx.family.name,
+            "operator": str(ctx.operator),
+            "novelty": ctx.novelty_label,
+            "initiation": ctx.initiation.literals() if ctx.initiation else None,
+            "steps": self.steps,
+            "config": to_dict(self.config),
+        }
 
     def close(self) -> None:  # noqa: B027 - optional hook
         """Release environments."""

@@ -63,8 +63,13 @@ class SACConfig:
     """The sparse reward on success (None: the family's, §6.1's +1000 for Pick&Place)."""
     reward_step: float | None = None
     """The sparse reward of every other step (None: the family's, -1)."""
+    start: str = "first"
+    """Where a training episode starts: ``first``, the plan's first step with the failed
+    operator's name; ``failure``, the first such step where I of the impasse holds (the failure's
+    place: on Driving the road with the obstacle; the original's "reset at the failure")."""
 
     def __post_init__(self) -> None:
+        check_start(self.start)
         if self.algorithm not in ALGORITHMS:
             from surmount.errors import UnknownNameError
 
@@ -73,6 +78,21 @@ class SACConfig:
             raise ValidationError("learning_starts >= 0, buffer_size > 0 and batch_size > 0 are required")
         if not self.net_arch or any(n <= 0 for n in self.net_arch):
             raise ValidationError(f"net_arch must be positive layer sizes, got {self.net_arch}")
+
+
+STARTS = ("first", "failure")
+
+
+def check_start(start: str) -> None:
+    if start not in STARTS:
+        from surmount.errors import UnknownNameError
+
+        raise UnknownNameError("start", start, STARTS)
+
+
+def start_where(start: str, context: AdaptContext):
+    """The ``where`` of the operator MDP for a config's ``start``."""
+    return context.initiation if start == "failure" else None
 
 
 Wrap = Callable[[Any, "SB3Agent"], Any]
@@ -147,6 +167,7 @@ class SB3Agent(AdaptationAgent):
             success=self.recipe.success,
             max_episode_steps=c.max_episode_steps,
             free_actions=c.free_actions,
+            where=start_where(c.start, ctx),
         )
         for wrap in self.recipe.wrappers:
             env = wrap(env, self)
@@ -310,21 +331,6 @@ class SB3Agent(AdaptationAgent):
     def _spec_for(cls, spec: ObservationSpec, config: Any) -> ObservationSpec:
         """The observation spec as configured (HyGOAL's goal mode comes from its config)."""
         return spec
-
-    def describe_executor(self) -> dict[str, Any]:
-        """The JSON sidecar of a saved executor: what it was trained for (STYLE habit 7)."""
-        from surmount.config import to_dict
-
-        ctx = self.context
-        return {
-            "agent": self.name,
-            "family": ctx.family.name,
-            "operator": str(ctx.operator),
-            "novelty": ctx.novelty_label,
-            "initiation": ctx.initiation.literals() if ctx.initiation else None,
-            "steps": self.steps,
-            "config": to_dict(self.config),
-        }
 
     def save_executor(self, path: Path) -> None:
         """The final executor: the policy in SB3's own format and a JSON sidecar."""

@@ -55,9 +55,11 @@ from surmount.learning.skill_search import STARTUPS, SkillSearch, as_json, fitne
 from surmount.symbolic.structs import GroundOperator, State
 
 STAGES = ("replan", "discovery", "search", "residual")
-IDLE_EPISODES = 20
+IDLE_EPISODES = 100
 """Episodes in a row without a step (the failed operator's situation not reached, an executor
-that gives up at once) after which a slice ends; the harness stops a run after three such slices."""
+that gives up at once) after which a slice ends; the harness stops a run after three such slices.
+A drawn task whose plan never passes the failure's place costs no step (:meth:`PlanningAgent.reach`
+does not drive it), and on Driving 6 in 7 tasks do not pass a given road and heading."""
 NOVELTY_CLASS = {
     "replan": "local",
     "discovery": "local",
