@@ -1,22 +1,16 @@
 # The nested hierarchy on Driving (issue 12): the paper's dispatch by the novelty's given class
 # (Obstacle local: a PPO skill over the lane options; the others global: a residual SAC control
-# executor on the pre-novelty controller) against flat SAC on the failed operator's MDP, both
-# starting their episodes where the failed operator starts. Seeds 0-1, 20 full-task episodes
-# every 1 000 steps, threshold 0.9 (sweeps/driving_unified.yaml's protocol), capped at 10 000
-# steps: the issue's Obstacle goal, and what two cores afford for 20 runs (about 2 core-hours).
+# executor on the pre-novelty controller). Seeds 0-1, 20 full-task episodes every 1 000 steps,
+# threshold 0.9 (sweeps/driving_unified.yaml's protocol), capped at 10 000 steps: the issue's
+# Obstacle goal, and what two cores afford (a global run is about 10 core-minutes). Its flat
+# baseline: sweeps/driving_flat_sac.yaml.
 #   surmount sweep sweeps/driving_hierarchy.yaml --out results/driving_hierarchy --workers 2
 name: driving-hierarchy
 env: Driving
-agents: [hierarchy, sac]
+agents: [hierarchy]
 novelties: [Obstacle, Ice, TireRain, Obstacle+Ice, Obstacle+Mist]
 seeds: [0, 1]
 max_steps: 10000
 eval_every: 1000
 eval_episodes: 20
 threshold: 0.9
-agent_overrides:
-  sac:
-    start: failure
-    learning_starts: 1000
-    net_arch: [256, 256]
-    buffer_size: 200000

@@ -5,7 +5,6 @@ from __future__ import annotations
 import pytest
 
 from surmount.envs.driving.family import NAME, make_family, register
-from surmount.envs.driving.novelties import make_driving_novelties
 
 
 def test_family_registers_and_lists_its_ids():
@@ -18,30 +17,45 @@ def test_family_registers_and_lists_its_ids():
     assert fam.goal_predicates == ("at", "dir", "canturn")
 
 
-@pytest.mark.integration
-@pytest.mark.parametrize("env_id", sorted(make_family().gym_ids))
-def test_check_env(clean_world, env_id):
-    from gymnasium.utils.env_checker import check_env
+CHECK_ENVS = """
+import sys
+from gymnasium.utils.env_checker import check_env
 
-    from surmount.envs.operator_mdp import make_env
+from surmount.envs.driving.family import make_family, register
+from surmount.envs.driving.novelties import make_driving_novelties
+from surmount.envs.driving.world import DrivingWorld
+from surmount.envs.operator_mdp import make_env
 
-    register()
-    kwargs = dict(make_family().gym_ids[env_id][0])
-    world = clean_world
-    config = kwargs.pop("config", None)
-    novelty = kwargs.pop("novelty", None)
-    # MetaDrive runs one engine per process: the session's world stands in for the id's own
+register()
+ids = make_family().gym_ids
+world = DrivingWorld(seed=0)  # MetaDrive runs one engine per process: one world stands in for every id's own
+for env_id in sorted(ids):
+    kwargs = dict(ids[env_id][0])
+    config, novelty = kwargs.pop("config", None), kwargs.pop("novelty", None)
     if "start" in config:
         world.fix_task(config["start"], config["start_dir"], config["goal"])
     world.exact_reset = config["exact_reset"]
     novelties = make_driving_novelties(novelty, seed=0) if novelty else []
     for n in novelties:
         n.apply(world)
-    try:
-        env = make_env(world=world, max_episode_steps=50, **kwargs)
-        check_env(env.unwrapped, skip_render_check=True)
-    finally:
-        for n in reversed(novelties):
-            n.revert(world)
-        world.fix_task()
-        world.exact_reset = False
+    check_env(make_env(world=world, max_episode_steps=50, **kwargs).unwrapped, skip_render_check=True)
+    for n in reversed(novelties):
+        n.revert(world)
+    world.fix_task()
+    print("checked", env_id, flush=True)
+world.close()
+"""
+
+
+@pytest.mark.integration
+def test_check_env_on_every_id():
+    """In a process of its own: the ids ask for MetaDrive's own reset (exact_reset), and a session
+    world that had run other tests segfaulted in Bullet about one time in two there (garbage
+    collection of MetaDrive's nodes during a reset); a fresh process did not."""
+    import subprocess
+    import sys
+
+    done = subprocess.run([sys.executable, "-c", CHECK_ENVS], capture_output=True, text=True, timeout=600)
+    checked = [line.split()[1] for line in done.stdout.splitlines() if line.startswith("checked ")]
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert checked == sorted(make_family().gym_ids)
