@@ -87,3 +87,25 @@ def test_light_off_blinds_the_detector_as_its_table_says(clean_world):
     assert "(locked door)" in lits and "(light_off)" in lits and "(at can pick)" not in lits
     vec = clean_world.goal_vector()
     assert vec[TABLE.index("at(can,pick)")] == 10.0 and vec[TABLE.index("locked(door)")] == 1.0
+
+
+@pytest.mark.integration
+def test_reach_where_i_holds_starts_at_the_failed_move(clean_world):
+    """I of a failed *move* says the can is at the pick (the detector still sees it there after
+    the pick, which the model deletes): reach(where=I) must not rule that plan out."""
+    from surmount.agent import PlanningAgent
+    from surmount.envs import family
+    from surmount.novelties import apply_novelties, revert_novelties
+    from surmount.planning import make_planner
+
+    fam, world = family("PickPlaceCan"), clean_world
+    novelties = apply_novelties(world, "Door", seed=0)
+    try:
+        impasse = PlanningAgent(world, fam.make_library(), make_planner()).run_episode(0, seed=0).impasses[0]
+        where = fam.initiation(impasse.state_before)
+        assert world.task.atom("at", "can", "pick") in where.positive
+        world.reset(1)
+        op, result = PlanningAgent(world, fam.make_library(), make_planner()).reach("move", where=where.holds)
+    finally:
+        revert_novelties(world, novelties)
+    assert op == impasse.operator and result.steps > 0

@@ -180,8 +180,8 @@ class PlanningAgent:
     ) -> tuple[GroundOperator | None, EpisodeResult]:
         """Act from the world's current state until the plan's next operator is ``operator``
         (and, with ``where``, the detected state there passes ``where``; an operator of that name
-        met elsewhere is executed as usual). A plan that, followed in the model, never gets there
-        is not executed: the episode ends at once, without a step.
+        met elsewhere is executed as usual). A plan that, followed in the (delete-relaxed) model,
+        never gets there is not executed: the episode ends at once, without a step.
 
         The operator MDPs start this way (the plan prefix, run by this same loop); returns the
         ground operator reached (None if the prefix failed or the plan has no such operator).
@@ -224,14 +224,19 @@ class PlanningAgent:
             state = self.world.detect()
 
     def _passes(self, plan, state: State) -> bool:
-        """Whether the plan, followed in the model from ``state``, reaches an operator named
-        ``_stop_at`` in a state that passes ``_stop_where`` (then :meth:`reach` need not drive a
-        route that never gets there)."""
+        """Whether the plan, followed in the model from ``state``, may reach an operator named
+        ``_stop_at`` in a state that passes ``_stop_where`` (if not, :meth:`reach` need not drive
+        a route that never gets there).
+
+        The model is delete-relaxed: a state along the plan keeps every atom it had. The world may
+        keep what the model deletes (Pick&Place's detector still sees the can at the pick after
+        the pick, and I of a failed *move* says so), so only a place the plan never adds is
+        ruled out (on Driving: a route that never passes the failure's road and heading)."""
         assert self._stop_where is not None
         for op in plan:
             if op.name == self._stop_at and self._stop_where(state):
                 return True
-            state = op.apply(state)
+            state = State(state.atoms | op.add_effects)
         return False
 
     def _restrict(self, task: Task, op: GroundOperator) -> Task:
