@@ -147,3 +147,22 @@ def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
         assert not noise.filter(record(msg))
     assert noise.filter(record("Cannot place all objects"))
     assert any(isinstance(f, StartupNoiseFilter) for f in logging.getLogger(LOGGER).filters)
+
+
+@pytest.mark.parametrize(
+    "extra,message",
+    [
+        (["--agent", "skill"], "family PickPlaceCan has no skill options"),
+        (["--agent", "hierarchy"], "family PickPlaceCan has no skill options"),  # Door is local
+        (["--agent", "hierarchy", "--set", "locality=nowhere"], "unknown locality 'nowhere'"),
+        (["--agent", "sac", "--set", "start=nowhere"], "unknown start 'nowhere'"),
+    ],
+)
+def test_a_learner_the_family_cannot_serve_is_refused_before_anything_is_written(
+    capsys, tmp_path, extra, message
+):
+    out = tmp_path / "o"
+    one_line_error(
+        capsys, ["adapt", "--novelty", "Door", *extra, "--max-steps", "10", "--out", str(out)], message
+    )
+    assert not out.exists()

@@ -104,7 +104,7 @@ class AdaptConfig(ProtocolConfig):
 
         from_dict(family(self.env).config_cls, self.world, where="world")
         parse_novelty_spec(self.novelty, family=self.env)
-        self.agent_config()
+        agent_class(self.agent).check(self.agent_config(), family(self.env), self.novelty)
         for p in self.prior_executors:
             if not (Path(p) / "executor.json").exists():
                 raise ValidationError(

@@ -62,6 +62,11 @@ class AdaptationAgent(ABC):
         self.config = config
         self.context = context
 
+    @classmethod
+    def check(cls, config: Any, family: Any, novelty: str) -> None:
+        """Refuse, before anything is written, a run this agent cannot do (a clear error)."""
+        return None
+
     @abstractmethod
     def setup(self) -> None:
         """Build the training environment and the learner (called once, before learn/load)."""

@@ -92,12 +92,16 @@ class SkillConfig:
             raise ValidationError(f"reward_scale must be > 0, got {self.reward_scale}")
 
 
-def family_options(family: Any, operator: str) -> list[Executor]:
-    """The family's skill options of ``operator``, or a clear error where it has none."""
+def require_options(family: Any) -> None:
     if family.skill_options is None:
         raise ValidationError(
             f"family {family.name} has no skill options (EnvFamily.skill_options), which a learned skill chooses among"
         )
+
+
+def family_options(family: Any, operator: str) -> list[Executor]:
+    """The family's skill options of ``operator``, or a clear error where it has none."""
+    require_options(family)
     options = list(family.skill_options(operator))
     if not options:
         raise ValidationError(f"family {family.name} has no skill options for operator {operator!r}")
@@ -179,6 +183,10 @@ class SkillAgent(AdaptationAgent):
     name = "skill"
     Config = SkillConfig
     config: SkillConfig
+
+    @classmethod
+    def check(cls, config: Any, family: Any, novelty: str) -> None:
+        require_options(family)
 
     def setup(self) -> None:
         import torch
@@ -378,16 +386,20 @@ class HierarchyConfig(SkillConfig):
             raise UnknownNameError("control", self.control, CONTROLS)
 
 
-def given_locality(context: AdaptContext) -> str:
+def given_locality(label: str | None, family: Any) -> str:
     """The class the novelty's label gives (§7.4): local iff one novelty, labelled local."""
     from surmount.novelties import parse_novelty_spec
 
-    if not context.novelty_label:
+    if not label:
         raise ValidationError(
             "locality=label needs the novelty's label; this run has none (set locality=local or global)"
         )
-    classes = parse_novelty_spec(context.novelty_label, context.family.name)
+    classes = parse_novelty_spec(label, family.name)
     return "local" if len(classes) == 1 and classes[0].local else "global"
+
+
+def _locality(config: HierarchyConfig, label: str | None, family: Any) -> str:
+    return given_locality(label, family) if config.locality == "label" else config.locality
 
 
 @register_agent(
@@ -403,7 +415,7 @@ class HierarchyAgent(AdaptationAgent):
     def __init__(self, config: HierarchyConfig, context: AdaptContext):
         super().__init__(config, context)
         c = config
-        self.locality = given_locality(context) if c.locality == "label" else c.locality
+        self.locality = _locality(c, context.novelty_label, context.family)
         self.inner: AdaptationAgent
         if self.locality == "local":
             skill = SkillConfig(**{f.name: getattr(c, f.name) for f in fields(SkillConfig)})
@@ -417,6 +429,11 @@ class HierarchyAgent(AdaptationAgent):
 
             sac = SACConfig(learning_starts=1000, buffer_size=200_000, net_arch=(256, 256))
             self.inner = SACAgent(sac, context)
+
+    @classmethod
+    def check(cls, config: Any, family: Any, novelty: str) -> None:
+        if _locality(config, novelty, family) == "local":
+            SkillAgent.check(config, family, novelty)
 
     def setup(self) -> None:
         self.inner.setup()
