@@ -23,13 +23,6 @@ def pytest_configure(config):
         pass
 
 
-def pytest_collection_modifyitems(config, items):
-    """The driving tests first, in a heap that no other test has used yet. After torch and SB3
-    tests in the same process, MetaDrive's session world segfaulted in garbage collection about
-    one run in two (in Bullet, during a reset); run first or alone, it did not in any run here."""
-    items.sort(key=lambda item: "tests/envs/driving/" not in item.nodeid.replace("\\", "/"))
-
-
 @pytest.fixture
 def pickplace_task():
     from surmount.symbolic import read_task

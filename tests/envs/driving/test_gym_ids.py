@@ -49,18 +49,13 @@ world.close()
 
 @pytest.mark.integration
 def test_check_env_on_every_id():
-    """In a process of its own: the ids ask for MetaDrive's own reset (exact_reset), and a session
-    world that had run other tests segfaulted in Bullet about one time in two there (garbage
-    collection during a reset). A segmentation fault (MetaDrive's, not a failed check) gets one
-    more try in a fresh process; a failed check fails at once."""
-    import signal
+    """In a process of its own: the ids ask for MetaDrive's own reset (exact_reset), which
+    rebuilds the ego vehicle, and MetaDrive runs one engine per process, so the session world of
+    the other tests is left as it was."""
     import subprocess
     import sys
 
-    for _ in range(2):
-        done = subprocess.run([sys.executable, "-c", CHECK_ENVS], capture_output=True, text=True, timeout=600)
-        if done.returncode != -signal.SIGSEGV:
-            break
+    done = subprocess.run([sys.executable, "-c", CHECK_ENVS], capture_output=True, text=True, timeout=600)
     checked = [line.split()[1] for line in done.stdout.splitlines() if line.startswith("checked ")]
     assert done.returncode == 0, done.stderr[-3000:]
     assert checked == sorted(make_family().gym_ids)

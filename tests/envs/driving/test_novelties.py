@@ -12,8 +12,8 @@ def _scene(world) -> tuple:
     return (
         tuple(world.wheel_friction),
         tuple(world.wheel_radius),
-        tuple(round(w.getFrictionSlip(), 5) for w in world.vehicle.wheels),
-        tuple(round(w.getWheelRadius(), 5) for w in world.vehicle.wheels),
+        tuple(round(w.getFrictionSlip(), 5) for w in world.wheels()),
+        tuple(round(w.getWheelRadius(), 5) for w in world.wheels()),
         (p.pose_noise_m, p.heading_noise_rad, p.range_m, p.dropout, p.blinded),
         tuple(world.obstacle_specs),
         world.obstacle_positions.shape,
@@ -53,8 +53,8 @@ def test_ice_acts_on_every_wheel_through_bullet(clean_world):
     (ice,) = make_driving_novelties("Ice", seed=0)
     ice.apply(world)
     world.reset(2)  # a reset keeps the novelty's friction
-    slips = [w.getFrictionSlip() for w in world.vehicle.wheels]
-    assert all(abs(s - 0.9 * ice.factor) < 1e-5 for s in slips)
+    slips = [w.getFrictionSlip() for w in world.wheels()]
+    assert len(slips) == 4 and all(abs(s - 0.9 * ice.factor) < 1e-5 for s in slips)
     assert 0.2 <= ice.factor <= 0.3
     ice.revert(world)
 

@@ -116,7 +116,7 @@ class DrivingWorld:
         self._states: dict[tuple[bool, ...], State] = {}
         self.tasks = self._feasible_tasks()
         self.wheel_friction = [self.config.wheel_friction] * 4
-        self.wheel_radius = [float(w.getWheelRadius()) for w in self.vehicle.wheels]
+        self.wheel_radius = [float(w.getWheelRadius()) for w in self.wheels()]
         self.perception = Perception(range_m=self.config.perception_range_m)
         self.obstacle_specs: list[ObstacleSpec] = []
         self._obstacles: list[Any] = []
@@ -143,6 +143,18 @@ class DrivingWorld:
     def vehicle(self):
         """MetaDrive's ego vehicle (looked up once: ``env.agent`` rebuilds a dict per call)."""
         return self._vehicle
+
+    def wheels(self) -> list:
+        """The ego vehicle's Bullet wheels, read from the vehicle now.
+
+        Never ``vehicle.wheels``: MetaDrive keeps the ``BulletWheel`` that each ``createWheel``
+        returned, a reference into Bullet's wheel array, and adding the next wheel reallocates that
+        array. The first two of the four are left pointing at freed memory: what is written
+        through them never reaches the car, and it corrupts the heap (the segmentation faults in
+        garbage collection that CI hit).
+        """
+        system = self.vehicle.system
+        return [system.getWheel(i) for i in range(system.getNumWheels())]
 
     # ------------------------------------------------------------------ World protocol
 
@@ -430,7 +442,7 @@ class DrivingWorld:
         v.set_steering(0.0)
         # A teleport keeps Bullet's per-wheel state; zero it so that a seeded reset is exact.
         v.system.resetSuspension()
-        for i, w in enumerate(v.wheels):
+        for i, w in enumerate(self.wheels()):
             w.setRotation(0.0)
             w.setDeltaRotation(0.0)
             w.setSuspensionRelativeVelocity(0.0)
@@ -442,7 +454,7 @@ class DrivingWorld:
 
     def apply_wheels(self) -> None:
         """Write :attr:`wheel_friction` and :attr:`wheel_radius` into the Bullet wheels."""
-        for w, mu, r in zip(self.vehicle.wheels, self.wheel_friction, self.wheel_radius, strict=True):
+        for w, mu, r in zip(self.wheels(), self.wheel_friction, self.wheel_radius, strict=True):
             w.setFrictionSlip(float(mu))
             w.setWheelRadius(float(r))
 
