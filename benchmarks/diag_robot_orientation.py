@@ -10,6 +10,12 @@ agent's action space stays the 4-D one of §2.1.
 
     python benchmarks/diag_robot_orientation.py --robot Sawyer --episodes 20
     python benchmarks/diag_robot_orientation.py --robot Sawyer --episodes 10 --hold full
+    python benchmarks/diag_robot_orientation.py --robot Sawyer --solve-start
+
+``--solve-start`` prints the start pose of ``surmount.envs.pickplace.world.START_QPOS``: the
+joint angles that put the end effector ``START_HEIGHT`` high over the pick bin's centre with the
+gripper turned as in robosuite's own pose of that robot (damped least squares on MuJoCo's site
+Jacobian, from that pose). The episodes run from the robot's start pose as the world sets it.
 """
 
 from __future__ import annotations
@@ -28,6 +34,37 @@ from surmount.planning import make_planner
 
 ROTATION_SCALE = 0.5
 """OSC_POSE's output_max for rotation (rad per unit action), robosuite's default."""
+START_HEIGHT = 1.0
+"""Height (m, world frame) of the solved start pose's end effector."""
+
+
+def solve_start(world, iterations: int = 300) -> np.ndarray:
+    """Joint angles with the end effector ``START_HEIGHT`` over the pick bin's centre and the
+    orientation of robosuite's own start pose of the robot (see the module docstring)."""
+    import mujoco
+
+    env = world.env
+    robot = env.robots[0]
+    m, d = env.sim.model._model, env.sim.data._data
+    joints, dofs = np.array(robot._ref_joint_pos_indexes), np.array(robot._ref_joint_vel_indexes)
+    site = robot.eef_site_id["right"]
+    d.qpos[joints] = robot.robot_model.init_qpos
+    mujoco.mj_forward(m, d)
+    reference = d.site_xmat[site].reshape(3, 3).copy()
+    target = np.array([float(env.bin1_pos[0]), float(env.bin1_pos[1]), START_HEIGHT])
+    jp, jr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
+    for _ in range(iterations):
+        mujoco.mj_forward(m, d)
+        rotation = Rotation.from_matrix(reference @ d.site_xmat[site].reshape(3, 3).T).as_rotvec()
+        error = np.concatenate([target - d.site_xpos[site], rotation])
+        mujoco.mj_jacSite(m, d, jp, jr, site)
+        jac = np.vstack([jp[:, dofs], jr[:, dofs]])
+        d.qpos[joints] += 0.5 * jac.T @ np.linalg.solve(jac @ jac.T + 1e-4 * np.eye(6), error)
+    if np.abs(error).max() > 1e-4:
+        raise RuntimeError(f"no start pose found: residual {np.abs(error).max():.2g}")
+    q = d.qpos[joints].copy()
+    world.reset(0)
+    return q
 
 
 def _orientation(world) -> np.ndarray:
@@ -51,6 +88,10 @@ def main() -> None:
     p.add_argument("--robot", default="Sawyer")
     p.add_argument("--episodes", type=int, default=20)
     p.add_argument("--hold", choices=("none", "full", "tilt"), default="none")
+    p.add_argument("--solve-start", action="store_true", help="print the solved start pose and stop")
+    p.add_argument(
+        "--start", choices=("world", "robosuite"), default="world", help="START_QPOS's pose or robosuite's"
+    )
     args = p.parse_args()
 
     fam = family("PickPlaceCan")
@@ -58,6 +99,13 @@ def main() -> None:
     world = fam.make_world(
         from_dict(fam.config_cls, {"robot": args.robot, "controller": controller}, where="world"), None
     )
+    if args.solve_start:
+        q = solve_start(world)
+        world.close()
+        print(json.dumps({"robot": args.robot, "start_qpos": [round(float(x), 4) for x in q]}))
+        return
+    if args.start == "robosuite":
+        world.env.robots[0].init_qpos = world.env.robots[0].robot_model.init_qpos
     step, reset = world.step, world.reset
     reference: dict[str, np.ndarray] = {}
 
@@ -89,6 +137,7 @@ def main() -> None:
                 "robot": args.robot,
                 "controller": controller,
                 "hold": args.hold,
+                "start": args.start,
                 "episodes": args.episodes,
                 "success_rate": round(1 - len(failed) / args.episodes, 3),
                 "failed": failed,

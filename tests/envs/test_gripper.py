@@ -37,3 +37,36 @@ def test_a_gripper_with_three_fingers_is_refused():
         ValidationError, match="robot Jaco: its gripper JacoThreeFingerGripper has more than two"
     ):
         PickPlaceWorld(PickPlaceConfig(robot="Jaco"), seed=0)
+
+
+def test_sawyer_starts_over_the_pick_bin_with_its_own_gripper_orientation():
+    """START_QPOS: Sawyer's end effector starts 1.0 m high over the pick bin's centre, turned as in
+    robosuite's Sawyer pose (robosuite's joint noise moves it a little); Kinova3 keeps robosuite's."""
+    import mujoco
+    import numpy as np
+
+    from surmount.envs.pickplace.world import START_QPOS, PickPlaceConfig, PickPlaceWorld
+
+    world = PickPlaceWorld(PickPlaceConfig(robot="Sawyer"), seed=0)
+    try:
+        env, robot = world.env, world.env.robots[0]
+        site = robot.eef_site_id["right"]
+        np.testing.assert_allclose(robot.init_qpos, START_QPOS["Sawyer"])
+        for seed in (1, 2):
+            world.reset(seed)
+            eef = env.sim.data.site_xpos[site]
+            assert np.linalg.norm(eef - np.array([*env.bin1_pos[:2], 1.0])) < 0.05, eef
+            turned = env.sim.data.site_xmat[site].reshape(3, 3).copy()
+            m, d = env.sim.model._model, env.sim.data._data
+            d.qpos[robot._ref_joint_pos_indexes] = robot.robot_model.init_qpos
+            mujoco.mj_forward(m, d)
+            own = d.site_xmat[site].reshape(3, 3)
+            angle = np.degrees(np.arccos(np.clip((np.trace(own.T @ turned) - 1) / 2, -1, 1)))
+            assert angle < 6.0, angle
+    finally:
+        world.close()
+    kinova = PickPlaceWorld(PickPlaceConfig(robot="Kinova3"), seed=0)
+    try:
+        np.testing.assert_allclose(kinova.env.robots[0].init_qpos, kinova.env.robots[0].robot_model.init_qpos)
+    finally:
+        kinova.close()

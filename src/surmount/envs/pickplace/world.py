@@ -25,6 +25,18 @@ PROBLEM_FILE = PACKAGE_DIR / "problem.pddl"
 ROBOTS = ("Kinova3", "Panda", "Sawyer", "IIWA", "UR5e", "Jaco")
 CAMERAS = ("frontview", "agentview", "birdview", "sideview")
 STEPPERS = ("robosuite", "fast")
+START_QPOS: dict[str, tuple[float, ...]] = {
+    "Sawyer": (-0.5405, -0.9088, 0.0505, 1.7443, -0.0457, 0.7358, -2.0368),
+}
+"""Arm start poses that replace robosuite's ``init_qpos`` (the other robots keep robosuite's).
+
+Sawyer's holds the end effector 1.0 m high over the pick bin's centre, the gripper turned as in
+robosuite's own Sawyer pose (vertical, the same yaw), solved by damped least squares from that
+pose (``python benchmarks/diag_robot_orientation.py --solve-start``). Under OSC_POSITION nothing
+holds the gripper's orientation, and OSC's null-space torques pull the arm toward its start pose:
+from robosuite's, 30 cm beside the bin, Sawyer's wrist had turned 44° on average by the end of an
+episode and a finger landed on the can's rim (pre-novelty success 0.76; BENCHMARKS.md, "Other
+robots")."""
 
 
 @dataclass(frozen=True)
@@ -141,6 +153,8 @@ class PickPlaceWorld:
         seed = int(np.random.SeedSequence().generate_state(1)[0]) if seed is None else seed
         self.construction_seed = seed
         self.env = SurmountPickPlace(layout=layout, **_robosuite_kwargs(self.config, seed))
+        if self.config.robot in START_QPOS:  # robosuite reads it at every reset, hard or not
+            self.env.robots[0].init_qpos = np.array(START_QPOS[self.config.robot])
         self.detector = PickPlaceDetector(self.env, self.task)
         self._steps = 0
         self._obs: dict[str, np.ndarray] = {}
