@@ -102,6 +102,23 @@ def test_a_prefix_that_cannot_succeed_fails_fast_with_its_reason():
     assert time.perf_counter() - t < 5.0
 
 
+def test_a_start_place_behind_a_failing_prefix_is_given_up_with_a_warning():
+    """start=failure under a global novelty: the prefix to the failure's place fails the same way
+    every time (Driving's Ice breaks the turns before the failed one too). The env gives the
+    place up, says so, and starts at the first step of the operator it can reach; here there is
+    none either, so the reset still fails with the prefix's reason."""
+    from surmount.envs.operator_mdp import SAME_FAILURE_LIMIT, make_env
+    from surmount.symbolic.structs import Conjunction
+
+    env = make_env("PointRooms", "drop", novelty="Mirror")
+    env.unwrapped.where = Conjunction(positive=frozenset({env.unwrapped.world.task.atom("at", "r", "goal")}))
+    with pytest.warns(UserWarning, match="episodes start at the first 'drop' reached"):
+        with pytest.raises(RuntimeError, match=rf"failed {SAME_FAILURE_LIMIT} times: move/scripted"):
+            env.reset(seed=0)
+    assert env.unwrapped.where is None
+    assert "move/scripted on (move home goal r)" in env.unwrapped.where_given_up
+
+
 def test_sac_breaks_the_mirror_impasse_in_seconds(tmp_path):
     """The learning test of the test family: flat SAC on the move MDP, acting on the components
     the operator does not hold (``free_actions``), converges within 5 000 steps. (With the

@@ -18,6 +18,7 @@ success only; the time limit is ``truncated``.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from typing import Any
 
@@ -203,7 +204,12 @@ class OperatorEnv(gym.Env):
         self.terminate_on_success, self.render_mode = terminate_on_success, render_mode
         self.where = where
         """With ``start="prefix"``: the episode starts at the first step of the plan with the
-        operator's name where this holds (I of an impasse: the failure's place); None: the first."""
+        operator's name where this holds (I of an impasse: the failure's place); None: the first.
+        When the prefix to that place fails for the same reason ``SAME_FAILURE_LIMIT`` times
+        running (a global novelty breaks the operators before it too: Driving's Ice, every
+        turn), the env gives ``where`` up for good, with a warning, and starts episodes at the
+        first step of that name it can reach; :attr:`where_given_up` then says why."""
+        self.where_given_up: str | None = None
         self.max_episode_steps = max_episode_steps or (500 if operator else world.config.horizon)
         self.actions = ActionMap.of(family.held_actions(operator) if operator else {}, free_actions)
         self.observe = ObservationBuilder(family, self.obs_spec)
@@ -284,9 +290,9 @@ class OperatorEnv(gym.Env):
         from surmount.agent.agent import NOT_ON_PLAN
 
         reasons: list[str] = []
-        where = None if self.where is None else self.where.holds
         attempt = misses = 0
         while len(reasons) < PREFIX_RETRIES:
+            where = None if self.where is None else self.where.holds
             self.world.reset(world_seed + attempt)
             attempt += 1
             if self.operator_name is None:
@@ -304,7 +310,17 @@ class OperatorEnv(gym.Env):
                 continue
             reasons.append(_failure_reason(result))
             if len(reasons) >= SAME_FAILURE_LIMIT and len(set(reasons[-SAME_FAILURE_LIMIT:])) == 1:
-                break
+                if self.where is None:
+                    break
+                self.where_given_up = (
+                    f"the prefix to {self.operator_name!r} where {self.where} holds failed "
+                    f"{SAME_FAILURE_LIMIT} times: {reasons[-1]}"
+                )
+                warnings.warn(
+                    f"{self.where_given_up}; episodes start at the first {self.operator_name!r} reached",
+                    stacklevel=2,
+                )
+                self.where, reasons = None, []
         raise RuntimeError(
             f"the plan prefix before {self.operator_name!r} failed {len(reasons)} times: {reasons[-1]}"
         )
