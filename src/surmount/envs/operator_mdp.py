@@ -208,7 +208,8 @@ class OperatorEnv(gym.Env):
         When the prefix to that place fails for the same reason ``SAME_FAILURE_LIMIT`` times
         running (a global novelty breaks the operators before it too: Driving's Ice, every
         turn), the env gives ``where`` up for good, with a warning, and starts episodes at the
-        first step of that name it can reach; :attr:`where_given_up` then says why."""
+        first step of that name it can reach (up to ``PREFIX_RETRIES`` drawn tasks per reset,
+        whatever their failures); :attr:`where_given_up` then says why."""
         self.where_given_up: str | None = None
         self.max_episode_steps = max_episode_steps or (500 if operator else world.config.horizon)
         self.actions = ActionMap.of(family.held_actions(operator) if operator else {}, free_actions)
@@ -311,7 +312,9 @@ class OperatorEnv(gym.Env):
             reasons.append(_failure_reason(result))
             if len(reasons) >= SAME_FAILURE_LIMIT and len(set(reasons[-SAME_FAILURE_LIMIT:])) == 1:
                 if self.where is None:
-                    break
+                    if self.where_given_up is None:
+                        break  # one prefix, and it cannot succeed
+                    continue  # drawn tasks share a broken step: PREFIX_RETRIES draws
                 self.where_given_up = (
                     f"the prefix to {self.operator_name!r} where {self.where} holds failed "
                     f"{SAME_FAILURE_LIMIT} times: {reasons[-1]}"
