@@ -107,14 +107,16 @@ def test_a_start_place_behind_a_failing_prefix_is_given_up_with_a_warning():
     every time (Driving's Ice breaks the turns before the failed one too). The env gives the
     place up, says so, and starts at the first step of the operator it can reach; here there is
     none either, so the reset still fails with the prefix's reason."""
-    from surmount.envs.operator_mdp import PREFIX_RETRIES, make_env
+    from surmount.envs.operator_mdp import SAME_FAILURE_LIMIT, make_env
     from surmount.symbolic.structs import Conjunction
 
     env = make_env("PointRooms", "drop", novelty="Mirror")
     env.unwrapped.where = Conjunction(positive=frozenset({env.unwrapped.world.task.atom("at", "r", "goal")}))
-    with pytest.warns(UserWarning, match="episodes start at the first 'drop' reached"):
-        with pytest.raises(RuntimeError, match=rf"failed {PREFIX_RETRIES} times: move/scripted"):
-            env.reset(seed=0)
+    with (
+        pytest.warns(UserWarning, match="episodes start at the first 'drop' reached"),
+        pytest.raises(RuntimeError, match=rf"failed {SAME_FAILURE_LIMIT} times: move/scripted"),
+    ):
+        env.reset(seed=0)
     assert env.unwrapped.where is None
     assert "move/scripted on (move home goal r)" in env.unwrapped.where_given_up
 

@@ -35,7 +35,8 @@ MISSES_LIMIT = 1000
 """Drawn tasks whose plan never passes where the episode must start (``where``), before a reset
 gives up: each costs a world reset and a plan, no step."""
 SAME_FAILURE_LIMIT = 3
-"""A prefix that fails this many times in a row for the same reason fails the reset at once."""
+"""A prefix that fails this many times in a row for the same reason on the same task fails the
+reset at once (drawn tasks that differ get ``PREFIX_RETRIES`` draws: Driving's share junctions)."""
 
 GOAL_MODES = ("none", "symbolic", "raw")
 START_MODES = ("prefix", "impasse")
@@ -208,8 +209,7 @@ class OperatorEnv(gym.Env):
         When the prefix to that place fails for the same reason ``SAME_FAILURE_LIMIT`` times
         running (a global novelty breaks the operators before it too: Driving's Ice, every
         turn), the env gives ``where`` up for good, with a warning, and starts episodes at the
-        first step of that name it can reach (up to ``PREFIX_RETRIES`` drawn tasks per reset,
-        whatever their failures); :attr:`where_given_up` then says why."""
+        first step of that name it can reach; :attr:`where_given_up` then says why."""
         self.where_given_up: str | None = None
         self.max_episode_steps = max_episode_steps or (500 if operator else world.config.horizon)
         self.actions = ActionMap.of(family.held_actions(operator) if operator else {}, free_actions)
@@ -291,6 +291,7 @@ class OperatorEnv(gym.Env):
         from surmount.agent.agent import NOT_ON_PLAN
 
         reasons: list[str] = []
+        tasks: list[tuple[Any, Any]] = []
         attempt = misses = 0
         while len(reasons) < PREFIX_RETRIES:
             where = None if self.where is None else self.where.holds
@@ -310,11 +311,10 @@ class OperatorEnv(gym.Env):
                     )
                 continue
             reasons.append(_failure_reason(result))
-            if len(reasons) >= SAME_FAILURE_LIMIT and len(set(reasons[-SAME_FAILURE_LIMIT:])) == 1:
-                if self.where is None:
-                    if self.where_given_up is None:
-                        break  # one prefix, and it cannot succeed
-                    continue  # drawn tasks share a broken step: PREFIX_RETRIES draws
+            tasks.append((self.world.task.init, self.world.task.goal))
+            if len(reasons) < SAME_FAILURE_LIMIT or len(set(reasons[-SAME_FAILURE_LIMIT:])) > 1:
+                continue
+            if self.where is not None:
                 self.where_given_up = (
                     f"the prefix to {self.operator_name!r} where {self.where} holds failed "
                     f"{SAME_FAILURE_LIMIT} times: {reasons[-1]}"
@@ -323,7 +323,9 @@ class OperatorEnv(gym.Env):
                     f"{self.where_given_up}; episodes start at the first {self.operator_name!r} reached",
                     stacklevel=2,
                 )
-                self.where, reasons = None, []
+                self.where, reasons, tasks = None, [], []
+            elif len(set(tasks[-SAME_FAILURE_LIMIT:])) == 1:
+                break  # the same task each time (a family with one task): it cannot succeed
         raise RuntimeError(
             f"the plan prefix before {self.operator_name!r} failed {len(reasons)} times: {reasons[-1]}"
         )
