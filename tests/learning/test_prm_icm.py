@@ -226,3 +226,50 @@ def test_the_learned_domain_does_not_depend_on_the_hash_seed():
         for seed in (1, 2, 3, 4)
     }
     assert len(texts) == 1 and "(:action" in texts.pop()
+
+
+@pytest.mark.integration
+def test_transfer_carries_the_policy_the_icm_and_the_learned_operators(tmp_path):
+    """``--transfer`` from an earlier prm_icm executor: the new run starts with its ICM weights and
+    replays its abstract transitions (Q3). No update happens in the second run (learning_starts
+    beyond its steps), so what it saves is exactly what it carried, plus its own transitions."""
+    import json
+
+    import torch
+
+    from surmount.experiments.harness import AdaptConfig, run_adaptation
+    from tests.families.pointrooms import register
+
+    register()
+    params = {
+        "learning_starts": 40,
+        "net_arch": [16, 16],
+        "buffer_size": 2000,
+        "batch_size": 16,
+        "max_episode_steps": 40,
+        "icm_schedule": "frequent",
+        "imagination_expansions": 30,
+        "free_actions": True,
+    }
+    common = dict(env="PointRooms", agent="prm_icm", max_steps=120, eval_every=120, eval_episodes=1)
+    run_adaptation(
+        AdaptConfig(novelty="Mirror", seed=3, agent_params=params, **common), tmp_path / "a", progress=False
+    )
+    prior = tmp_path / "a" / "executor"
+    second = AdaptConfig(
+        novelty="Mirror",
+        seed=4,
+        agent_params={**params, "learning_starts": 1000, "icm_schedule": "faithful"},  # ICM: every 1 000
+        prior_executors=(str(prior),),
+        transfer=True,
+        **common,
+    )
+    run_adaptation(second, tmp_path / "b", progress=False)
+    after = tmp_path / "b" / "executor"
+    meta = json.loads((after / "executor.json").read_text())
+    assert meta["transferred"]["parts"] == ["policy", "icm", "operators"]
+    a, b = torch.load(prior / "icm.pt", weights_only=True), torch.load(after / "icm.pt", weights_only=True)
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    carried = json.loads((prior / "imagination.json").read_text())["transitions"]
+    mine = json.loads((after / "imagination.json").read_text())["transitions"]
+    assert carried and mine[: len(carried)] == carried and len(mine) > len(carried)

@@ -66,7 +66,9 @@ def load_executor(path: str | Path, task: Task, family: Any) -> Executor:
         raise ValidationError(
             f"{p / 'executor.json'}: unknown executor type {kind!r}; known: {sorted(LOADERS)}"
         )
-    return LOADERS[kind](p, meta, task, family)
+    executor = LOADERS[kind](p, meta, task, family)
+    executor.meta.setdefault("path", str(p))  # where it came from: a warm start reads its other parts
+    return executor
 
 
 def _common(executor: Executor) -> dict[str, Any]:

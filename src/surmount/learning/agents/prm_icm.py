@@ -12,8 +12,11 @@ vector, the family's own success test, +1000 / −1) inside two reward terms:
   ``icm_schedule=frequent``: a small batch every 8 steps, one Adam).
 
 Registered: ``prm_icm`` (both, the paper's), and the ablations ``icm`` and ``prm``. Each learns from
-scratch per novelty (``--no_transfer`` of the paper runs); ``surmount sequence --transfer`` warm
-starts the policy from the previous executor, as for every SB3 agent.
+scratch per novelty (``--no_transfer`` of the paper runs). ``surmount sequence --transfer`` (and
+``adapt --transfer`` with ``--prior``) carries from the closest earlier executor its policy, as for
+every SB3 agent, and here also its ICM weights and its learned operators: the executor directory
+keeps ``icm.pt`` and the imagination's transitions (``imagination.json``), which the new run's
+learner replays before its first step (Q3). ``describe_executor`` says what was carried.
 """
 
 from __future__ import annotations
@@ -114,6 +117,7 @@ class PRMICMAgent(SB3Agent):
         self.machine: Any = None
         self.icm: Any = None
         self.icm_trainer: Any = None
+        self.transferred: dict[str, Any] | None = None
 
     def callbacks(self) -> list[Any]:
         from surmount.learning.icm import ICMCallback
@@ -153,10 +157,38 @@ class PRMICMAgent(SB3Agent):
 
     def save_executor(self, path: Path) -> None:
         super().save_executor(path)
+        if self.icm is not None:  # what a transfer carries to the next novelty
+            self.icm.save(path / "icm.pt")
         if self.imagination is not None:  # the learned operators, as plain PDDL (STYLE habit 7)
+            self.imagination.save(path / "imagination.json")
             text = self.imagination.domain_pddl()
             (path / "learned_domain.pddl").write_text(text)
             atomic_write_text(self.context.out / "learned_domain.pddl", text)  # kept with the run's results
+
+    def warm_start(self, executor) -> None:
+        """The policy (``SB3Agent.warm_start``), then the prior's ICM weights and learned operators
+        where its directory has them (an executor of ``sac`` has neither: the policy alone)."""
+        from surmount.learning.icm import ICM
+
+        super().warm_start(executor)
+        source = executor.meta.get("path")
+        if source is None:
+            return
+        carried = ["policy"]
+        if self.icm is not None and (Path(source) / "icm.pt").exists():
+            prior = ICM.load(Path(source) / "icm.pt")
+            if (prior.obs_dim, prior.action_dim) != (self.icm.obs_dim, self.icm.action_dim):
+                raise ValidationError(
+                    f"cannot warm start the ICM from {executor.name!r}: it was trained on "
+                    f"{prior.obs_dim}-D observations and {prior.action_dim}-D actions, this one on "
+                    f"{self.icm.obs_dim} and {self.icm.action_dim}"
+                )
+            self.icm.load_state_dict(prior.state_dict())
+            carried.append("icm")
+        if self.imagination is not None and (Path(source) / "imagination.json").exists():
+            self.imagination.load(Path(source) / "imagination.json")
+            carried.append("operators")
+        self.transferred = {"from": executor.name, "parts": carried}
 
     def describe_executor(self) -> dict[str, Any]:
         out = super().describe_executor()
@@ -166,6 +198,8 @@ class PRMICMAgent(SB3Agent):
                 "transitions": len(self.imagination.history),
                 "plans": self.imagination.plans,
             }
+        if self.transferred is not None:
+            out["transferred"] = self.transferred
         return out
 
 
