@@ -145,14 +145,25 @@ def test_the_machine_term_gives_minus_two_when_the_required_condition_fails(worl
     assert im._state is not None  # the step fed the learner
 
 
-SCRIPT = """
+PARAMS = {
+    "learning_starts": 40,
+    "net_arch": [16, 16],
+    "buffer_size": 2000,
+    "batch_size": 16,
+    "max_episode_steps": 40,
+    "icm_schedule": "frequent",
+    "imagination_expansions": 30,
+    "free_actions": True,
+}
+"""A prm_icm run of a few seconds on PointRooms."""
+
+SCRIPT = f"""
 import sys
 from pathlib import Path
 from tests.families.pointrooms import register
 register()
 from surmount.experiments.harness import AdaptConfig, run_adaptation
-params = {"learning_starts": 40, "net_arch": [16, 16], "buffer_size": 2000, "batch_size": 16,
-          "max_episode_steps": 40, "icm_schedule": "frequent", "imagination_expansions": 30, "free_actions": True}
+params = {PARAMS!r}
 cfg = AdaptConfig(env="PointRooms", novelty="Mirror", agent="prm_icm", seed=3, max_steps=360, eval_every=120,
                   eval_episodes=2, agent_params=params)
 run_adaptation(cfg, Path(sys.argv[1]), progress=False)
@@ -241,16 +252,7 @@ def test_transfer_carries_the_policy_the_icm_and_the_learned_operators(tmp_path)
     from tests.families.pointrooms import register
 
     register()
-    params = {
-        "learning_starts": 40,
-        "net_arch": [16, 16],
-        "buffer_size": 2000,
-        "batch_size": 16,
-        "max_episode_steps": 40,
-        "icm_schedule": "frequent",
-        "imagination_expansions": 30,
-        "free_actions": True,
-    }
+    params = PARAMS
     common = dict(env="PointRooms", agent="prm_icm", max_steps=120, eval_every=120, eval_episodes=1)
     run_adaptation(
         AdaptConfig(novelty="Mirror", seed=3, agent_params=params, **common), tmp_path / "a", progress=False
