@@ -67,7 +67,7 @@ def load_executor(path: str | Path, task: Task, family: Any) -> Executor:
             f"{p / 'executor.json'}: unknown executor type {kind!r}; known: {sorted(LOADERS)}"
         )
     executor = LOADERS[kind](p, meta, task, family)
-    executor.meta.setdefault("path", str(p))  # where it came from: a warm start reads its other parts
+    executor.meta["path"] = str(p)  # where it was read from: a warm start reads its other parts
     return executor
 
 

@@ -334,7 +334,10 @@ def _save_residual(executor, path: Path) -> None:
 
     path.mkdir(parents=True, exist_ok=True)
     executor.policy.model.policy.save(str(path / "policy.pth"))
-    atomic_write_json(path / "executor.json", dict(executor.meta))
+    sidecar = {
+        k: v for k, v in executor.meta.items() if k != "path"
+    }  # where it was read from, not what it is
+    atomic_write_json(path / "executor.json", sidecar)
 
 
 def _load_residual(path: Path, meta: dict, task, family):
