@@ -3,7 +3,10 @@
 # executor on the pre-novelty controller). Seeds 0-1, 20 full-task episodes every 1 000 steps,
 # threshold 0.9 (sweeps/driving_unified.yaml's protocol), capped at 10 000 steps: the issue's
 # Obstacle goal, and what two cores afford (a global run is about 10 core-minutes). Its flat
-# baseline: sweeps/driving_flat_sac.yaml.
+# baseline: sweeps/driving_flat_sac.yaml. The global control is pinned to its first version (a
+# residual of the failed operator alone, applicable where it failed, episodes running on after
+# the base gives up), which these runs measured; sweeps/driving_hierarchy_global.yaml runs the
+# current one.
 #   surmount sweep sweeps/driving_hierarchy.yaml --out results/driving_hierarchy --workers 2
 name: driving-hierarchy
 env: Driving
@@ -14,3 +17,7 @@ max_steps: 10000
 eval_every: 1000
 eval_episodes: 20
 threshold: 0.9
+agent_params:
+  control_operators: failed
+  control_initiation: failure
+  control_give_up: false

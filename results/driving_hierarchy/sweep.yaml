@@ -18,6 +18,9 @@ novelties:
 seeds:
 - 0
 - 1
-agent_params: {}
+agent_params:
+  control_operators: failed
+  control_initiation: failure
+  control_give_up: false
 agent_overrides: {}
 world: {}

@@ -149,3 +149,25 @@ def test_sac_breaks_the_mirror_impasse_in_seconds(tmp_path):
     summary = run_adaptation(cfg, tmp_path / "run", progress=False)
     assert summary["converged"] and summary["success_post"] >= 0.9, summary
     assert summary["T_adapt"] <= 5000
+
+
+def test_an_operator_mix_gives_up_an_operator_whose_episodes_cannot_start():
+    """One policy for several operators (a global control): under Mirror drop's prefix always
+    fails, so the mix gives drop up with a warning and draws move; the failed operator's own MDP
+    (the first) is never given up."""
+    from surmount.envs.operator_mdp import OperatorMix, make_env
+
+    move = make_env("PointRooms", "move", novelty="Mirror")
+    drop = make_env("PointRooms", "drop", world=move.unwrapped.world)
+    mix = OperatorMix([move, drop])
+    assert mix.operator_names == ("move", "drop")
+    with pytest.warns(UserWarning, match="episodes of 'drop' cannot start"):
+        names = set()
+        for seed in range(6):
+            mix.reset(seed=seed)
+            names.add(mix.operator.name)
+    assert names == {"move"} and list(mix.given_up) == [1]
+    failed_first = OperatorMix([drop, move])
+    with pytest.raises(RuntimeError, match="plan prefix before 'drop'"):
+        for seed in range(20):  # until drop is drawn
+            failed_first.reset(seed=seed)

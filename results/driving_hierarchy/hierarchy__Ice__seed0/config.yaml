@@ -9,7 +9,10 @@ env: Driving
 novelty: Ice
 agent: hierarchy
 seed: 0
-agent_params: {}
+agent_params:
+  control_operators: failed
+  control_initiation: failure
+  control_give_up: false
 world: {}
 prior_executors: []
 transfer: false

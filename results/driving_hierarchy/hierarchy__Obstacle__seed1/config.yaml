@@ -9,7 +9,10 @@ env: Driving
 novelty: Obstacle
 agent: hierarchy
 seed: 1
-agent_params: {}
+agent_params:
+  control_operators: failed
+  control_initiation: failure
+  control_give_up: false
 world: {}
 prior_executors: []
 transfer: false

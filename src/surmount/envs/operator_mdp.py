@@ -373,6 +373,88 @@ class OperatorEnv(gym.Env):
         return self._op
 
 
+class OperatorMix(gym.Env):
+    """Several operator MDPs of one world as one environment: each reset draws one of them
+    uniformly and the episode is that operator's (a control executor for several operators: a
+    global novelty changes the dynamics under every one). ``envs`` are the operators' MDPs with
+    their reward terms; they share the world, the observation and the action space.
+
+    Only this env's generator draws: each reset seeds the drawn MDP from it, so a checkpoint of
+    :attr:`np_random` resumes the sequence of episodes exactly. An operator whose episodes cannot
+    start (its plan prefix fails every time: Obstacle+Ice puts the obstacle before every
+    reachable turn) is given up with a warning, and the others are drawn.
+    """
+
+    metadata = OperatorEnv.metadata
+
+    def __init__(self, envs: list[gym.Env]):
+        if not envs:
+            raise ValidationError("an operator mix needs at least one operator MDP")
+        cores: list[OperatorEnv] = []
+        for e in envs:
+            c = e.unwrapped
+            if not isinstance(c, OperatorEnv) or c.operator_name is None:
+                raise ValidationError("an operator mix is made of operator MDPs (an operator each)")
+            cores.append(c)
+        for e, c in zip(envs, cores, strict=True):
+            if e.action_space != envs[0].action_space or e.observation_space != envs[0].observation_space:
+                raise ValidationError(
+                    f"the MDPs of {cores[0].operator_name!r} and {c.operator_name!r} differ in their "
+                    "observation or action space: one policy cannot act in both"
+                )
+        self.envs, self.cores = envs, cores
+        self.operator_names: tuple[str, ...] = tuple(str(c.operator_name) for c in cores)
+        self.world = cores[0].world
+        self.actions = cores[0].actions
+        self.action_space, self.observation_space = envs[0].action_space, envs[0].observation_space
+        self.index = 0
+        self.given_up: dict[int, str] = {}
+        """The MDPs whose episodes could not start (index: why): drawn no more. The first (the
+        failed operator's) is never given up: its failure stops the run."""
+
+    @property
+    def core(self) -> OperatorEnv:
+        """The MDP of the current episode."""
+        return self.cores[self.index]
+
+    @property
+    def _op(self) -> GroundOperator | None:
+        return self.core.operator
+
+    @property
+    def operator(self) -> GroundOperator | None:
+        return self.core.operator
+
+    @property
+    def max_episode_steps(self) -> int:
+        return self.core.max_episode_steps
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        while True:
+            live = [i for i in range(len(self.envs)) if i not in self.given_up]
+            self.index = live[int(self.np_random.integers(len(live)))]
+            try:
+                return self.envs[self.index].reset(seed=int(self.np_random.integers(2**31 - 1)))
+            except RuntimeError as e:  # its prefix cannot get there (the novelty breaks it first)
+                name = self.operator_names[self.index]
+                if self.index == 0 or len(live) == 1:
+                    raise
+                self.given_up[self.index] = str(e)
+                warnings.warn(
+                    f"episodes of {name!r} cannot start ({e}); the mix draws the others", stacklevel=2
+                )
+
+    def step(self, action):
+        return self.envs[self.index].step(action)
+
+    def observation(self):
+        return self.core.observation()
+
+    def close(self):
+        self.world.close()
+
+
 def _failure_reason(result) -> str:
     failed = [r for r in result.executed if not r.succeeded]
     if failed:

@@ -107,6 +107,9 @@ class Executor:
     kind: str = "control"
     """"control" (a policy over primitive actions) or "skill" (a policy over existing options)."""
     meta: dict = field(default_factory=dict)
+    also: tuple[str, ...] = ()
+    """Further operators it runs (a control executor learned for a global novelty serves every
+    operator whose dynamics it changes); the library lists it under each."""
     order: int = field(default_factory=lambda: next(_counter), repr=False)
 
     def __post_init__(self) -> None:
@@ -116,6 +119,11 @@ class Executor:
             raise ValidationError(
                 f"executor {self.name!r}: kind must be 'control' or 'skill', got {self.kind!r}"
             )
+
+    @property
+    def operators(self) -> tuple[str, ...]:
+        """Every operator it runs: :attr:`operator`, then :attr:`also`."""
+        return (self.operator, *self.also)
 
     def applicable(self, state: State) -> bool:
         """I(s)."""
@@ -133,8 +141,10 @@ class Executor:
         The cap is ``max_steps`` (given by a parent skill) or the executor's own, whichever is less.
         """
         before = world.detect()
-        if operator.name != self.operator:
-            raise ValidationError(f"executor {self.name!r} is for {self.operator!r}, not {operator.name!r}")
+        if operator.name not in self.operators:
+            raise ValidationError(
+                f"executor {self.name!r} is for {', '.join(self.operators)}, not {operator.name!r}"
+            )
         if not self.applicable(before):
             return self._result(operator, ExecutorStatus.NOT_APPLICABLE, 0, before, before, "I does not hold")
         if beta.holds(before):
@@ -224,7 +234,8 @@ class ExecutorLibrary:
         names = {x.name for xs in self._by_operator.values() for x in xs}
         if executor.name in names:
             raise ValidationError(f"an executor named {executor.name!r} is already in the library")
-        self._by_operator.setdefault(executor.operator, []).append(executor)
+        for operator in executor.operators:
+            self._by_operator.setdefault(operator, []).append(executor)
 
     def remove(self, name: str) -> None:
         for xs in self._by_operator.values():
@@ -234,10 +245,15 @@ class ExecutorLibrary:
         return list(self._by_operator.get(operator, []))
 
     def __iter__(self):
-        return (x for xs in self._by_operator.values() for x in xs)
+        seen: set[int] = set()
+        for xs in self._by_operator.values():
+            for x in xs:
+                if id(x) not in seen:
+                    seen.add(id(x))
+                    yield x
 
     def __len__(self) -> int:
-        return sum(len(xs) for xs in self._by_operator.values())
+        return sum(1 for _ in self)
 
     def candidates(
         self, operator: str, state: State, novelty_patterns: frozenset[str] = frozenset()

@@ -167,7 +167,7 @@ class Evaluator:
         library = self.priors.library(self._family.make_library, *extra)
         if not self.spec.fallback:
             keep = {id(x) for x in extra}
-            for operator in {x.operator for x in extra}:
+            for operator in {o for x in extra for o in x.operators}:
                 for other in library.executors(operator):
                     if id(other) not in keep:
                         library.remove(other.name)

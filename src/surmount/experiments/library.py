@@ -73,7 +73,7 @@ class PriorExecutors:
     def closest(self, operator: str, novelty_patterns: frozenset[str]) -> Executor | None:
         """The prior executor of ``operator`` whose novelty pattern overlaps ``novelty_patterns``
         most (ties: the more general, then the earlier one); the source of a warm start (§5.3)."""
-        same = [x for x in self.executors if x.operator == operator]
+        same = [x for x in self.executors if operator in x.operators]
         if not same:
             return None
         return max(

@@ -22,6 +22,17 @@ parametrised executor of the operator at the best searched parameters, or its no
   output the environment overwrites stops SAC learning on this code base's measurements.
 - ``residual_scale = 2`` lets the correction reach every action from every base action: the base is
   a prior, not a constraint (a mirrored motor needs the opposite of the base's action).
+- ``operators = "family"``: one residual for every operator that has a parametrised executor,
+  not only the failed one (a global novelty changes the dynamics under each: Driving's ice
+  breaks every turn). Each training episode draws one of them
+  (:class:`~surmount.envs.operator_mdp.OperatorMix`); the observation gets a one-hot of the
+  operator; the executor serves all of them (:attr:`Executor.also`).
+- ``end_on_give_up``: an episode ends as a failure when the base executor gives up (a crash, the
+  car off its path, its own step cap), and costs the step rewards of the rest of the episode, so
+  that failing early never pays (the skill's rule); the deployed executor gives up with it.
+  Without it (the first version) the episode runs on with the base's action held at zero, up to
+  ``max_episode_steps``: on Driving's ice, 420 of 500 steps of an average episode after the car
+  had left the road.
 
 ``residual`` is also an agent of its own (base: the nominal motion); the ``unified`` agent runs it
 as its stage 3 on the best executor its search found.
@@ -44,6 +55,7 @@ from surmount.learning.agents.base import register_agent
 from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent
 
 SHAPINGS = ("none", "plan")
+OPERATOR_SCOPES = ("failed", "family")
 
 
 @dataclass(frozen=True)
@@ -68,6 +80,11 @@ class ResidualConfig(SACConfig):
     """RLPD: the share of every batch drawn from the prior data (with ``prior_steps > 0``)."""
     shaping: str = "none"
     """``none``: the sparse β reward; ``plan``: shaped by the plan reward machine (PRM&ICM)."""
+    operators: str = "failed"
+    """``failed``: a residual for the failed operator; ``family``: one for every operator of
+    the family with a parametrised executor (see the module docstring)."""
+    end_on_give_up: bool = False
+    """End an episode as a failure when the base executor gives up (see the module docstring)."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -77,36 +94,55 @@ class ResidualConfig(SACConfig):
             raise ValidationError(
                 f"prior_steps must be >= 0 and prior_ratio in [0, 1], got {self.prior_steps} and {self.prior_ratio}"
             )
-        if self.shaping not in SHAPINGS:
-            from surmount.errors import UnknownNameError
+        from surmount.errors import UnknownNameError
 
+        if self.shaping not in SHAPINGS:
             raise UnknownNameError("shaping", self.shaping, SHAPINGS)
+        if self.operators not in OPERATOR_SCOPES:
+            raise UnknownNameError("operators", self.operators, OPERATOR_SCOPES)
+        if self.operators == "family" and self.shaping != "none":
+            raise ValidationError("operators=family takes shaping=none (a plan machine is of one operator)")
         if self.prior_steps >= self.buffer_size:
             raise ValidationError(
                 f"prior_steps ({self.prior_steps}) must be below buffer_size ({self.buffer_size})"
             )
 
 
-BaseFactory = Callable[[], Any]
-"""Makes a fresh base executor (its policy is stateful: one per episode)."""
+BaseFactory = Callable[[str], Any]
+"""Makes a fresh base executor of an operator name (its policy is stateful: one per episode)."""
 
 
 class BaseAction:
-    """The base executor's next action in the policy's action space (zeros once it gives up)."""
+    """The base executor's next action in the policy's action space (zeros once it gives up).
 
-    def __init__(self, make_base: BaseFactory, actions: ActionMap, world_dim: int):
-        self.make_base, self.actions, self.world_dim = make_base, actions, world_dim
+    ``done`` says the base has given up: its policy returned None, or (``cap``) it has run its
+    executor's ``max_steps``."""
+
+    def __init__(self, make_base: BaseFactory, actions: ActionMap, world_dim: int, cap: bool = False):
+        self.make_base, self.actions, self.world_dim, self.cap = make_base, actions, world_dim, cap
 
     def reset(self, world, operator) -> None:
-        self.policy = self.make_base().policy
+        base = self.make_base(operator.name)
+        self.policy, self.max_steps = base.policy, base.max_steps
         self.policy.reset(world, operator)
         self.done = False
+        self.t = 0
 
     def __call__(self, world) -> np.ndarray:
-        a = None if self.done else self.policy.act(world)
+        a = None if self.done or (self.cap and self.t >= self.max_steps) else self.policy.act(world)
+        self.t += 1
         if not isinstance(a, np.ndarray):  # gave up (None) or handed over to an option: hold
             self.done, a = True, np.zeros(self.world_dim)
         return self.actions.from_world(np.clip(a, -1.0, 1.0))
+
+
+def one_hot(names: tuple[str, ...], name: str) -> np.ndarray:
+    """The operator's one-hot among ``names`` (empty for a single operator)."""
+    if len(names) < 2:
+        return np.zeros(0)
+    v = np.zeros(len(names))
+    v[names.index(name)] = 1.0
+    return v
 
 
 def combine(base: np.ndarray, residual: np.ndarray, scale: float) -> np.ndarray:
@@ -114,62 +150,96 @@ def combine(base: np.ndarray, residual: np.ndarray, scale: float) -> np.ndarray:
 
 
 class ResidualAction(gym.Wrapper):
-    """The operator MDP with the learner's action as a correction of the base executor's."""
+    """The operator MDP (or an :class:`~surmount.envs.operator_mdp.OperatorMix` of several) with
+    the learner's action as a correction of the base executor's; the observation is the MDP's,
+    the operator's one-hot (several operators only) and the base action.
 
-    def __init__(self, env, make_base: BaseFactory, scale: float):
+    ``give_up_step`` (not None): the episode ends as a failure when the base gives up, with the
+    step reward of each remaining step of the episode added."""
+
+    def __init__(self, env, make_base: BaseFactory, scale: float, give_up_step: float | None = None):
         super().__init__(env)
         self.core = env.unwrapped
+        self.names: tuple[str, ...] = getattr(self.core, "operator_names", ())
         world = self.core.world
-        self.base = BaseAction(make_base, self.core.actions, world.action_dim)
+        self.base = BaseAction(make_base, self.core.actions, world.action_dim, cap=give_up_step is not None)
+        self.give_up_step = give_up_step
         obs, n = env.observation_space, env.action_space.shape[0]
         if not isinstance(obs, gym.spaces.Box):
             raise ValidationError("a residual policy takes flat (Box) observations, not goal dictionaries")
+        k = len(one_hot(self.names, self.names[0])) if self.names else 0
         self.observation_space = gym.spaces.Box(
-            np.concatenate([obs.low, -np.ones(n)]).astype(np.float32),
-            np.concatenate([obs.high, np.ones(n)]).astype(np.float32),
+            np.concatenate([obs.low, np.zeros(k), -np.ones(n)]).astype(np.float32),
+            np.concatenate([obs.high, np.ones(k), np.ones(n)]).astype(np.float32),
             dtype=np.float32,
         )
         self.scale = scale
 
     def _obs(self, obs) -> np.ndarray:
-        return np.concatenate([obs, self._b]).astype(np.float32)
+        return np.concatenate([obs, self._hot, self._b]).astype(np.float32)
 
     def reset(self, **kwargs):
         obs, info = self.env.reset(**kwargs)
-        self.base.reset(self.core.world, self.core._op)
+        op = self.core._op
+        self._hot = one_hot(self.names, op.name) if self.names else np.zeros(0)
+        self.base.reset(self.core.world, op)
         self._b = self.base(self.core.world)
+        self._t = 0
         return self._obs(obs), info
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(combine(self._b, action, self.scale))
+        self._t += 1
         self._b = self.base(self.core.world)
+        if self.give_up_step is not None and self.base.done and not terminated:
+            # the base gave up: a failure, which costs the rest of the episode's step rewards
+            reward += self.give_up_step * max(0, self.core.max_episode_steps - self._t)
+            terminated, truncated = True, False
+            info = {**info, "gave_up": True}
         return self._obs(obs), reward, terminated, truncated, info
 
 
 class ResidualPolicy:
-    """π of the learned executor: the base executor's action corrected by the SB3 model's."""
+    """π of the learned executor: the base executor's action corrected by the SB3 model's.
+
+    ``operators``: the operators it serves when several (their one-hot is in the observation);
+    ``give_up``: it gives up (None) when its base does, as in training with ``end_on_give_up``."""
 
     def __init__(
-        self, model, observe: ObservationBuilder, actions: ActionMap, make_base: BaseFactory, scale: float
+        self,
+        model,
+        observe: ObservationBuilder,
+        actions: ActionMap,
+        make_base: BaseFactory,
+        scale: float,
+        operators: tuple[str, ...] = (),
+        give_up: bool = False,
     ):
         self.model, self.observe, self.actions, self.scale = model, observe, actions, scale
-        self.make_base = make_base
+        self.make_base, self.operators, self.give_up = make_base, operators, give_up
 
     def reset(self, world, operator) -> None:
         self._operator = operator
-        self.base = BaseAction(self.make_base, self.actions, world.action_dim)
+        self._hot = one_hot(self.operators, operator.name) if self.operators else np.zeros(0)
+        self.base = BaseAction(self.make_base, self.actions, world.action_dim, cap=self.give_up)
         self.base.reset(world, operator)
 
     def act(self, world):
         b = self.base(world)
-        obs = np.concatenate([self.observe(world, self._operator, None), b]).astype(np.float32)
+        if self.give_up and self.base.done:
+            return None
+        obs = np.concatenate([self.observe(world, self._operator, None), self._hot, b]).astype(np.float32)
         r, _ = self.model.predict(obs, deterministic=True)
         return self.actions.to_world(combine(b, r, self.scale))
 
 
 def _residual_wrap(env, agent: SB3Agent):
     assert isinstance(agent, ResidualAgent)
-    return ResidualAction(env, agent.make_base, agent.config.residual_scale)
+    c = agent.config
+    step = None
+    if c.end_on_give_up:
+        step = agent.context.family.rewards.step if c.reward_step is None else c.reward_step
+    return ResidualAction(env, agent.make_base, c.residual_scale, give_up_step=step)
 
 
 def _shaping(env, agent: SB3Agent):
@@ -203,8 +273,36 @@ class ResidualAgent(SB3Agent):
             )
         return spec
 
-    def make_base(self):
-        return self._spec().make(f"{self.context.operator.name}/base", dict(self.base_params))
+    def make_base(self, operator: str | None = None):
+        """A fresh base executor of ``operator`` (default: the failed one) at :attr:`base_params`."""
+        op = operator or self.context.operator.name
+        return self.context.family.parametrised[op].make(f"{op}/base", dict(self.base_params))
+
+    @property
+    def operator_names(self) -> tuple[str, ...]:
+        """The operators the residual serves, the failed one first."""
+        ctx = self.context
+        if self.config.operators == "failed":
+            return (ctx.operator.name,)
+        names = {o.name for o in ctx.task.domain.operators}
+        others = sorted(n for n in ctx.family.parametrised if n in names and n != ctx.operator.name)
+        return (ctx.operator.name, *others)
+
+    def make_env(self):
+        """The failed operator's MDP, or (``operators=family``) a mix of every served operator's,
+        on one world; then the recipe's wrappers."""
+        if self.config.operators == "failed":
+            return super().make_env()
+        from surmount.envs.operator_mdp import OperatorMix
+
+        world = self.context.make_world()
+        failed = self.context.operator.name
+        envs = [self.operator_env(name, world, where=name == failed) for name in self.operator_names]
+        env = OperatorMix(envs)
+        for wrap in self.recipe.wrappers:
+            env = wrap(env, self)
+            self.wrappers.append(env)
+        return env
 
     def model_kwargs(self) -> dict[str, Any]:
         kw = super().model_kwargs()
@@ -269,35 +367,33 @@ class ResidualAgent(SB3Agent):
         model._sample_action = sample_action
 
     def executor(self, name: str):
-        from surmount.executors import Executor
-
-        ctx, c = self.context, self.config
-        actions = ActionMap.of(ctx.family.held_actions(ctx.operator.name), c.free_actions)
-        return Executor(
+        ctx = self.context
+        return _executor(
             name,
+            self.model,
+            ctx.family,
             ctx.operator.name,
-            ResidualPolicy(
-                self.model,
-                ObservationBuilder(ctx.family, ObservationSpec()),
-                actions,
-                self.make_base,
-                c.residual_scale,
-            ),
-            max_steps=c.max_episode_steps,
-            initiation=ctx.initiation,
-            novelty_pattern=ctx.novelty_pattern,
-            meta=self.describe_executor(),
+            self.operator_names,
+            self.config,
+            self.make_base,
+            ctx.initiation,
+            ctx.novelty_pattern,
+            self.describe_executor(),
         )
 
     def describe_executor(self) -> dict[str, Any]:
-        return {**super().describe_executor(), "type": "residual", "base_params": dict(self.base_params)}
+        return {
+            **super().describe_executor(),
+            "type": "residual",
+            "base_params": dict(self.base_params),
+            "operators": list(self.operator_names),
+        }
 
     @classmethod
     def load_executor(cls, path: Path, task, family, name: str | None = None):
         from stable_baselines3.sac.policies import SACPolicy
 
         from surmount.config import from_dict
-        from surmount.executors import Executor
         from surmount.executors.store import initiation_from_literals
 
         meta = json.loads((Path(path) / "executor.json").read_text())
@@ -309,23 +405,52 @@ class ResidualAgent(SB3Agent):
 
             policy_cls = CrossQPolicy
         model = policy_cls.load(str(Path(path) / "policy.pth"), device="cpu")
-        spec = family.parametrised[op.name]
         params = dict(meta.get("base_params") or {})
-        return Executor(
+
+        def make_base(operator: str | None = None):
+            o = operator or op.name
+            return family.parametrised[o].make(f"{o}/base", params)
+
+        return _executor(
             name or f"{op.name}/residual/{meta['novelty']}",
+            model,
+            family,
             op.name,
-            ResidualPolicy(
-                model,
-                ObservationBuilder(family, ObservationSpec()),
-                ActionMap.of(family.held_actions(op.name), c.free_actions),
-                lambda: spec.make(f"{op.name}/base", params),
-                c.residual_scale,
-            ),
-            max_steps=c.max_episode_steps,
-            initiation=initiation_from_literals(meta.get("initiation"), task),
-            novelty_pattern=frozenset((meta.get("novelty") or "").split("+")) - {""},
-            meta=meta,
+            tuple(meta.get("operators") or (op.name,)),
+            c,
+            make_base,
+            initiation_from_literals(meta.get("initiation"), task),
+            frozenset((meta.get("novelty") or "").split("+")) - {""},
+            meta,
         )
+
+
+def _executor(name, model, family, operator, operators, c, make_base, initiation, novelty_pattern, meta):
+    """The residual executor of ``operator`` (and of ``operators[1:]`` when it serves several)."""
+    from surmount.executors import Executor
+
+    several = tuple(operators) if len(operators) > 1 else ()
+    # with end_on_give_up the policy gives up at its base's cap: the executor's is the largest
+    caps = [make_base(o).max_steps for o in operators]
+    max_steps = max(caps) if c.end_on_give_up else c.max_episode_steps
+    return Executor(
+        name,
+        operator,
+        ResidualPolicy(
+            model,
+            ObservationBuilder(family, ObservationSpec()),
+            ActionMap.of(family.held_actions(operator), c.free_actions),
+            make_base,
+            c.residual_scale,
+            operators=several,
+            give_up=c.end_on_give_up,
+        ),
+        max_steps=max_steps,
+        initiation=initiation,
+        novelty_pattern=novelty_pattern,
+        meta=meta,
+        also=tuple(o for o in operators if o != operator),
+    )
 
 
 def _save_residual(executor, path: Path) -> None:

@@ -151,14 +151,23 @@ class SB3Agent(AdaptationAgent):
 
     def make_env(self):
         """The operator MDP with the sparse reward, then the recipe's wrappers."""
+        env = self.operator_env(self.context.operator.name, self.context.make_world())
+        for wrap in self.recipe.wrappers:
+            env = wrap(env, self)
+            self.wrappers.append(env)
+        return env
+
+    def operator_env(self, operator: str, world: Any, where: bool = True):
+        """The MDP of ``operator`` on ``world`` with the sparse reward (no wrappers); ``where``:
+        its episodes start as the config's ``start`` says, else at the operator's first step."""
         from surmount.envs.operator_mdp import make_env
 
         ctx, c = self.context, self.config
         spec = self.observation_spec()
-        env = make_env(
+        return make_env(
             ctx.family.name,
-            ctx.operator.name,
-            world=ctx.make_world(),
+            operator,
+            world=world,
             goals=spec.goals,
             goal_mode=spec.goal_mode,
             augment_detector=spec.augment_detector,
@@ -167,12 +176,8 @@ class SB3Agent(AdaptationAgent):
             success=self.recipe.success,
             max_episode_steps=c.max_episode_steps,
             free_actions=c.free_actions,
-            where=start_where(c.start, ctx),
+            where=start_where(c.start, ctx) if where else None,
         )
-        for wrap in self.recipe.wrappers:
-            env = wrap(env, self)
-            self.wrappers.append(env)
-        return env
 
     def model_kwargs(self) -> dict[str, Any]:
         c = self.config

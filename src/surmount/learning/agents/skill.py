@@ -31,7 +31,7 @@ class by itself.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -367,6 +367,8 @@ class SkillAgent(AdaptationAgent):
 
 LOCALITIES = ("label", "local", "global")
 CONTROLS = ("residual", "sac")
+CONTROL_OPERATORS = ("family", "failed")
+CONTROL_INITIATIONS = ("everywhere", "failure")
 
 
 @dataclass(frozen=True)
@@ -377,6 +379,17 @@ class HierarchyConfig(SkillConfig):
     """``label``: the novelty's given class (the paper's); ``local`` / ``global``: forced."""
     control: str = "residual"
     """The global branch: ``residual`` (SAC on the pre-novelty executor) or ``sac`` (from scratch)."""
+    control_operators: str = "family"
+    """The global residual's operators: ``family``, one control for every operator with a
+    parametrised executor (a global novelty changes the dynamics under each); ``failed``, the
+    failed operator's alone (the first version)."""
+    control_initiation: str = "everywhere"
+    """I of the global control: ``everywhere`` (a global novelty is not of one place; the
+    original's global learner reset at random places) or ``failure`` (where the impasse was, as
+    a local skill's; the first version)."""
+    control_give_up: bool = True
+    """The global residual's episodes end as failures when its base executor gives up (its
+    ``end_on_give_up``); False: the first version."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -384,6 +397,10 @@ class HierarchyConfig(SkillConfig):
             raise UnknownNameError("locality", self.locality, LOCALITIES)
         if self.control not in CONTROLS:
             raise UnknownNameError("control", self.control, CONTROLS)
+        if self.control_operators not in CONTROL_OPERATORS:
+            raise UnknownNameError("control_operators", self.control_operators, CONTROL_OPERATORS)
+        if self.control_initiation not in CONTROL_INITIATIONS:
+            raise UnknownNameError("control_initiation", self.control_initiation, CONTROL_INITIATIONS)
 
 
 def given_locality(label: str | None, family: Any) -> str:
@@ -420,15 +437,19 @@ class HierarchyAgent(AdaptationAgent):
         if self.locality == "local":
             skill = SkillConfig(**{f.name: getattr(c, f.name) for f in fields(SkillConfig)})
             self.inner = SkillAgent(skill, context)
-        elif c.control == "residual":
-            from surmount.learning.agents.residual import ResidualAgent, ResidualConfig
-
-            self.inner = ResidualAgent(ResidualConfig(), context)
         else:
-            from surmount.learning.agents.sb3 import SACAgent, SACConfig
+            if c.control_initiation == "everywhere":
+                context = replace(context, initiation=None)
+            if c.control == "residual":
+                from surmount.learning.agents.residual import ResidualAgent, ResidualConfig
 
-            sac = SACConfig(learning_starts=1000, buffer_size=200_000, net_arch=(256, 256))
-            self.inner = SACAgent(sac, context)
+                residual = ResidualConfig(operators=c.control_operators, end_on_give_up=c.control_give_up)
+                self.inner = ResidualAgent(residual, context)
+            else:
+                from surmount.learning.agents.sb3 import SACAgent, SACConfig
+
+                sac = SACConfig(learning_starts=1000, buffer_size=200_000, net_arch=(256, 256))
+                self.inner = SACAgent(sac, context)
 
     @classmethod
     def check(cls, config: Any, family: Any, novelty: str) -> None:

@@ -1,0 +1,15 @@
+# The nested hierarchy's global control on Driving (issue 12), as it is now: one residual SAC for
+# every operator (the operator as a one-hot), applicable everywhere, its episodes ending when the
+# base controller gives up. The global novelties of sweeps/driving_hierarchy.yaml, its protocol
+# (seeds 0-1, 20 full-task episodes every 1 000 steps, threshold 0.9, cap 10 000 steps); that
+# sweep pins the first version (a control of the failed operator, applicable where it failed).
+#   surmount sweep sweeps/driving_hierarchy_global.yaml --out results/driving_hierarchy_global --workers 2
+name: driving-hierarchy-global
+env: Driving
+agents: [hierarchy]
+novelties: [Ice, TireRain, Obstacle+Ice, Obstacle+Mist]
+seeds: [0, 1]
+max_steps: 10000
+eval_every: 1000
+eval_episodes: 20
+threshold: 0.9

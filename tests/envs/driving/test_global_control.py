@@ -1,0 +1,107 @@
+"""The hierarchy's global control on Driving: one residual for every operator (an operator mix),
+episodes that end when the base executor gives up, and an executor that serves each operator."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from surmount.envs import family
+from surmount.envs.driving.novelties import make_driving_novelties
+from surmount.executors.base import ExecutorLibrary
+from surmount.experiments.harness import _LentWorld
+from surmount.learning.agents import AdaptContext
+from surmount.learning.agents.residual import ResidualAgent, ResidualConfig
+from surmount.planning import make_planner
+
+SMALL = {"net_arch": (32, 32), "buffer_size": 2000, "batch_size": 32}
+
+
+def _agent(world, tmp_path, **config) -> ResidualAgent:
+    fam = family("Driving")
+    planner = make_planner()
+    turns = []
+    for seed in range(50):  # a task whose route turns: its first turn is the failed operator
+        world.reset(seed)
+        turns = [o for o in planner.solve(world.task).plan if o.name != "goforward"]
+        if turns:
+            break
+    op = turns[0]
+    ctx = AdaptContext(
+        fam, op, world.detect(), None, 0, tmp_path, lambda: _LentWorld(world), world.task, "Ice"
+    )
+    agent = ResidualAgent(ResidualConfig(**SMALL, **config), ctx)
+    agent.setup()
+    return agent
+
+
+def test_one_control_for_every_operator(clean_world, tmp_path):
+    from surmount.executors.store import load_executor
+
+    agent = _agent(clean_world, tmp_path, operators="family")
+    failed = agent.context.operator.name
+    assert agent.operator_names[0] == failed
+    assert set(agent.operator_names) == {"goforward", "turnleft", "turnright"}
+    wrapper, drawn = agent.wrappers[-1], set()
+    for seed in range(8):
+        obs, _ = wrapper.reset(seed=seed)
+        name = agent.core._op.name
+        drawn.add(name)
+        hot = obs[-5:-2]  # the one-hot, then the base's [steer, throttle]
+        assert hot.tolist() == [float(n == name) for n in agent.operator_names]
+    assert len(drawn) >= 2  # the mix draws among the operators
+    x = agent.executor(f"{failed}/global")
+    assert x.operators == agent.operator_names and x.initiation is None
+    library = ExecutorLibrary([x])
+    assert len(library) == 1 and all(library.executors(n) == [x] for n in agent.operator_names)
+    agent.save_executor(tmp_path / "executor")
+    again = load_executor(tmp_path / "executor", clean_world.task, family("Driving"))
+    assert again.operators == x.operators
+    op = agent.core._op
+    for policy in (x.policy, again.policy):
+        policy.reset(clean_world, op)
+    np.testing.assert_allclose(x.policy.act(clean_world), again.policy.act(clean_world), atol=1e-6)
+
+
+def test_an_episode_ends_as_a_failure_when_the_base_gives_up(clean_world, tmp_path):
+    for n in make_driving_novelties("Ice", seed=0):
+        n.apply(clean_world)
+    agent = _agent(clean_world, tmp_path, end_on_give_up=True)
+    wrapper = agent.wrappers[-1]
+    wrapper.reset(seed=0)
+    cap = agent.core.max_episode_steps
+    t, terminated, truncated = 0, False, False
+    while not (terminated or truncated):  # full throttle, full left: the car leaves its path
+        _, reward, terminated, truncated, info = wrapper.step(np.array([1.0, 1.0], dtype=np.float32))
+        t += 1
+    assert terminated and not truncated and info.get("gave_up") and not info["is_success"]
+    assert reward == -1.0 * (1 + cap - t)  # this step, then every step the episode had left
+    assert agent.executor("x").policy.give_up
+
+
+def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_version(clean_world, tmp_path):
+    from dataclasses import replace
+
+    from surmount.learning.agents.skill import HierarchyAgent, HierarchyConfig
+
+    fam = family("Driving")
+    clean_world.reset(0)
+    state = clean_world.detect()
+    op = make_planner().solve(clean_world.task).plan[0]
+    ctx = AdaptContext(
+        fam,
+        op,
+        state,
+        fam.initiation(state),
+        0,
+        tmp_path,
+        lambda: _LentWorld(clean_world),
+        clean_world.task,
+        "Ice",
+    )
+    now = HierarchyAgent(HierarchyConfig(), ctx).inner
+    assert isinstance(now, ResidualAgent) and now.context.initiation is None
+    assert now.config.operators == "family" and now.config.end_on_give_up
+    first = HierarchyConfig(control_operators="failed", control_initiation="failure", control_give_up=False)
+    old = HierarchyAgent(first, ctx).inner
+    assert old.context.initiation == ctx.initiation and old.config == replace(ResidualConfig())
+    assert HierarchyAgent(HierarchyConfig(), replace(ctx, novelty_label="Obstacle")).locality == "local"
