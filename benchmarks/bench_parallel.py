@@ -81,7 +81,8 @@ def bench_sweep(rounds: int, max_steps: int) -> dict:
         max_steps=max_steps,
         eval_every=max_steps // 2,
         eval_episodes=10,
-        threshold=1.1,  # never reached: every run trains to the cap, so the runs are alike
+        threshold=1.0,
+        stop_at_convergence=False,  # every run trains to the cap, so the runs are alike
         agent_params={
             "free_actions": True,
             "net_arch": [64, 64],

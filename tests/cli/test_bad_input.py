@@ -156,6 +156,13 @@ def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
         (["--agent", "hierarchy"], "family PickPlaceCan has no skill options"),  # Door is local
         (["--agent", "hierarchy", "--set", "locality=nowhere"], "unknown locality 'nowhere'"),
         (["--agent", "sac", "--set", "start=nowhere"], "unknown start 'nowhere'"),
+        (["--agent", "sac", "--set", "device=gpu"], "unknown device 'gpu'"),
+        (["--agent", "hierarchy", "--set", "control_operators=all"], "unknown control_operators 'all'"),
+        pytest.param(
+            ["--agent", "sac", "--set", "device=cuda"],
+            "device=cuda: this machine has no CUDA GPU",
+            marks=pytest.mark.skipif(__import__("torch").cuda.is_available(), reason="a CUDA GPU is here"),
+        ),
     ],
 )
 def test_a_learner_the_family_cannot_serve_is_refused_before_anything_is_written(

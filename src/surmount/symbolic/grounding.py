@@ -29,14 +29,27 @@ def static_predicates(task: Task) -> frozenset[Predicate]:
     return frozenset(p for p in task.domain.predicates if p not in changed)
 
 
+_CONSISTENT: dict[tuple, list[GroundOperator]] = {}
+"""The static-consistent ground operators per (domain, objects, static facts): tasks of one map
+differ in their start and goal only (Driving: 0.16 s a task on its 10-location town, 5 % of an
+episode's wall time)."""
+CACHE_SIZE = 32
+
+
 def ground_task(task: Task, *, prune_unreachable: bool = True) -> tuple[GroundOperator, ...]:
     """All ground operators of ``task`` consistent with its static facts (and relaxed-reachable)."""
     statics = static_predicates(task)
-    facts: dict[Predicate, list[tuple[Object, ...]]] = defaultdict(list)
-    for atom in task.init.atoms:
-        if atom.predicate in statics:
+    static_facts = frozenset(a for a in task.init.atoms if a.predicate in statics)
+    key = (task.domain, task.all_objects, static_facts)
+    ops = _CONSISTENT.get(key)  # a list, never changed: a cached one is shared
+    if ops is None:
+        facts: dict[Predicate, list[tuple[Object, ...]]] = defaultdict(list)
+        for atom in static_facts:
             facts[atom.predicate].append(atom.objects)
-    ops = [g for op in task.domain.operators for g in _ground_schema(op, task, statics, facts)]
+        ops = [g for op in task.domain.operators for g in _ground_schema(op, task, statics, facts)]
+        if len(_CONSISTENT) >= CACHE_SIZE:
+            _CONSISTENT.pop(next(iter(_CONSISTENT)))
+        _CONSISTENT[key] = ops
     if prune_unreachable:
         ops = _relaxed_reachable(ops, task.init.atoms)
     return tuple(sorted(ops, key=str))

@@ -27,6 +27,7 @@ from surmount.experiments.checkpoint import load_buffer, load_rng, save_buffer, 
 from surmount.learning.agents.base import AdaptationAgent, AdaptContext, StepCallback, register_agent
 
 ALGORITHMS = ("sac", "crossq")
+DEVICES = ("cpu", "cuda")
 
 
 @dataclass(frozen=True)
@@ -63,6 +64,9 @@ class SACConfig:
     """The sparse reward on success (None: the family's, §6.1's +1000 for Pick&Place)."""
     reward_step: float | None = None
     """The sparse reward of every other step (None: the family's, -1)."""
+    device: str = "cpu"
+    """Where the networks train: ``cpu`` or ``cuda`` (a GPU, where one is lent: issue 9, item 4).
+    A saved executor is read back on the CPU either way."""
     start: str = "first"
     """Where a training episode starts: ``first``, the plan's first step with the failed
     operator's name; ``failure``, the first such step where I of the impasse holds (the failure's
@@ -74,6 +78,10 @@ class SACConfig:
             from surmount.errors import UnknownNameError
 
             raise UnknownNameError("algorithm", self.algorithm, ALGORITHMS)
+        if self.device not in DEVICES:
+            from surmount.errors import UnknownNameError
+
+            raise UnknownNameError("device", self.device, DEVICES)
         if self.learning_starts < 0 or self.buffer_size <= 0 or self.batch_size <= 0:
             raise ValidationError("learning_starts >= 0, buffer_size > 0 and batch_size > 0 are required")
         if not self.net_arch or any(n <= 0 for n in self.net_arch):
@@ -136,6 +144,16 @@ class SB3Agent(AdaptationAgent):
 
     Config = SACConfig
     recipe = Recipe()
+
+    @classmethod
+    def check(cls, config: Any, family: Any, novelty: str) -> None:
+        if getattr(config, "device", "cpu") == "cuda":
+            import torch
+
+            if not torch.cuda.is_available():
+                raise ValidationError(
+                    "device=cuda: this machine has no CUDA GPU that torch can use; use device=cpu"
+                )
 
     def __init__(self, config: SACConfig, context: AdaptContext):
         super().__init__(config, context)
@@ -231,7 +249,7 @@ class SB3Agent(AdaptationAgent):
             self._policy_name,
             self.env,
             seed=self.context.seed,
-            device="cpu",
+            device=self.config.device,
             verbose=0,
             tensorboard_log=str(self.context.out / "tensorboard"),
             **self.model_kwargs(),
@@ -387,7 +405,9 @@ class SB3Agent(AdaptationAgent):
 
     def load(self, path: Path) -> None:
         cls = algorithm_class(self.config.algorithm)
-        self.model = cls.load(path / "model.zip", env=self.env, device="cpu", **self._load_kwargs())
+        self.model = cls.load(
+            path / "model.zip", env=self.env, device=self.config.device, **self._load_kwargs()
+        )
         # SB3's load re-seeds the environment for its next reset; an uninterrupted run has no such
         # pending seed, so drop it (the generator states are restored below).
         vec = self.model.get_env()
