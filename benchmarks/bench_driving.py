@@ -217,12 +217,13 @@ def render(results: dict) -> str:
             f"| agent, plan cache warm | {r['agent_warm_steps_per_s']} | **{r['ratio_warm_median']}** |",
             f"| bare MetaDrive | {r['bare_steps_per_s']} | 1 |",
             "",
-            "The goal (≥ 0.9) is not met. Warm and cold are alike, so planning (about 60 ms a plan, 50 ms",
-            "of it in `surmount.symbolic.grounding._match`, ~2,800 calls for this 10-location graph) is",
-            "not the main cost: per step the agent adds the detector (its table's readings, the lane",
-            "projection), the executor loop and the controller, about 1 ms at this load. Seeded resets",
-            "teleport the car (1 ms); the Gymnasium ids use MetaDrive's own reset (`exact_reset`, 0.1 s)",
-            "so that a seeded episode repeats exactly.",
+            "The goal (≥ 0.9) is not met. Grounding is cached per map (`surmount.symbolic.grounding`: the",
+            "static-consistent ground operators of a domain, its objects and static facts; it was 50 of the",
+            "60 ms of a plan on this 10-location town), so a cold plan is a few ms of search. What is left is",
+            "per step: the detector (its table's readings, the lane projection), the executor loop and the",
+            "controller, about 0.2 ms of the 1.3 ms a bare step takes here. Seeded resets teleport the car",
+            "(1 ms); the Gymnasium ids use MetaDrive's own reset (`exact_reset`, 0.1 s) so that a seeded",
+            "episode repeats exactly.",
         ]
     if "gallery" in results:
         lines += ["", "## Gallery", ""]

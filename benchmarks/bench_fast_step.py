@@ -35,7 +35,12 @@ RESULTS = ROOT / "benchmarks/results/fast_step.json"
 def _worlds(seed: int = 0):
     from surmount.envs.pickplace.world import PickPlaceConfig, PickPlaceWorld
 
-    return PickPlaceWorld(seed=seed), PickPlaceWorld(PickPlaceConfig(step="fast"), seed=seed)
+    # robosuite's step named: the default is the fast step (it was not named, and from the day
+    # the fast step became the default until this fix the reference was the fast step too)
+    reference = PickPlaceWorld(PickPlaceConfig(step="robosuite"), seed=seed)
+    fast = PickPlaceWorld(PickPlaceConfig(step="fast"), seed=seed)
+    assert reference._fast_step is None and fast._fast_step is not None
+    return reference, fast
 
 
 def _agent(world):

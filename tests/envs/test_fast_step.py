@@ -14,8 +14,10 @@ TOLERANCE_M = 1e-3
 def worlds():
     from surmount.envs.pickplace.world import PickPlaceConfig, PickPlaceWorld
 
-    reference = PickPlaceWorld(seed=0)
+    # the reference named, not the default: the default is the fast step itself
+    reference = PickPlaceWorld(PickPlaceConfig(step="robosuite"), seed=0)
     fast = PickPlaceWorld(PickPlaceConfig(step="fast"), seed=0)
+    assert reference._fast_step is None and fast._fast_step is not None
     yield reference, fast
     reference.close()
     fast.close()

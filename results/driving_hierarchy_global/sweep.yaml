@@ -1,0 +1,22 @@
+max_steps: 10000
+eval_every: 1000
+eval_episodes: 20
+threshold: 0.9
+stop_at_convergence: true
+eval_seed: 100000
+eval_fallback: true
+name: driving-hierarchy-global
+env: Driving
+agents:
+- hierarchy
+novelties:
+- Ice
+- TireRain
+- Obstacle+Ice
+- Obstacle+Mist
+seeds:
+- 0
+- 1
+agent_params: {}
+agent_overrides: {}
+world: {}
