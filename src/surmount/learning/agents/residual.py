@@ -167,7 +167,7 @@ class ResidualAction(gym.Wrapper):
         obs, n = env.observation_space, env.action_space.shape[0]
         if not isinstance(obs, gym.spaces.Box):
             raise ValidationError("a residual policy takes flat (Box) observations, not goal dictionaries")
-        k = len(one_hot(self.names, self.names[0])) if self.names else 0
+        k = len(self.names) if len(self.names) > 1 else 0  # the one-hot's length
         self.observation_space = gym.spaces.Box(
             np.concatenate([obs.low, np.zeros(k), -np.ones(n)]).astype(np.float32),
             np.concatenate([obs.high, np.ones(k), np.ones(n)]).astype(np.float32),
@@ -181,7 +181,7 @@ class ResidualAction(gym.Wrapper):
     def reset(self, **kwargs):
         obs, info = self.env.reset(**kwargs)
         op = self.core._op
-        self._hot = one_hot(self.names, op.name) if self.names else np.zeros(0)
+        self._hot = one_hot(self.names, op.name)
         self.base.reset(self.core.world, op)
         self._b = self.base(self.core.world)
         self._t = 0
@@ -220,7 +220,7 @@ class ResidualPolicy:
 
     def reset(self, world, operator) -> None:
         self._operator = operator
-        self._hot = one_hot(self.operators, operator.name) if self.operators else np.zeros(0)
+        self._hot = one_hot(self.operators, operator.name)
         self.base = BaseAction(self.make_base, self.actions, world.action_dim, cap=self.give_up)
         self.base.reset(world, operator)
 
@@ -275,8 +275,7 @@ class ResidualAgent(SB3Agent):
 
     def make_base(self, operator: str | None = None):
         """A fresh base executor of ``operator`` (default: the failed one) at :attr:`base_params`."""
-        op = operator or self.context.operator.name
-        return self.context.family.parametrised[op].make(f"{op}/base", dict(self.base_params))
+        return base_factory(self.context.family, self.context.operator.name, self.base_params)(operator)
 
     @property
     def operator_names(self) -> tuple[str, ...]:
@@ -288,21 +287,18 @@ class ResidualAgent(SB3Agent):
         others = sorted(n for n in ctx.family.parametrised if n in names and n != ctx.operator.name)
         return (ctx.operator.name, *others)
 
-    def make_env(self):
+    def base_env(self):
         """The failed operator's MDP, or (``operators=family``) a mix of every served operator's,
-        on one world; then the recipe's wrappers."""
+        on one world."""
         if self.config.operators == "failed":
-            return super().make_env()
+            return super().base_env()
         from surmount.envs.operator_mdp import OperatorMix
 
         world = self.context.make_world()
         failed = self.context.operator.name
-        envs = [self.operator_env(name, world, where=name == failed) for name in self.operator_names]
-        env = OperatorMix(envs)
-        for wrap in self.recipe.wrappers:
-            env = wrap(env, self)
-            self.wrappers.append(env)
-        return env
+        return OperatorMix(
+            [self.operator_env(name, world, where=name == failed) for name in self.operator_names]
+        )
 
     def model_kwargs(self) -> dict[str, Any]:
         kw = super().model_kwargs()
@@ -405,12 +401,7 @@ class ResidualAgent(SB3Agent):
 
             policy_cls = CrossQPolicy
         model = policy_cls.load(str(Path(path) / "policy.pth"), device="cpu")
-        params = dict(meta.get("base_params") or {})
-
-        def make_base(operator: str | None = None):
-            o = operator or op.name
-            return family.parametrised[o].make(f"{o}/base", params)
-
+        make_base = base_factory(family, op.name, meta.get("base_params") or {})
         return _executor(
             name or f"{op.name}/residual/{meta['novelty']}",
             model,
@@ -425,14 +416,27 @@ class ResidualAgent(SB3Agent):
         )
 
 
+def base_factory(family: Any, default: str, params: dict[str, Any]) -> Callable[[str | None], Any]:
+    """``make(operator=None)``: a fresh base executor of ``operator`` (``default`` when None),
+    the family's parametrised executor at ``params``."""
+    params = dict(params)
+
+    def make(operator: str | None = None):
+        op = operator or default
+        return family.parametrised[op].make(f"{op}/base", dict(params))
+
+    return make
+
+
 def _executor(name, model, family, operator, operators, c, make_base, initiation, novelty_pattern, meta):
     """The residual executor of ``operator`` (and of ``operators[1:]`` when it serves several)."""
     from surmount.executors import Executor
 
     several = tuple(operators) if len(operators) > 1 else ()
     # with end_on_give_up the policy gives up at its base's cap: the executor's is the largest
-    caps = [make_base(o).max_steps for o in operators]
-    max_steps = max(caps) if c.end_on_give_up else c.max_episode_steps
+    max_steps = c.max_episode_steps
+    if c.end_on_give_up:
+        max_steps = max(make_base(o).max_steps for o in operators)
     return Executor(
         name,
         operator,

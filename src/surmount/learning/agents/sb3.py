@@ -168,12 +168,16 @@ class SB3Agent(AdaptationAgent):
         return self.recipe.observation
 
     def make_env(self):
-        """The operator MDP with the sparse reward, then the recipe's wrappers."""
-        env = self.operator_env(self.context.operator.name, self.context.make_world())
+        """The operator MDP with the sparse reward (:meth:`base_env`), then the recipe's wrappers."""
+        env = self.base_env()
         for wrap in self.recipe.wrappers:
             env = wrap(env, self)
             self.wrappers.append(env)
         return env
+
+    def base_env(self):
+        """The environment the recipe's wrappers go on: the failed operator's MDP."""
+        return self.operator_env(self.context.operator.name, self.context.make_world())
 
     def operator_env(self, operator: str, world: Any, where: bool = True):
         """The MDP of ``operator`` on ``world`` with the sparse reward (no wrappers); ``where``:
