@@ -70,3 +70,27 @@ def test_the_construction_reset_is_seeded_without_a_seed():
             seeded.close()
     finally:
         w.close()
+
+
+def test_an_unseeded_world_draws_again_where_robosuite_cannot_place_the_scene(monkeypatch):
+    """Seed 318 is one robosuite's placement cannot build (it raises in the constructor); an
+    unseeded world that draws it draws another, a world given it raises as before."""
+    import numpy as np
+    from robosuite.utils.errors import RandomizationError
+
+    from surmount.envs.pickplace.world import PickPlaceWorld
+
+    with pytest.raises(RandomizationError):
+        PickPlaceWorld(seed=318)
+    draws = iter([318, 7])
+
+    class Drawn:
+        def generate_state(self, n):
+            return np.array([next(draws)], dtype=np.uint32)
+
+    monkeypatch.setattr(np.random, "SeedSequence", Drawn)
+    world = PickPlaceWorld()
+    try:
+        assert world.construction_seed == 7
+    finally:
+        world.close()

@@ -129,6 +129,10 @@ class Sensors:
     finger_gap: float
 
 
+CONSTRUCTION_DRAWS = 5
+"""Seeds drawn for an unseeded world's construction before robosuite's placement error stands."""
+
+
 class PickPlaceWorld:
     """Pick&Place Can in RoboSuite, seen through the §3.2 detector.
 
@@ -142,6 +146,8 @@ class PickPlaceWorld:
     def __init__(self, config: PickPlaceConfig | None = None, layout=None, seed: int | None = None):
         if config is not None and config.render:
             os.environ.setdefault("MUJOCO_GL", "osmesa")  # CPU offscreen rendering (Debian's libosmesa6)
+        from robosuite.utils.errors import RandomizationError
+
         from surmount.envs.pickplace.detector import PickPlaceDetector
         from surmount.envs.pickplace.scene import SurmountPickPlace
 
@@ -150,9 +156,19 @@ class PickPlaceWorld:
         self.config = config or PickPlaceConfig()
         self.task = base_task()
         # The construction's draws are seeded too: without a seed, one is drawn and recorded.
-        seed = int(np.random.SeedSequence().generate_state(1)[0]) if seed is None else seed
-        self.construction_seed = seed
-        self.env = SurmountPickPlace(layout=layout, **_robosuite_kwargs(self.config, seed))
+        # robosuite's placement cannot place the scene for a few seeds (318 of 0-647; it raises
+        # RandomizationError in the constructor): a drawn seed is then drawn again, a given one
+        # raises, as it always did.
+        draws = CONSTRUCTION_DRAWS if seed is None else 1
+        for attempt in range(draws):
+            drawn = int(np.random.SeedSequence().generate_state(1)[0]) if seed is None else seed
+            try:
+                self.env = SurmountPickPlace(layout=layout, **_robosuite_kwargs(self.config, drawn))
+                break
+            except RandomizationError:
+                if attempt + 1 == draws:
+                    raise
+        self.construction_seed = seed = drawn
         if self.config.robot in START_QPOS:  # robosuite reads it at every reset, hard or not
             self.env.robots[0].init_qpos = np.array(START_QPOS[self.config.robot])
         self.detector = PickPlaceDetector(self.env, self.task)

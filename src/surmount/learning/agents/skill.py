@@ -382,14 +382,14 @@ class HierarchyConfig(SkillConfig):
     control_operators: str = "family"
     """The global residual's operators: ``family``, one control for every operator with a
     parametrised executor (a global novelty changes the dynamics under each); ``failed``, the
-    failed operator's alone (the first version)."""
+    failed operator's alone (the first version). With ``control=sac`` it has no effect."""
     control_initiation: str = "everywhere"
     """I of the global control: ``everywhere`` (a global novelty is not of one place; the
     original's global learner reset at random places) or ``failure`` (where the impasse was, as
     a local skill's; the first version)."""
     control_give_up: bool = True
     """The global residual's episodes end as failures when its base executor gives up (its
-    ``end_on_give_up``); False: the first version."""
+    ``end_on_give_up``); False: the first version. With ``control=sac`` it has no effect."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
