@@ -146,12 +146,11 @@ class PickPlaceWorld:
     def __init__(self, config: PickPlaceConfig | None = None, layout=None, seed: int | None = None):
         if config is not None and config.render:
             os.environ.setdefault("MUJOCO_GL", "osmesa")  # CPU offscreen rendering (Debian's libosmesa6)
-        from robosuite.utils.errors import RandomizationError
-
         from surmount.envs.pickplace.detector import PickPlaceDetector
         from surmount.envs.pickplace.scene import SurmountPickPlace
 
         _quiet_robosuite()
+        from robosuite.utils.errors import RandomizationError  # after the quieting: robosuite warns at import
 
         self.config = config or PickPlaceConfig()
         self.task = base_task()
