@@ -171,3 +171,80 @@ def test_an_operator_mix_gives_up_an_operator_whose_episodes_cannot_start():
     with pytest.raises(RuntimeError, match="plan prefix before 'drop'"):
         for seed in range(20):  # until drop is drawn
             failed_first.reset(seed=seed)
+
+
+def test_an_extended_run_goes_on_to_the_evaluations_of_a_run_made_with_the_larger_cap(tmp_path):
+    import csv
+
+    from surmount.errors import ConfigError
+    from surmount.experiments.harness import AdaptConfig, run_adaptation
+
+    def cfg(max_steps, **kw):
+        return AdaptConfig(
+            env="PointRooms",
+            novelty="Mirror",
+            agent="sac",
+            seed=0,
+            max_steps=max_steps,
+            eval_every=60,
+            eval_episodes=2,
+            stop_at_convergence=False,
+            agent_params=TINY,
+            **kw,
+        )
+
+    def rows(out):
+        with open(out / "results.csv") as f:
+            return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(f)]
+
+    whole, short = tmp_path / "whole", tmp_path / "short"
+    run_adaptation(cfg(180), whole, progress=False)
+    first = run_adaptation(cfg(120), short, progress=False)
+    assert first["steps"] == 120
+    with pytest.raises(ConfigError, match="use another --out"):  # without --extend: refused as before
+        run_adaptation(cfg(180), short, progress=False)
+    with pytest.raises(ConfigError, match="--extend changes max_steps only; .* differs in seed"):
+        run_adaptation(replace_seed(cfg(180), 1), short, progress=False, extend=True)
+    with pytest.raises(ConfigError, match="--extend raises max_steps; .* has 120, got 60"):
+        run_adaptation(cfg(60), short, progress=False, extend=True)
+    assert (short / "summary.json").exists()  # nothing was lost by the refusals
+    extended = run_adaptation(cfg(180), short, progress=False, extend=True)
+    assert extended["steps"] == 180 and extended["evaluations"] == 4
+    assert rows(short) == rows(whole)
+    events = [json.loads(line)["event"] for line in (short / "events.jsonl").read_text().splitlines()]
+    assert events.count("extended") == 1 and events.count("finished") == 2
+    # once extended it is that run: rerunning with --extend and the same cap returns it
+    assert run_adaptation(cfg(180), short, progress=False, extend=True) == extended
+
+
+def replace_seed(cfg, seed):
+    import dataclasses
+
+    return dataclasses.replace(cfg, seed=seed)
+
+
+def test_a_finished_run_without_checkpoints_cannot_be_extended(tmp_path):
+    import shutil
+
+    from surmount.errors import ConfigError
+    from surmount.experiments.harness import AdaptConfig, run_adaptation
+
+    def cfg(max_steps):
+        return AdaptConfig(
+            env="PointRooms",
+            novelty="Mirror",
+            agent="sac",
+            seed=0,
+            max_steps=max_steps,
+            eval_every=60,
+            eval_episodes=1,
+            stop_at_convergence=False,
+            agent_params=TINY,
+        )
+
+    out = tmp_path / "run"
+    run_adaptation(cfg(60), out, progress=False)
+    shutil.rmtree(out / "checkpoints")  # as in results/, which keeps the small files only
+    with pytest.raises(ConfigError, match="no checkpoint to go on from"):
+        run_adaptation(cfg(120), out, progress=False, extend=True)
+    assert (out / "summary.json").exists()

@@ -88,6 +88,12 @@ def add_adapt_parser(sub) -> None:
         help="a saved executor (a run's executor/ folder) already in the library (repeatable)",
     )
     p.add_argument("--out", default=None, help="run directory (default runs/AGENT__NOVELTY__seedS)")
+    p.add_argument(
+        "--extend",
+        action="store_true",
+        help="raise a saved run's --max-steps: a finished run that did not converge goes on from its "
+        "last checkpoint (every other option must be the run's own)",
+    )
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=adapt)
 
@@ -131,7 +137,9 @@ def adapt(args: argparse.Namespace) -> int:
     )
     cfg.validate()
     out = _out_dir(args.out) if args.out else Path("runs") / run_dir_name(cfg)
-    summary = run_adaptation(cfg, out, progress=not args.quiet, eval_workers=args.eval_workers)
+    summary = run_adaptation(
+        cfg, out, progress=not args.quiet, eval_workers=args.eval_workers, extend=args.extend
+    )
     _print_story(summary)
     print(
         f"{out}: T_adapt={summary['T_adapt']} success_post={summary['success_post']:.2f} converged={summary['converged']} "

@@ -117,19 +117,22 @@ def run_dir_name(cfg: AdaptConfig) -> str:
 
 
 def run_adaptation(
-    cfg: AdaptConfig, out: Path, progress: bool = True, eval_workers: int = 1
+    cfg: AdaptConfig, out: Path, progress: bool = True, eval_workers: int = 1, extend: bool = False
 ) -> dict[str, Any]:
     """Run (or resume, or skip when finished) one adaptation run into ``out``; returns the summary.
 
     ``eval_workers`` > 1 spreads each evaluation's episodes over that many processes
     (:mod:`~surmount.experiments.parallel`): the same results, in less wall time. It is how a run
     is executed, not what it is, so it is not part of the saved config.
+
+    ``extend``: ``cfg`` may raise the saved run's ``max_steps``; a finished run that did not
+    converge goes on from its last checkpoint to the new cap (:meth:`RunDir.extend`).
     """
     cfg.validate()
     if eval_workers < 1:
         raise ValidationError(f"eval_workers must be >= 1, got {eval_workers}")
     run = RunDir(out)
-    finished = run.open(cfg)
+    finished = run.open(cfg, extend=extend)
     if finished is not None:
         return finished
     return _Adaptation(cfg, run, progress, eval_workers).execute()

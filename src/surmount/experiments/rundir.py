@@ -69,12 +69,18 @@ class RunDir:
             return "partial"
         return "new"
 
-    def open(self, config: Any) -> dict[str, Any] | None:
+    def open(self, config: Any, extend: bool = False) -> dict[str, Any] | None:
         """Claim the directory for ``config``: the summary if this run already finished, else None
         after writing ``config.yaml`` (and ``meta.json`` the first time). A different saved config
-        is a :class:`ConfigError`."""
+        is a :class:`ConfigError`.
+
+        ``extend``: ``config`` may raise the saved ``max_steps`` (and differ in nothing else); a
+        finished run that did not stop at convergence is then reopened, to go on from its last
+        checkpoint to the new cap (see :meth:`extend`)."""
         saved = self.path / "config.yaml"
         if saved.exists():
+            if extend:
+                self.extend(saved, config)
             check_saved_config(saved, config)
             summary = self.summary()
             if summary is not None:
@@ -84,6 +90,40 @@ class RunDir:
         if not (self.path / "meta.json").exists():
             atomic_write_json(self.path / "meta.json", run_metadata())
         return None
+
+    def extend(self, saved: Path, config: Any) -> None:
+        """Raise the saved cap to ``config.max_steps`` (refused in one line when anything else
+        differs, when the cap would not rise, or when a finished run kept no checkpoint to go on
+        from); a finished run's summary is removed, so the run resumes. A run that stopped at
+        convergence is left as it is: there is nothing to extend."""
+        old = to_dict(from_dict(type(config), load_yaml(saved)))
+        new = to_dict(config)
+        others = sorted(k for k in set(old) | set(new) if k != "max_steps" and old.get(k) != new.get(k))
+        if others:
+            k = others[0]
+            raise ConfigError(
+                f"--extend changes max_steps only; {saved.parent} differs in {k} "
+                f"({old.get(k)!r} there, {new.get(k)!r} now)"
+            )
+        if new["max_steps"] == old["max_steps"]:
+            return
+        if new["max_steps"] < old["max_steps"]:
+            raise ConfigError(
+                f"--extend raises max_steps; {saved.parent} has {old['max_steps']}, got {new['max_steps']}"
+            )
+        summary = self.summary()
+        if summary is not None:
+            if summary.get("converged") and old.get("stop_at_convergence", True):
+                return  # stopped at convergence: the saved config stays, the summary is returned
+            if not (self.checkpoints / "latest").exists() and not (self.checkpoints / "old").exists():
+                raise ConfigError(
+                    f"cannot extend {saved.parent}: it has no checkpoint to go on from (removed?)"
+                )
+        dump_yaml(config, saved)  # first: a kill now leaves a partial run with the new cap
+        (self.path / "summary.json").unlink(missing_ok=True)
+        events = self.events()
+        events.emit("extended", max_steps_before=old["max_steps"], max_steps=new["max_steps"])
+        events.close()
 
     def events(self) -> EventLog:
         """The run's event log (appended to across resumes)."""

@@ -219,8 +219,10 @@ def _run_pool(
     start: float,
     crashes: dict[str, int],
 ) -> tuple[list[tuple[dict, str, tuple[PluginSpec, ...]]], bool]:
-    """Run ``jobs`` in a pool of fresh processes (one per run), appending to ``results``; return
-    the jobs still to run and whether the pool broke. A worker that dies (MetaDrive's engine can
+    """Run ``jobs`` in a pool of worker processes, appending to ``results``; return the jobs still
+    to run and whether the pool broke. A worker runs one run after another (it pays its imports
+    once), except for a family that allows one world per process, whose runs get a fresh process
+    each. A worker that dies (MetaDrive's engine can
     segfault at start-up) breaks the pool and stops every run in it; they go on, resumed, in the
     next pool. With one worker the run that died is known (the first one not done): after
     ``CRASHES_PER_RUN`` deaths it is reported failed."""
@@ -229,7 +231,8 @@ def _run_pool(
 
     ctx = mp.get_context("spawn")
     broken = False
-    with ProcessPoolExecutor(workers, mp_context=ctx, max_tasks_per_child=1) as pool:
+    per_child = 1 if _fresh_process_per_run(jobs) else None
+    with ProcessPoolExecutor(workers, mp_context=ctx, max_tasks_per_child=per_child) as pool:
         order = [(pool.submit(_safe_run_one, job), job) for job in jobs]
         pending = dict(order)
         while pending and not broken:
