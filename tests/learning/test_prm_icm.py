@@ -275,3 +275,113 @@ def test_transfer_carries_the_policy_the_icm_and_the_learned_operators(tmp_path)
     carried = json.loads((prior / "imagination.json").read_text())["transitions"]
     mine = json.loads((after / "imagination.json").read_text())["transitions"]
     assert carried and mine[: len(carried)] == carried and len(mine) > len(carried)
+
+
+# ---------------------------------------------------------------------- prm_her: relabelled goals
+
+
+def _her_machine(world):
+    import numpy as np
+
+    from surmount.envs.operator_mdp import make_env
+    from surmount.learning.imagination import GoalGrid
+    from surmount.learning.reward_machine import PlanMachineConfig
+
+    env = make_env(
+        "PointRooms", "move", world=world, goals="symbolic", augment_detector=True, max_episode_steps=20
+    )
+    op = world.task.ground_operator("move", "home", "goal", "r")
+    im = imagination_for(family("PointRooms"), world, op)
+    goals = GoalGrid(env.unwrapped.encoding, world.detector.table, world.detector.atoms, im.grid)
+    # _walk's states with every other fluent of the detector far away (an achieved goal names all)
+    far = {f: 100 for f, fluent in zip(goals.atoms, goals.fluent, strict=True) if fluent}
+    walk = [GridState(s.true, s.false, tuple({**far, **dict(s.values)}.items())) for s in _walk(world.task)]
+    im.start(walk[0])
+    for s in walk[1:]:
+        im.observe(s)
+    machine = GridPlanRewardMachine(env, im, lambda: world.detector, PlanMachineConfig(her=True), goals=goals)
+    return machine, goals, walk, np
+
+
+def test_goal_vectors_read_as_the_detectors_grid_state_and_the_goals_conjunction(world):
+    machine, goals, _, np = _her_machine(world)
+    obs, _ = machine.reset(seed=0)
+    assert goals.state_of(obs["achieved_goal"]) == grid_state(world.detector, goals.grid)
+    at = world.task.atom
+    beta = goals.conjunction_of(obs["desired_goal"])  # β of move(home, goal)
+    assert beta.positive == {at("at", "r", "goal")} and beta.negative == {at("at", "r", "home")}
+    # an achieved goal names every row: its conjunction is the whole symbolic state
+    whole = goals.conjunction_of(obs["achieved_goal"])
+    assert len(whole.positive | whole.negative) == goals.n
+
+
+def test_a_relabelled_goal_is_rewarded_by_the_machine_of_a_plan_imagined_to_it(world):
+    from surmount.learning.imagination import GridLabel
+    from surmount.learning.reward_machine import PlanRewardMachine
+
+    machine, goals, walk, np = _her_machine(world)
+    machine.reset(seed=0)
+    # the goal vectors of the walk's states (booleans 0/1, distances in metres at cell centres)
+    index = {a: i for i, a in enumerate(goals.atoms)}
+
+    def vector(state):
+        v = np.zeros(2 * goals.n, dtype=np.float32)
+        for a in state.true:
+            v[index[a]] = 1.0
+        for f, cells in state.values:
+            v[index[f]] = (cells + 0.5) * goals.grid.cell_m
+        v[goals.n :] = 1.0
+        return v
+
+    achieved = np.stack([vector(s) for s in walk])
+    assert [goals.state_of(a) for a in achieved] == walk
+    machine._imagine(walk[0])  # as at an imagination reset in walk[0]
+    machine.set_machine(None)
+    final = np.repeat(achieved[-1:], len(walk), axis=0)  # every transition relabelled with the last state
+    values = machine.compute_term(achieved, final, None)
+    # the plan from walk[0] to the last state's conjunction (at the goal within one cell, the token
+    # held) steps the walk down to 1 cell: progress rises along it to full, -1 + 0.8; the labels are
+    # exact partial states, so the start and the last state (0 cells) match none
+    assert values[0] == values[-1] == -1.0 and values[-2] == pytest.approx(-0.2)
+    assert list(values[1:-1]) == sorted(values[1:-1]) and len(set(values[1:-1].tolist())) == len(walk) - 2
+    # computed once per distinct row, the same as sample by sample
+    machine._goal_machines.clear()
+    assert np.array_equal(values, PlanRewardMachine.compute_term(machine, achieved, final, None))
+    # the required condition still gives -2 (here: the door locked, which it is not on the walk)
+    machine.required = GridLabel(frozenset({world.task.atom("locked")}))
+    machine._goal_machines.clear()  # machines are built with the condition
+    assert set(machine.compute_term(achieved, final, None).tolist()) == {-2.0}
+    # the task reward of the relabelled goal joins by max: +1000 where the goal is reached
+    machine.required = GridLabel()
+    machine._goal_machines.clear()
+    rewards = machine.compute_reward(achieved, final, [{}] * len(walk))
+    assert rewards[-1] == 1000.0 and rewards[0] == -1.0
+
+
+HER_PARAMS = {**PARAMS, "learning_starts": 50, "max_episode_steps": 20}
+del HER_PARAMS["icm_schedule"]
+
+
+def test_prm_her_trains_and_goes_on_from_its_checkpoint_to_the_evaluations_of_a_longer_run(tmp_path):
+    from surmount.experiments.harness import AdaptConfig, run_adaptation
+
+    def cfg(max_steps):
+        return AdaptConfig(
+            env="PointRooms",
+            novelty="Mirror",
+            agent="prm_her",
+            seed=2,
+            max_steps=max_steps,
+            eval_every=100,
+            eval_episodes=2,
+            stop_at_convergence=False,
+            agent_params=HER_PARAMS,
+        )
+
+    run_adaptation(cfg(300), tmp_path / "whole", progress=False)
+    run_adaptation(cfg(200), tmp_path / "part", progress=False)
+    ckpt = tmp_path / "part" / "checkpoints" / "latest"
+    assert {"imagination.json", "prm_icm.json", "replay_buffer.npz"} <= {p.name for p in ckpt.iterdir()}
+    run_adaptation(cfg(300), tmp_path / "part", progress=False, extend=True)
+    assert _rows(tmp_path / "part") == _rows(tmp_path / "whole")
+    assert "(:action" in (tmp_path / "whole" / "executor" / "learned_domain.pddl").read_text()

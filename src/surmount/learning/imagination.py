@@ -23,10 +23,13 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
+from surmount.errors import ValidationError
 from surmount.io import atomic_write_text
 from surmount.learning.grid import (
     GridConfig,
@@ -37,7 +40,12 @@ from surmount.learning.grid import (
     NumericCondition,
 )
 from surmount.learning.operators import Constraint, LearnerConfig, LiftedOperatorLearner
-from surmount.learning.reward_machine import PlanMachine, PlanMachineConfig, PlanRewardMachine
+from surmount.learning.reward_machine import (
+    GOAL_MACHINES_CAP,
+    PlanMachine,
+    PlanMachineConfig,
+    PlanRewardMachine,
+)
 from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, Task
 
 # ---------------------------------------------------------------------- grid states of a detector
@@ -139,12 +147,20 @@ def spec_from_expected_effects(
     a distance atom that must *not* hold is left out (leaving an area is implied by reaching
     another, and a conjunction of ranges on fluents that one learned operator moves one at a time
     makes the search grow by the product). Nothing is required."""
+    goal = goal_of_conjunction(beta, table)
+    return replace(goal, generalisable=frozenset(o.name for o in operator.objects))
+
+
+def goal_of_conjunction(conjunction: Conjunction[Atom], table: Any) -> ImaginationSpec:
+    """The imagination goal of a conjunction, as :func:`spec_from_expected_effects` reads β
+    (nothing required, nothing lifted: only ``goal`` and ``distances`` are set)."""
     by_key = {r.key: r for r in table.rows}
     fluents = fluent_predicates(table)
     distances: dict[Atom, tuple[float, float]] = {}
     pos: set[Atom] = set()
     neg: set[Atom] = set()
-    for atom, wanted in [(a, True) for a in beta.positive] + [(a, False) for a in beta.negative]:
+    pairs = [(a, True) for a in conjunction.positive] + [(a, False) for a in conjunction.negative]
+    for atom, wanted in pairs:
         if atom.predicate.name not in fluents:
             (pos if wanted else neg).add(atom)
             continue
@@ -152,12 +168,7 @@ def spec_from_expected_effects(
         if not wanted or row is None or not row.has_distance:
             continue
         distances[atom] = (0.0, row.threshold) if row.below else (row.threshold, math.inf)
-    return ImaginationSpec(
-        Conjunction(frozenset(pos), frozenset(neg)),
-        distances,
-        GridLabel(),
-        frozenset(o.name for o in operator.objects),
-    )
+    return ImaginationSpec(Conjunction(frozenset(pos), frozenset(neg)), distances)
 
 
 def _key(atom: Atom) -> str:
@@ -207,22 +218,26 @@ class Imagination:
         self._state, self._steps = state, 0
         return self.learner.observe(before, state, steps)
 
-    def goal_task(self, state: GridState) -> GridTask:
+    def goal_task(self, state: GridState, goal: ImaginationSpec | None = None) -> GridTask:
+        """The learned domain's task from ``state`` to the spec's goal (or ``goal``'s)."""
+        goal = goal or self.spec
         return GridTask(
             self.learner.domain(),
             self.task.objects,
             state,
-            self.spec.goal,
-            self.spec.numeric_goal(self.grid),
+            goal.goal,
+            goal.numeric_goal(self.grid),
             self.grid.max_cells,
         )
 
-    def plan(self, state: GridState) -> tuple[GroundGridOperator, ...] | None:
-        """A plan from ``state`` to the goal in the learned domain, or None."""
+    def plan(
+        self, state: GridState, goal: ImaginationSpec | None = None
+    ) -> tuple[GroundGridOperator, ...] | None:
+        """A plan from ``state`` to the spec's goal (or ``goal``'s) in the learned domain, or None."""
         from surmount.learning.grid_search import solve_grid_task
         from surmount.planning.base import PlanStatus
 
-        task = self.goal_task(state)
+        task = self.goal_task(state, goal)
         if task.goal_reached(state):
             return ()
         result = solve_grid_task(task, timeout_s=self.timeout_s, max_expanded=self.max_expanded)
@@ -321,17 +336,74 @@ class GridPlanRewardMachine(PlanRewardMachine):
         imagination: Imagination,
         detector: Callable[[], Any],
         config: PlanMachineConfig | None = None,
+        goals: GoalGrid | None = None,
     ):
+        her = config is not None and config.her
+        if her and goals is None:
+            raise ValidationError(
+                "GridPlanRewardMachine with her=True needs goals (a GoalGrid of the goal encoding)"
+            )
         super().__init__(
             env,
             required=imagination.spec.required,  # type: ignore[arg-type]
             config=config,
             ignore=imagination.spec.required.atoms(),
-            imagine=imagination.plan,  # type: ignore[arg-type]
+            imagine=self._imagine,  # type: ignore[arg-type]
+            machine_for_goal=self._machine_for_goal if her else None,
+            goal_state=goals.state_of if goals is not None else None,  # type: ignore[arg-type]
+            goal_conjunction=goals.conjunction_of if goals is not None else None,
         )
         self.imagination = imagination
+        self.goals = goals
         self._detector = detector
         self._step_state: GridState | None = None
+        self.imagined_from: GridState | None = None
+        """The reset state of the last imagination: relabelled goals are planned from there."""
+
+    def _imagine(self, state: GridState) -> tuple[GroundGridOperator, ...] | None:
+        self.imagined_from = state
+        return self.imagination.plan(state)
+
+    def _machine_for_goal(self, goal: Conjunction[Atom]) -> PlanMachine | None:
+        """The machine of a relabelled goal: a plan from the last imagined reset state to it in
+        the learned domain (its distance atoms as fluent ranges, as for β:
+        :func:`spec_from_expected_effects`)."""
+        if self.imagined_from is None:
+            return None
+        spec = goal_of_conjunction(goal, self._detector().table)
+        return self.build(self.imagined_from, self.imagination.plan(self.imagined_from, spec))
+
+    def compute_term(self, achieved_goal: Any, desired_goal: Any, infos: Any) -> Any:
+        """With ``her``: :meth:`PlanRewardMachine.compute_term`'s values, computed once per
+        distinct (achieved grid state, desired conjunction) of the batch (a few of them among
+        hundreds of samples)."""
+        if not self.config.her:
+            return super().compute_term(achieved_goal, desired_goal, infos)
+        assert self.goals is not None
+        achieved = np.asarray(achieved_goal, dtype=np.float32)
+        flat_a = achieved.reshape(-1, achieved.shape[-1])
+        flat_d = np.broadcast_to(np.asarray(desired_goal, dtype=np.float32), achieved.shape).reshape(
+            -1, achieved.shape[-1]
+        )
+        keys = np.concatenate([self.goals.achieved_keys(flat_a), self.goals.desired_keys(flat_d)], axis=1)
+        rows, inverse = np.unique(keys, axis=0, return_inverse=True)
+        values = np.array([self._value_of_key(r) for r in rows], dtype=np.float32)
+        return values[np.asarray(inverse).ravel()].reshape(achieved.shape[:-1])
+
+    def _value_of_key(self, row: np.ndarray) -> float:
+        assert self.goals is not None
+        n = self.goals.n
+        goal = self.goals.conjunction(row[n:])
+        if goal not in self._goal_machines:
+            if len(self._goal_machines) >= GOAL_MACHINES_CAP:
+                self._goal_machines.pop(next(iter(self._goal_machines)))  # the oldest
+            self._goal_machines[goal] = self._machine_for_goal(goal)
+        machine = self._goal_machines[goal]
+        state = self.goals.state(row[:n])
+        if machine is None:
+            ok = self.required.holds(state)  # type: ignore[arg-type]
+            return self.config.step_reward if ok else self.config.violation_reward
+        return machine.evaluate(state)  # type: ignore[arg-type]
 
     def _state(self, info: Mapping[str, Any]) -> GridState:  # type: ignore[override]
         if self._step_state is not None:  # read once per step (term), used twice
@@ -360,10 +432,11 @@ class GridPlanRewardMachine(PlanRewardMachine):
     # ------------------------------------------------------------------ persistence
 
     def to_json(self) -> dict[str, Any]:
-        m = self.machine
+        m, start = self.machine, self.imagined_from
         return {
             "resets": self.resets,
             "machine": None if m is None else [label_json(x) for x in m.labels],  # type: ignore[arg-type]
+            "imagined_from": None if start is None else _state_json(start),
         }
 
     def load_json(self, data: Mapping[str, Any], task: Task) -> None:
@@ -373,6 +446,8 @@ class GridPlanRewardMachine(PlanRewardMachine):
         if labels is not None:
             machine = PlanMachine(tuple(label_from(x, task) for x in labels), self.required, self.config)  # type: ignore[arg-type]
         self.set_machine(machine)
+        start = data.get("imagined_from")
+        self.imagined_from = None if start is None else _state_from(start, task)
 
 
 def imagination_for(family: Any, world: Any, operator: GroundOperator, **kw: Any) -> Imagination:
@@ -384,3 +459,66 @@ def imagination_for(family: Any, world: Any, operator: GroundOperator, **kw: Any
     if spec is None:
         spec = spec_from_expected_effects(world.expected_effects(operator), table, operator)
     return Imagination(world.task, spec, signature(world.task, table), **kw)
+
+
+# ---------------------------------------------------------------------- goal vectors (HER)
+
+
+class GoalGrid:
+    """Goal vectors of a table detector's goal encoding (:mod:`surmount.goals`) read as grid
+    states and goal conjunctions, for the machine of relabelled goals (``--prm_her``).
+
+    An achieved goal is the detector's vector: its grid state is what :func:`grid_state` gives
+    for that reading (the encoding's thresholds decide truth, distances become cells). A desired
+    goal is the conjunction of the literals its mask names (as :func:`goal_decoders`). Keys: the
+    same, as integer rows, so that a batch is decoded once per distinct row.
+    """
+
+    def __init__(self, encoding: Any, table: Any, atoms: Sequence[Atom], grid: GridConfig):
+        keys = tuple(r.key for r in table.rows)
+        if tuple(encoding.keys) != keys or len(atoms) != len(keys):
+            raise ValidationError("GoalGrid: the goal encoding, the detector table and the atoms must agree")
+        self.encoding, self.atoms, self.grid = encoding, tuple(atoms), grid
+        self.n = len(keys)
+        fluents = fluent_predicates(table)
+        self.fluent = np.array([r.name in fluents for r in table.rows])
+        self.cells = self.fluent & np.array([r.has_distance for r in table.rows])
+
+    def achieved_keys(self, achieved: np.ndarray) -> np.ndarray:
+        """(N, n) integers: cells of the distance fluents, truth (0/1) of every other row."""
+        values = np.asarray(achieved, dtype=np.float32)[:, : self.n]
+        truth = self.encoding.truth(values).astype(np.int64)
+        # float64 as grid_state's float(value) // cell_m
+        cells = np.clip(values.astype(np.float64) // self.grid.cell_m, 0, self.grid.max_cells)
+        return np.where(self.cells, cells.astype(np.int64), truth)
+
+    def desired_keys(self, desired: np.ndarray) -> np.ndarray:
+        """(N, 2n) integers: the truth of each row and whether the mask names it."""
+        d = np.asarray(desired, dtype=np.float32)
+        truth = self.encoding.truth(d[:, : self.n]).astype(np.int64)
+        return np.concatenate([truth, (d[:, self.n :] > 0.5).astype(np.int64)], axis=1)
+
+    def state(self, key: np.ndarray) -> GridState:
+        true, false, values = [], [], {}
+        for atom, fluent, v in zip(self.atoms, self.fluent, key, strict=True):
+            if fluent:
+                values[atom] = int(v)
+            elif v:
+                true.append(atom)
+            else:
+                false.append(atom)
+        return GridState.of(true, false, values)
+
+    def conjunction(self, key: np.ndarray) -> Conjunction[Atom]:
+        truth, mask = key[: self.n], key[self.n :]
+        pos = frozenset(a for a, t, m in zip(self.atoms, truth, mask, strict=True) if m and t)
+        neg = frozenset(a for a, t, m in zip(self.atoms, truth, mask, strict=True) if m and not t)
+        return Conjunction(pos, neg)
+
+    def state_of(self, achieved: np.ndarray) -> GridState:
+        """The grid state of one achieved goal vector."""
+        return self.state(self.achieved_keys(np.asarray(achieved)[None])[0])
+
+    def conjunction_of(self, desired: np.ndarray) -> Conjunction[Atom]:
+        """The conjunction of one desired goal vector."""
+        return self.conjunction(self.desired_keys(np.asarray(desired)[None])[0])

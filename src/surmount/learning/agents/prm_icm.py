@@ -11,7 +11,10 @@ vector, the family's own success test, +1000 / −1) inside two reward terms:
   trained from the replay buffer (faithful: every 1 000 steps with a fresh Adam;
   ``icm_schedule=frequent``: a small batch every 8 steps, one Adam).
 
-Registered: ``prm_icm`` (both, the paper's), and the ablations ``icm`` and ``prm``. Each learns from
+Registered: ``prm_icm`` (both, the paper's), the ablations ``icm`` and ``prm``, and ``prm_her``
+(the original's ``--prm_her``: the machine on a goal-conditioned MDP with HER, symbolic goals as
+HyGOAL's; a relabelled goal is rewarded by the machine of a plan imagined to it from the last
+imagined reset state, :class:`~surmount.learning.imagination.GoalGrid`). Each learns from
 scratch per novelty (``--no_transfer`` of the paper runs). ``surmount sequence --transfer`` (and
 ``adapt --transfer`` with ``--prior``) carries from the closest earlier executor its policy, as for
 every SB3 agent, and here also its ICM weights and its learned operators: the executor directory
@@ -32,6 +35,7 @@ import torch
 from surmount.envs.operator_mdp import ObservationSpec
 from surmount.errors import ValidationError
 from surmount.io import atomic_write_json, atomic_write_text
+from surmount.learning.agents.hygoal import HERConfig
 from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent, sb3_agent
 
 SCHEDULES = ("faithful", "frequent")
@@ -72,12 +76,25 @@ def _with_machine(env: Any, agent: Any) -> Any:
     )
 
 
+def _with_her_machine(env: Any, agent: Any) -> Any:
+    c = agent.config
+    return attach_plan_machine(
+        env, agent, c.imagination_assign_jumps, c.imagination_expansions, c.prm_monotonic, her=True
+    )
+
+
 def attach_plan_machine(
-    env: Any, agent: Any, assign_jumps: bool = True, expansions: int = 300, monotonic: bool = True
+    env: Any,
+    agent: Any,
+    assign_jumps: bool = True,
+    expansions: int = 300,
+    monotonic: bool = True,
+    her: bool = False,
 ) -> Any:
     """Wrap ``env`` in the plan reward machine of imagined plans; the agent keeps the
-    imagination and the machine as ``agent.imagination`` and ``agent.machine``."""
-    from surmount.learning.imagination import GridPlanRewardMachine, imagination_for
+    imagination and the machine as ``agent.imagination`` and ``agent.machine``. ``her``: ``env``
+    has symbolic goals, and a relabelled goal is rewarded by its own machine (``prm_her``)."""
+    from surmount.learning.imagination import GoalGrid, GridPlanRewardMachine, imagination_for
     from surmount.learning.operators import LearnerConfig
     from surmount.learning.reward_machine import PlanMachineConfig
 
@@ -89,8 +106,14 @@ def attach_plan_machine(
         learner_config=LearnerConfig(assign_jumps=assign_jumps),
         max_expanded=expansions,
     )
+    detector = core.world.detector
+    goals = GoalGrid(core.encoding, detector.table, detector.atoms, agent.imagination.grid) if her else None
     agent.machine = GridPlanRewardMachine(
-        env, agent.imagination, lambda: core.world.detector, PlanMachineConfig(monotonic=monotonic)
+        env,
+        agent.imagination,
+        lambda: core.world.detector,
+        PlanMachineConfig(monotonic=monotonic, her=her),
+        goals=goals,
     )
     return agent.machine
 
@@ -203,6 +226,11 @@ class PRMICMAgent(SB3Agent):
         return out
 
 
+@dataclass(frozen=True)
+class PRMHERConfig(PRMICMConfig, HERConfig):
+    """``prm_her``: PRM&ICM's machine settings and HER's (future strategy, 4 goals)."""
+
+
 _AUGMENTED = ObservationSpec(augment_detector=True)
 
 PRMICM = sb3_agent(
@@ -224,5 +252,18 @@ PRMOnly = sb3_agent(
     "ablation of prm_icm: sac_augmented with the plan reward machine of imagined plans only",
     Recipe(_AUGMENTED, success="env", wrappers=(_with_machine,)),
     PRMICMConfig,
+    PRMICMAgent,
+)
+PRMHER = sb3_agent(
+    "prm_her",
+    "the original's --prm_her: sac_augmented + HER on symbolic goals, with the plan reward machine "
+    "of imagined plans; a relabelled goal is rewarded by the machine of its own imagined plan",
+    Recipe(
+        ObservationSpec(goals="symbolic", augment_detector=True),
+        success="env",
+        her=True,
+        wrappers=(_with_her_machine,),
+    ),
+    PRMHERConfig,
     PRMICMAgent,
 )
