@@ -173,6 +173,45 @@ def test_an_operator_mix_gives_up_an_operator_whose_episodes_cannot_start():
             failed_first.reset(seed=seed)
 
 
+def test_a_mix_drawn_by_failures_sends_the_episodes_where_the_control_still_fails():
+    from surmount.envs.operator_mdp import OperatorMix, make_env
+    from surmount.errors import UnknownNameError
+
+    move = make_env("PointRooms", "move", max_episode_steps=5)
+    drop = make_env("PointRooms", "drop", world=move.unwrapped.world, max_episode_steps=5)
+    mix = OperatorMix([move, drop], draw="failures")
+    mix.reset(seed=0)
+    first = mix.index
+    while True:  # an episode that ends in the MDP (success or its step cap) is recorded
+        *_, terminated, truncated, info = mix.step(mix.action_space.sample())
+        if terminated or truncated:
+            break
+    assert mix.outcomes[first] == [bool(info["is_success"])]
+    mix.reset()
+    second = mix.index
+    mix.step(mix.action_space.sample())
+    mix.reset()  # an episode a wrapper above ended (a base that gave up) counts as failed
+    assert mix.outcomes[second][-1] is False
+    mix.outcomes = [[True] * 20, [False] * 20]  # move succeeds, drop fails
+    assert (mix.weight(0), mix.weight(1)) == (0.1, 1.0)
+    drawn = []
+    for _ in range(60):
+        mix.reset()
+        drawn.append(mix.index)
+        mix.outcomes = [[True] * 20, [False] * 20]
+    assert 40 <= drawn.count(1) <= 60  # p = 1 / 1.1 ≈ 0.91
+    state = mix.state_dict()
+    again = OperatorMix([move, drop], draw="failures")
+    again.load_state_dict(state)
+    assert again.outcomes == mix.outcomes and again.state_dict() == state
+    uniform = OperatorMix([move, drop])
+    uniform.outcomes = [[True] * 20, [False] * 20]
+    uniform.reset(seed=1)
+    assert {uniform.weight(0), uniform.weight(1)} == {0.1, 1.0}  # weights known, not used
+    with pytest.raises(UnknownNameError, match="operator mix draw"):
+        OperatorMix([move], draw="worst")
+
+
 def test_an_extended_run_goes_on_to_the_evaluations_of_a_run_made_with_the_larger_cap(tmp_path):
     import csv
 

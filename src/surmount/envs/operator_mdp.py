@@ -373,6 +373,9 @@ class OperatorEnv(gym.Env):
         return self._op
 
 
+MIX_DRAWS = ("uniform", "failures")
+
+
 class OperatorMix(gym.Env):
     """Several operator MDPs of one world as one environment: each reset draws one of them
     uniformly and the episode is that operator's (a control executor for several operators: a
@@ -380,16 +383,28 @@ class OperatorMix(gym.Env):
     their reward terms; they share the world, the observation and the action space.
 
     Only this env's generator draws: each reset seeds the drawn MDP from it, so a checkpoint of
-    :attr:`np_random` resumes the sequence of episodes exactly. An operator whose episodes cannot
-    start (its plan prefix fails every time: Obstacle+Ice puts the obstacle before every
-    reachable turn) is given up with a warning, and the others are drawn.
+    :attr:`np_random` (and of :meth:`state_dict`) resumes the sequence of episodes exactly. An
+    operator whose episodes cannot start (its plan prefix fails every time: Obstacle+Ice puts the
+    obstacle before every reachable turn) is given up with a warning, and the others are drawn.
+
+    ``draw="failures"``: each operator is drawn with a weight of its failure rate over its last
+    ``window`` episodes (at least ``floor``; 1 before its first episode), so that the episodes go
+    where the control still fails (TireRain breaks the turns, not goforward). What it reads is the
+    outcome of the agent's own episodes. ``draw="uniform"``: every live operator alike.
     """
 
     metadata = OperatorEnv.metadata
 
-    def __init__(self, envs: list[gym.Env]):
+    def __init__(self, envs: list[gym.Env], draw: str = "uniform", window: int = 20, floor: float = 0.1):
         if not envs:
             raise ValidationError("an operator mix needs at least one operator MDP")
+        if draw not in MIX_DRAWS:
+            from surmount.errors import UnknownNameError
+
+            raise UnknownNameError("operator mix draw", draw, MIX_DRAWS)
+        if window < 1 or not 0.0 < floor <= 1.0:
+            raise ValidationError(f"window must be >= 1 and floor in (0, 1], got {window} and {floor}")
+        self.draw, self.window, self.floor = draw, window, floor
         cores: list[OperatorEnv] = []
         for e in envs:
             c = e.unwrapped
@@ -411,6 +426,10 @@ class OperatorMix(gym.Env):
         self.given_up: dict[int, str] = {}
         """The MDPs whose episodes could not start (index: why): drawn no more. The first (the
         failed operator's) is never given up: its failure stops the run."""
+        self.outcomes: list[list[bool]] = [[] for _ in envs]
+        """Per MDP, whether each of its last ``window`` episodes succeeded (an episode that a
+        wrapper above ended, when its base gave up, counts as failed at the next reset)."""
+        self._running = False
 
     @property
     def core(self) -> OperatorEnv:
@@ -431,11 +450,19 @@ class OperatorMix(gym.Env):
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
+        if self._running:  # ended by a wrapper above (a base that gave up): a failure
+            self._record(False)
         while True:
             live = [i for i in range(len(self.envs)) if i not in self.given_up]
-            self.index = live[int(self.np_random.integers(len(live)))]
+            if self.draw == "uniform":
+                self.index = live[int(self.np_random.integers(len(live)))]
+            else:
+                w = np.array([self.weight(i) for i in live])
+                self.index = live[int(self.np_random.choice(len(live), p=w / w.sum()))]
             try:
-                return self.envs[self.index].reset(seed=int(self.np_random.integers(2**31 - 1)))
+                out = self.envs[self.index].reset(seed=int(self.np_random.integers(2**31 - 1)))
+                self._running = True
+                return out
             except RuntimeError as e:  # its prefix cannot get there (the novelty breaks it first)
                 name = self.operator_names[self.index]
                 if self.index == 0 or len(live) == 1:
@@ -445,8 +472,38 @@ class OperatorMix(gym.Env):
                     f"episodes of {name!r} cannot start ({e}); the mix draws the others", stacklevel=2
                 )
 
+    def weight(self, i: int) -> float:
+        """The draw weight of MDP ``i`` under ``draw="failures"`` (see the class docstring)."""
+        seen = self.outcomes[i]
+        if not seen:
+            return 1.0
+        return max(self.floor, 1.0 - sum(seen) / len(seen))
+
     def step(self, action):
-        return self.envs[self.index].step(action)
+        out = self.envs[self.index].step(action)
+        if out[2] or out[3]:
+            self._record(bool(out[4].get("is_success", False)))
+        return out
+
+    def _record(self, success: bool) -> None:
+        seen = self.outcomes[self.index]
+        seen.append(success)
+        del seen[: -self.window]
+        self._running = False
+
+    def state_dict(self) -> dict[str, Any]:
+        """What besides :attr:`np_random` the next draws depend on."""
+        return {
+            "outcomes": [list(o) for o in self.outcomes],
+            "given_up": {str(k): v for k, v in self.given_up.items()},
+            "index": self.index,
+            "running": self._running,
+        }
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        self.outcomes = [[bool(x) for x in o] for o in state["outcomes"]]
+        self.given_up = {int(k): v for k, v in state["given_up"].items()}
+        self.index, self._running = int(state["index"]), bool(state["running"])
 
     def observation(self):
         return self.core.observation()

@@ -226,7 +226,8 @@ def plot(root, out: str | Path) -> Path:
                     x, np.clip(mean - half, 0, 1), np.clip(mean + half, 0, 1), color=colors[agent], alpha=0.15
                 )
         ax.legend(loc="upper left", fontsize=8)
-        ax.axhline(0.8, color="grey", linestyle="--", linewidth=1)
+        for threshold in sorted({r.threshold for r in runs if r.novelty == novelty}):
+            ax.axhline(threshold, color="grey", linestyle="--", linewidth=1)  # the runs' own
         ax.set_title(novelty)
         ax.set_xlabel("training steps (×10³)")
         ax.set_ylim(-0.02, 1.02)

@@ -85,6 +85,9 @@ class ResidualConfig(SACConfig):
     the family with a parametrised executor (see the module docstring)."""
     end_on_give_up: bool = False
     """End an episode as a failure when the base executor gives up (see the module docstring)."""
+    mix: str = "uniform"
+    """With ``operators=family``: how each episode's operator is drawn, ``uniform`` or
+    ``failures`` (weighted by its recent failure rate; :class:`~surmount.envs.operator_mdp.OperatorMix`)."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -100,6 +103,10 @@ class ResidualConfig(SACConfig):
             raise UnknownNameError("shaping", self.shaping, SHAPINGS)
         if self.operators not in OPERATOR_SCOPES:
             raise UnknownNameError("operators", self.operators, OPERATOR_SCOPES)
+        from surmount.envs.operator_mdp import MIX_DRAWS
+
+        if self.mix not in MIX_DRAWS:
+            raise UnknownNameError("mix", self.mix, MIX_DRAWS)
         if self.operators == "family" and self.shaping != "none":
             raise ValidationError("operators=family takes shaping=none (a plan machine is of one operator)")
         if self.prior_steps >= self.buffer_size:
@@ -297,7 +304,8 @@ class ResidualAgent(SB3Agent):
         world = self.context.make_world()
         failed = self.context.operator.name
         return OperatorMix(
-            [self.operator_env(name, world, where=name == failed) for name in self.operator_names]
+            [self.operator_env(name, world, where=name == failed) for name in self.operator_names],
+            draw=self.config.mix,
         )
 
     def model_kwargs(self) -> dict[str, Any]:
@@ -338,13 +346,28 @@ class ResidualAgent(SB3Agent):
         if self.machine is not None:
             self.imagination.save(path / "imagination.json")
             atomic_write_json(path / "machine.json", self.machine.to_json())
+        mix = self._mix()
+        if mix is not None:
+            atomic_write_json(path / "operator_mix.json", mix.state_dict())
 
     def load(self, path: Path) -> None:
         super().load(path)
         self._base_first()
+        mix = self._mix()
+        if mix is not None and (path / "operator_mix.json").exists():
+            mix.load_state_dict(json.loads((path / "operator_mix.json").read_text()))
         if self.machine is not None:
             self.imagination.load(path / "imagination.json")
             self.machine.load_json(json.loads((path / "machine.json").read_text()), self.context.task)
+
+    def _mix(self) -> Any:
+        """The operator mix under the wrappers (``operators=family``), else None."""
+        from surmount.envs.operator_mdp import OperatorMix
+
+        env = self.env
+        while env is not None and not isinstance(env, OperatorMix):
+            env = getattr(env, "env", None)
+        return env
 
     def _base_first(self) -> None:
         """The first ``prior_steps`` steps take a zero correction (the base alone) and store it."""

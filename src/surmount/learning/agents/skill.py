@@ -390,6 +390,9 @@ class HierarchyConfig(SkillConfig):
     control_give_up: bool = True
     """The global residual's episodes end as failures when its base executor gives up (its
     ``end_on_give_up``); False: the first version. With ``control=sac`` it has no effect."""
+    control_mix: str = "uniform"
+    """How the global residual's episodes draw their operator (its ``mix``): ``uniform`` or
+    ``failures`` (where it still fails). With ``control=sac`` it has no effect."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -443,7 +446,9 @@ class HierarchyAgent(AdaptationAgent):
             if c.control == "residual":
                 from surmount.learning.agents.residual import ResidualAgent, ResidualConfig
 
-                residual = ResidualConfig(operators=c.control_operators, end_on_give_up=c.control_give_up)
+                residual = ResidualConfig(
+                    operators=c.control_operators, end_on_give_up=c.control_give_up, mix=c.control_mix
+                )
                 self.inner = ResidualAgent(residual, context)
             else:
                 from surmount.learning.agents.sb3 import SACAgent, SACConfig

@@ -1,0 +1,123 @@
+"""Where a Driving agent fails: every executor's outcome on the evaluation tasks, per operator.
+
+    python benchmarks/diag_driving_outcomes.py run RUN_DIR [--episodes 20] [--no-executor]
+    python benchmarks/diag_driving_outcomes.py oracle-parts --novelty TireRain [--episodes 20]
+
+``run``: the run's evaluation (its config, its eval seeds, with the fallback as configured) with
+its learned executor (``RUN_DIR/executor``: a run directory under ``runs/``, since ``results/``
+keeps no executors) or, with ``--no-executor``, the pre-novelty agent; prints the task success
+and, per (executor, operator name, status), how many executions ended so.
+
+``oracle-parts``: the scripted agent under the novelty with the oracle's settings on some
+operators only (pre-novelty; the oracle's goforward only; a slower approach only; the oracle's
+turns only; the whole oracle): which part of the oracle breaks the novelty.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import json
+import sys
+import tempfile
+from dataclasses import replace
+from pathlib import Path
+
+
+def _run(run: Path, episodes: int, with_executor: bool) -> None:
+    from surmount.agent import EventLog, PlanningAgent
+    from surmount.config import from_dict, load_yaml
+    from surmount.experiments.evaluator import Evaluator
+    from surmount.experiments.harness import AdaptConfig
+    from surmount.experiments.library import load_executor
+
+    cfg = from_dict(AdaptConfig, load_yaml(run / "config.yaml"))
+    ev = Evaluator(cfg.evaluation_spec())
+    extra = [load_executor(run / "executor", ev.world.task, None)] if with_executor else []
+    log = Path(tempfile.mkdtemp()) / "events.jsonl"
+    agent = PlanningAgent(
+        ev.world,
+        ev.library(*extra),
+        ev.planner,
+        novelty_patterns=ev.spec.novelty_patterns,
+        events=EventLog(log),
+    )
+    ok = sum(agent.run_episode(i, seed=ev.spec.eval_seed + i).success for i in range(episodes))
+    agent.events.close()
+    ev.close()
+    counts: collections.Counter = collections.Counter()
+    for line in log.read_text().splitlines():
+        e = json.loads(line)
+        if e["event"] == "executor":
+            counts[(e["executor"], e["operator"].split()[0].strip("("), e["status"])] += 1
+    print(f"task success {ok}/{episodes} ({'learned executor' if with_executor else 'pre-novelty agent'})")
+    for (executor, operator, status), n in sorted(counts.items()):
+        print(f"  {n:3d}  {executor:32s} on {operator:10s} {status}")
+
+
+def _oracle_parts(novelty: str, episodes: int) -> None:
+    from surmount.agent import EventLog, PlanningAgent
+    from surmount.envs.driving.executors import PRE_NOVELTY, PathPolicy, oracle_settings
+    from surmount.envs.family import family
+    from surmount.executors.base import Executor, ExecutorLibrary
+    from surmount.novelties import apply_novelties
+    from surmount.planning import make_planner
+
+    fam = family("Driving")
+    world = fam.world()
+    apply_novelties(world, novelty, seed=0)
+    oracle = oracle_settings(novelty)
+
+    def library(go, turn) -> ExecutorLibrary:
+        return ExecutorLibrary(
+            [
+                Executor("goforward/part", "goforward", PathPolicy(go), max_steps=600),
+                Executor("turnleft/part", "turnleft", PathPolicy(turn), max_steps=150),
+                Executor("turnright/part", "turnright", PathPolicy(turn), max_steps=150),
+            ]
+        )
+
+    slow = replace(PRE_NOVELTY, approach_mps=oracle.approach_mps, approach_m=oracle.approach_m)
+    parts = [
+        ("pre-novelty", PRE_NOVELTY, PRE_NOVELTY),
+        ("oracle goforward only", oracle, PRE_NOVELTY),
+        ("slower approach only", slow, PRE_NOVELTY),
+        ("oracle turns only", PRE_NOVELTY, oracle),
+        ("oracle", oracle, oracle),
+    ]
+    for name, go, turn in parts:
+        agent = PlanningAgent(world, library(go, turn), make_planner(), events=EventLog(None))
+        ok = sum(agent.run_episode(i, seed=100_000 + i).success for i in range(episodes))
+        print(f"{name:24s} {ok}/{episodes}", flush=True)
+    world.close()
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="what", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("run_dir", type=Path)
+    r.add_argument("--episodes", type=int, default=20)
+    r.add_argument("--no-executor", action="store_true")
+    o = sub.add_parser("oracle-parts")
+    o.add_argument("--novelty", default="TireRain")
+    o.add_argument("--episodes", type=int, default=20)
+    args = p.parse_args(argv)
+    if args.what == "run":
+        if not (args.run_dir / "config.yaml").exists():
+            print(f"error: {args.run_dir} has no config.yaml (expected a run directory)", file=sys.stderr)
+            return 2
+        if not args.no_executor and not (args.run_dir / "executor").exists():
+            print(
+                f"error: {args.run_dir} has no executor/ (results/ keeps none; use --no-executor)",
+                file=sys.stderr,
+            )
+            return 2
+        _run(args.run_dir, args.episodes, not args.no_executor)
+    else:
+        _oracle_parts(args.novelty, args.episodes)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
