@@ -56,6 +56,44 @@ def test_the_residual_wrapper_shows_the_base_action_and_adds_the_correction(tmp_
     np.testing.assert_allclose(agent.core.world.pos, before, atol=1e-9)
 
 
+def test_the_progress_reward_pays_the_base_executors_progress_along_its_reference(tmp_path):
+    from surmount.errors import ValidationError
+    from surmount.learning.agents.residual import ResidualAction
+
+    agent = _agent(tmp_path, {})
+    inner = agent.wrappers[-1].env  # the operator MDP under the residual wrapper
+
+    class Progressing:  # the base's policy, with a progress it reports: 0.1 more at every step
+        def __init__(self, policy):
+            self.policy, self.p = policy, 0.0
+
+        def reset(self, world, operator):
+            self.policy.reset(world, operator)
+            self.p = 0.0
+
+        def act(self, world):
+            self.p += 0.1
+            return self.policy.act(world)
+
+        def progress(self, world):
+            return self.p
+
+    def make_base(name=None):
+        base = agent.make_base(name)
+        base.policy = Progressing(base.policy)
+        return base
+
+    paid = ResidualAction(inner, make_base, 2.0, progress_reward=50.0)
+    plain = ResidualAction(inner, agent.make_base, 2.0)
+    rewards = {}
+    for name, env in (("paid", paid), ("plain", plain)):
+        env.reset(seed=4)
+        rewards[name] = env.step(np.zeros(env.action_space.shape))[1]
+    assert rewards["paid"] == pytest.approx(rewards["plain"] + 50.0 * 0.1)
+    with pytest.raises(ValidationError, match="progress_reward must be >= 0"):
+        ResidualConfig(progress_reward=-1.0)
+
+
 def test_a_family_without_a_parametrised_executor_is_refused(tmp_path):
     from dataclasses import replace
 

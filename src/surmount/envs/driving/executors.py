@@ -86,6 +86,12 @@ class PathPolicy:
         inside = np.flatnonzero(d < dst.radius_m)
         return float(self.path.s[inside[0]]) if len(inside) else self.path.length
 
+    def progress(self, world) -> float:
+        """How far along its path the car is, in [0, 1] (to the destination zone for goforward):
+        a learned correction's dense reward (``ResidualAction``)."""
+        i, _ = world.projection()
+        return float(min(1.0, self.path.s[i] / max(self.arrival_s, 1e-6)))
+
     def _speed_target(self, s_now: float) -> float:
         c = self.settings
         if self.turning or self._curve_ahead(s_now):

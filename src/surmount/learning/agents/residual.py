@@ -85,6 +85,9 @@ class ResidualConfig(SACConfig):
     the family with a parametrised executor (see the module docstring)."""
     end_on_give_up: bool = False
     """End an episode as a failure when the base executor gives up (see the module docstring)."""
+    progress_reward: float = 0.0
+    """Reward per unit of the base executor's progress along its own reference, added to every
+    step (0: none, the first version; see :class:`ResidualAction`)."""
     mix: str = "uniform"
     """With ``operators=family``: how each episode's operator is drawn, ``uniform`` or
     ``failures`` (weighted by its recent failure rate; :class:`~surmount.envs.operator_mdp.OperatorMix`)."""
@@ -93,6 +96,8 @@ class ResidualConfig(SACConfig):
         super().__post_init__()
         if self.residual_scale <= 0:
             raise ValidationError(f"residual_scale must be > 0, got {self.residual_scale}")
+        if self.progress_reward < 0:
+            raise ValidationError(f"progress_reward must be >= 0, got {self.progress_reward}")
         if self.prior_steps < 0 or not 0.0 <= self.prior_ratio <= 1.0:
             raise ValidationError(
                 f"prior_steps must be >= 0 and prior_ratio in [0, 1], got {self.prior_steps} and {self.prior_ratio}"
@@ -162,10 +167,23 @@ class ResidualAction(gym.Wrapper):
     the operator's one-hot (several operators only) and the base action.
 
     ``give_up_step`` (not None): the episode ends as a failure when the base gives up, with the
-    step reward of each remaining step of the episode added."""
+    step reward of each remaining step of the episode added.
 
-    def __init__(self, env, make_base: BaseFactory, scale: float, give_up_step: float | None = None):
+    ``progress_reward`` (> 0): each step also earns that much per unit of progress the base
+    executor reports along its own reference (its policy's ``progress(world)`` in [0, 1]: the
+    Driving controller's arc length along the operator's path), a dense term where the task
+    reward is sparse. A base without ``progress`` adds nothing."""
+
+    def __init__(
+        self,
+        env,
+        make_base: BaseFactory,
+        scale: float,
+        give_up_step: float | None = None,
+        progress_reward: float = 0.0,
+    ):
         super().__init__(env)
+        self.progress_reward = progress_reward
         self.core = env.unwrapped
         self.names: tuple[str, ...] = getattr(self.core, "operator_names", ())
         world = self.core.world
@@ -192,12 +210,21 @@ class ResidualAction(gym.Wrapper):
         self.base.reset(self.core.world, op)
         self._b = self.base(self.core.world)
         self._t = 0
+        self._progress = self._base_progress()
         return self._obs(obs), info
+
+    def _base_progress(self) -> float:
+        progress = getattr(self.base.policy, "progress", None)
+        return float(progress(self.core.world)) if progress is not None and self.progress_reward else 0.0
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(combine(self._b, action, self.scale))
         self._t += 1
         self._b = self.base(self.core.world)
+        if self.progress_reward:
+            now = self._base_progress() if not self.base.done else self._progress
+            reward += self.progress_reward * (now - self._progress)
+            self._progress = now
         if self.give_up_step is not None and self.base.done and not terminated:
             # the base gave up: a failure, which costs the rest of the episode's step rewards
             reward += self.give_up_step * max(0, self.core.max_episode_steps - self._t)
@@ -246,7 +273,9 @@ def _residual_wrap(env, agent: SB3Agent):
     step = None
     if c.end_on_give_up:
         step = agent.context.family.rewards.step if c.reward_step is None else c.reward_step
-    return ResidualAction(env, agent.make_base, c.residual_scale, give_up_step=step)
+    return ResidualAction(
+        env, agent.make_base, c.residual_scale, give_up_step=step, progress_reward=c.progress_reward
+    )
 
 
 def _shaping(env, agent: SB3Agent):

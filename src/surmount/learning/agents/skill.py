@@ -390,6 +390,9 @@ class HierarchyConfig(SkillConfig):
     control_give_up: bool = True
     """The global residual's episodes end as failures when its base executor gives up (its
     ``end_on_give_up``); False: the first version. With ``control=sac`` it has no effect."""
+    control_progress: float = 0.0
+    """The global residual's reward per unit of its base executor's progress along its path (its
+    ``progress_reward``; 0: the sparse reward alone). With ``control=sac`` it has no effect."""
     control_mix: str = "uniform"
     """How the global residual's episodes draw their operator (its ``mix``): ``uniform`` or
     ``failures`` (where it still fails). With ``control=sac`` it has no effect."""
@@ -447,7 +450,10 @@ class HierarchyAgent(AdaptationAgent):
                 from surmount.learning.agents.residual import ResidualAgent, ResidualConfig
 
                 residual = ResidualConfig(
-                    operators=c.control_operators, end_on_give_up=c.control_give_up, mix=c.control_mix
+                    operators=c.control_operators,
+                    end_on_give_up=c.control_give_up,
+                    mix=c.control_mix,
+                    progress_reward=c.control_progress,
                 )
                 self.inner = ResidualAgent(residual, context)
             else:
