@@ -173,6 +173,34 @@ def test_an_operator_mix_gives_up_an_operator_whose_episodes_cannot_start():
             failed_first.reset(seed=seed)
 
 
+def test_a_failed_operator_episode_that_cannot_start_once_lets_another_go_first():
+    from surmount.envs.operator_mdp import FIRST_START_FAILURES, OperatorMix, make_env
+
+    move = make_env("PointRooms", "move", max_episode_steps=5)
+    drop = make_env("PointRooms", "drop", world=move.unwrapped.world, max_episode_steps=5)
+    fails = {"left": 1}
+    real_reset = move.reset
+
+    def flaky_reset(**kw):  # its plan prefix fails once (a turn under TireRain), then works
+        if fails["left"]:
+            fails["left"] -= 1
+            raise RuntimeError("the plan prefix before 'move' failed 6 times")
+        return real_reset(**kw)
+
+    move.reset = flaky_reset
+    mix = OperatorMix([move, drop])
+    drawn = []
+    with pytest.warns(UserWarning, match="an episode of 'move' could not start"):
+        for seed in range(8):
+            mix.reset(seed=seed)
+            drawn.append(mix.index)
+    assert 0 in drawn and not mix.given_up  # tried again later, never given up
+    fails["left"] = FIRST_START_FAILURES  # and one that never starts stops the run
+    with pytest.raises(RuntimeError, match="failed 6 times"):
+        for seed in range(40):
+            mix.reset(seed=seed)
+
+
 def test_a_mix_drawn_by_failures_sends_the_episodes_where_the_control_still_fails():
     from surmount.envs.operator_mdp import OperatorMix, make_env
     from surmount.errors import UnknownNameError

@@ -374,6 +374,11 @@ class OperatorEnv(gym.Env):
 
 
 MIX_DRAWS = ("uniform", "failures")
+FIRST_START_FAILURES = 3
+"""Starts of the failed operator's episodes that may fail in a row (each already after the
+MDP's own retries of its plan prefix) before the mix stops the run: one that fails now and then
+(Driving's TireRain: a turn in the prefix fails under the novelty) lets another operator's
+episode go first; one that never starts is a run that cannot train."""
 
 
 class OperatorMix(gym.Env):
@@ -425,11 +430,13 @@ class OperatorMix(gym.Env):
         self.index = 0
         self.given_up: dict[int, str] = {}
         """The MDPs whose episodes could not start (index: why): drawn no more. The first (the
-        failed operator's) is never given up: its failure stops the run."""
+        failed operator's) is never given up: ``FIRST_START_FAILURES`` failed starts in a row
+        stop the run."""
         self.outcomes: list[list[bool]] = [[] for _ in envs]
         """Per MDP, whether each of its last ``window`` episodes succeeded (an episode that a
         wrapper above ended, when its base gave up, counts as failed at the next reset)."""
         self._running = False
+        self._first_failures = 0
 
     @property
     def core(self) -> OperatorEnv:
@@ -462,11 +469,22 @@ class OperatorMix(gym.Env):
             try:
                 out = self.envs[self.index].reset(seed=int(self.np_random.integers(2**31 - 1)))
                 self._running = True
+                if self.index == 0:
+                    self._first_failures = 0
                 return out
             except RuntimeError as e:  # its prefix cannot get there (the novelty breaks it first)
                 name = self.operator_names[self.index]
-                if self.index == 0 or len(live) == 1:
+                if len(live) == 1:
                     raise
+                if self.index == 0:  # never given up: another operator's episode this time
+                    self._first_failures += 1
+                    if self._first_failures >= FIRST_START_FAILURES:
+                        raise
+                    warnings.warn(
+                        f"an episode of {name!r} could not start ({e}); this one is another operator's",
+                        stacklevel=2,
+                    )
+                    continue
                 self.given_up[self.index] = str(e)
                 warnings.warn(
                     f"episodes of {name!r} cannot start ({e}); the mix draws the others", stacklevel=2
@@ -498,12 +516,14 @@ class OperatorMix(gym.Env):
             "given_up": {str(k): v for k, v in self.given_up.items()},
             "index": self.index,
             "running": self._running,
+            "first_failures": self._first_failures,
         }
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         self.outcomes = [[bool(x) for x in o] for o in state["outcomes"]]
         self.given_up = {int(k): v for k, v in state["given_up"].items()}
         self.index, self._running = int(state["index"]), bool(state["running"])
+        self._first_failures = int(state.get("first_failures", 0))
 
     def observation(self):
         return self.core.observation()
