@@ -94,6 +94,37 @@ def test_the_progress_reward_pays_the_base_executors_progress_along_its_referenc
         ResidualConfig(progress_reward=-1.0)
 
 
+def test_the_observation_smoothing_averages_what_the_policy_reads_in_training_and_deployed(tmp_path):
+    from surmount.errors import ValidationError
+    from surmount.learning.agents.residual import ResidualAction, Smoother
+
+    f = Smoother(0.75)
+    np.testing.assert_allclose(f(np.array([4.0])), [4.0])  # starts at the first reading
+    np.testing.assert_allclose(f(np.array([0.0])), [3.0])
+    f.reset()
+    np.testing.assert_allclose(f(np.array([8.0])), [8.0])
+    agent = _agent(tmp_path, {})
+    inner = agent.wrappers[-1].env
+    smooth = ResidualAction(inner, agent.make_base, 2.0, smoothing=0.5)
+
+    def raw():  # what the policy would read unsmoothed
+        return np.concatenate([agent.core.observation(), smooth._hot, smooth._b])
+
+    first, _ = smooth.reset(seed=5)
+    np.testing.assert_allclose(first, raw(), atol=1e-6)
+    second = smooth.step(np.zeros(smooth.action_space.shape))[0]
+    np.testing.assert_allclose(second, 0.5 * first + 0.5 * raw(), atol=1e-5)
+    assert not np.allclose(second, raw(), atol=1e-4)  # it moved, and the average lags
+    with pytest.raises(ValidationError, match=r"obs_smoothing must be in \[0, 1\)"):
+        ResidualConfig(obs_smoothing=1.0)
+    # the executor reads what training read: its policy smooths with the run's α
+    smoothed = ResidualAgent(
+        ResidualConfig(**SMALL, obs_smoothing=0.5), adapt_context("Mirror", tmp_path / "b")
+    )
+    smoothed.setup()
+    assert smoothed.executor("move/residual").policy.smooth.alpha == 0.5
+
+
 def test_a_family_without_a_parametrised_executor_is_refused(tmp_path):
     from dataclasses import replace
 

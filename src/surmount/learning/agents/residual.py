@@ -88,6 +88,10 @@ class ResidualConfig(SACConfig):
     progress_reward: float = 0.0
     """Reward per unit of the base executor's progress along its own reference, added to every
     step (0: none, the first version; see :class:`ResidualAction`)."""
+    obs_smoothing: float = 0.0
+    """α of an exponential moving average over what the policy reads (the MDP's observation and
+    the base action), ``f = α f + (1 − α) x``, restarted every episode, in training and in the
+    executor alike: the robot's own filter of a noisy sensor (TireRain's pose noise). 0: none."""
     mix: str = "uniform"
     """With ``operators=family``: how each episode's operator is drawn, ``uniform`` or
     ``failures`` (weighted by its recent failure rate; :class:`~surmount.envs.operator_mdp.OperatorMix`)."""
@@ -98,6 +102,8 @@ class ResidualConfig(SACConfig):
             raise ValidationError(f"residual_scale must be > 0, got {self.residual_scale}")
         if self.progress_reward < 0:
             raise ValidationError(f"progress_reward must be >= 0, got {self.progress_reward}")
+        if not 0.0 <= self.obs_smoothing < 1.0:
+            raise ValidationError(f"obs_smoothing must be in [0, 1), got {self.obs_smoothing}")
         if self.prior_steps < 0 or not 0.0 <= self.prior_ratio <= 1.0:
             raise ValidationError(
                 f"prior_steps must be >= 0 and prior_ratio in [0, 1], got {self.prior_steps} and {self.prior_ratio}"
@@ -157,6 +163,25 @@ def one_hot(names: tuple[str, ...], name: str) -> np.ndarray:
     return v
 
 
+class Smoother:
+    """An exponential moving average ``f = α f + (1 − α) x`` that starts at the episode's first
+    reading (α = 0: the reading itself)."""
+
+    def __init__(self, alpha: float = 0.0):
+        self.alpha = alpha
+        self.value: np.ndarray | None = None
+
+    def reset(self) -> None:
+        self.value = None
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        if self.alpha == 0.0:
+            return x
+        x = np.asarray(x, dtype=np.float64)
+        self.value = x if self.value is None else self.alpha * self.value + (1.0 - self.alpha) * x
+        return self.value
+
+
 def combine(base: np.ndarray, residual: np.ndarray, scale: float) -> np.ndarray:
     return np.clip(base + scale * np.asarray(residual, dtype=np.float64), -1.0, 1.0)
 
@@ -181,9 +206,11 @@ class ResidualAction(gym.Wrapper):
         scale: float,
         give_up_step: float | None = None,
         progress_reward: float = 0.0,
+        smoothing: float = 0.0,
     ):
         super().__init__(env)
         self.progress_reward = progress_reward
+        self.smooth = Smoother(smoothing)
         self.core = env.unwrapped
         self.names: tuple[str, ...] = getattr(self.core, "operator_names", ())
         world = self.core.world
@@ -201,10 +228,11 @@ class ResidualAction(gym.Wrapper):
         self.scale = scale
 
     def _obs(self, obs) -> np.ndarray:
-        return np.concatenate([obs, self._hot, self._b]).astype(np.float32)
+        return self.smooth(np.concatenate([obs, self._hot, self._b])).astype(np.float32)
 
     def reset(self, **kwargs):
         obs, info = self.env.reset(**kwargs)
+        self.smooth.reset()
         op = self.core._op
         self._hot = one_hot(self.names, op.name)
         self.base.reset(self.core.world, op)
@@ -248,12 +276,15 @@ class ResidualPolicy:
         scale: float,
         operators: tuple[str, ...] = (),
         give_up: bool = False,
+        smoothing: float = 0.0,
     ):
         self.model, self.observe, self.actions, self.scale = model, observe, actions, scale
         self.make_base, self.operators, self.give_up = make_base, operators, give_up
+        self.smooth = Smoother(smoothing)
 
     def reset(self, world, operator) -> None:
         self._operator = operator
+        self.smooth.reset()
         self._hot = one_hot(self.operators, operator.name)
         self.base = BaseAction(self.make_base, self.actions, world.action_dim, cap=self.give_up)
         self.base.reset(world, operator)
@@ -262,7 +293,8 @@ class ResidualPolicy:
         b = self.base(world)
         if self.give_up and self.base.done:
             return None
-        obs = np.concatenate([self.observe(world, self._operator, None), self._hot, b]).astype(np.float32)
+        obs = self.smooth(np.concatenate([self.observe(world, self._operator, None), self._hot, b]))
+        obs = obs.astype(np.float32)
         r, _ = self.model.predict(obs, deterministic=True)
         return self.actions.to_world(combine(b, r, self.scale))
 
@@ -274,7 +306,12 @@ def _residual_wrap(env, agent: SB3Agent):
     if c.end_on_give_up:
         step = agent.context.family.rewards.step if c.reward_step is None else c.reward_step
     return ResidualAction(
-        env, agent.make_base, c.residual_scale, give_up_step=step, progress_reward=c.progress_reward
+        env,
+        agent.make_base,
+        c.residual_scale,
+        give_up_step=step,
+        progress_reward=c.progress_reward,
+        smoothing=c.obs_smoothing,
     )
 
 
@@ -500,6 +537,7 @@ def _executor(name, model, family, operator, operators, c, make_base, initiation
             c.residual_scale,
             operators=several,
             give_up=c.end_on_give_up,
+            smoothing=c.obs_smoothing,
         ),
         max_steps=max_steps,
         initiation=initiation,

@@ -393,6 +393,9 @@ class HierarchyConfig(SkillConfig):
     control_progress: float = 0.0
     """The global residual's reward per unit of its base executor's progress along its path (its
     ``progress_reward``; 0: the sparse reward alone). With ``control=sac`` it has no effect."""
+    control_smoothing: float = 0.0
+    """α of the moving average over what the global residual reads (its ``obs_smoothing``;
+    0: none). With ``control=sac`` it has no effect."""
     control_mix: str = "uniform"
     """How the global residual's episodes draw their operator (its ``mix``): ``uniform`` or
     ``failures`` (where it still fails). With ``control=sac`` it has no effect."""
@@ -454,6 +457,7 @@ class HierarchyAgent(AdaptationAgent):
                     end_on_give_up=c.control_give_up,
                     mix=c.control_mix,
                     progress_reward=c.control_progress,
+                    obs_smoothing=c.control_smoothing,
                 )
                 self.inner = ResidualAgent(residual, context)
             else:
