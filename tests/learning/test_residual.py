@@ -125,6 +125,21 @@ def test_the_observation_smoothing_averages_what_the_policy_reads_in_training_an
     assert smoothed.executor("move/residual").policy.smooth.alpha == 0.5
 
 
+def test_the_base_action_can_be_left_out_of_what_the_policy_reads(tmp_path):
+    blind = ResidualAgent(ResidualConfig(**SMALL, observe_base=False), adapt_context("Mirror", tmp_path))
+    blind.setup()
+    wrapper = blind.wrappers[-1]
+    inner = wrapper.env.observation_space.shape[0]
+    assert wrapper.observation_space.shape == (inner,)  # one operator: no one-hot, no base action
+    obs, _ = wrapper.reset(seed=2)
+    np.testing.assert_allclose(obs, blind.core.observation(), atol=1e-6)
+    policy = blind.executor("move/residual").policy  # deployed, it reads the same
+    assert policy.observe_base is False
+    world = blind.core.world
+    policy.reset(world, blind.core._op)
+    assert policy.act(world).shape == (world.action_dim,)
+
+
 def test_a_family_without_a_parametrised_executor_is_refused(tmp_path):
     from dataclasses import replace
 

@@ -92,6 +92,9 @@ class ResidualConfig(SACConfig):
     """α of an exponential moving average over what the policy reads (the MDP's observation and
     the base action), ``f = α f + (1 − α) x``, restarted every episode, in training and in the
     executor alike: the robot's own filter of a noisy sensor (TireRain's pose noise). 0: none."""
+    observe_base: bool = True
+    """The policy reads the base executor's action (the first version); False: not (it is
+    computed from the perceived pose, and carries its noise)."""
     mix: str = "uniform"
     """With ``operators=family``: how each episode's operator is drawn, ``uniform`` or
     ``failures`` (weighted by its recent failure rate; :class:`~surmount.envs.operator_mdp.OperatorMix`)."""
@@ -207,10 +210,12 @@ class ResidualAction(gym.Wrapper):
         give_up_step: float | None = None,
         progress_reward: float = 0.0,
         smoothing: float = 0.0,
+        observe_base: bool = True,
     ):
         super().__init__(env)
         self.progress_reward = progress_reward
         self.smooth = Smoother(smoothing)
+        self.observe_base = observe_base
         self.core = env.unwrapped
         self.names: tuple[str, ...] = getattr(self.core, "operator_names", ())
         world = self.core.world
@@ -220,6 +225,7 @@ class ResidualAction(gym.Wrapper):
         if not isinstance(obs, gym.spaces.Box):
             raise ValidationError("a residual policy takes flat (Box) observations, not goal dictionaries")
         k = len(self.names) if len(self.names) > 1 else 0  # the one-hot's length
+        n = n if observe_base else 0
         self.observation_space = gym.spaces.Box(
             np.concatenate([obs.low, np.zeros(k), -np.ones(n)]).astype(np.float32),
             np.concatenate([obs.high, np.ones(k), np.ones(n)]).astype(np.float32),
@@ -228,7 +234,8 @@ class ResidualAction(gym.Wrapper):
         self.scale = scale
 
     def _obs(self, obs) -> np.ndarray:
-        return self.smooth(np.concatenate([obs, self._hot, self._b])).astype(np.float32)
+        seen = self._b if self.observe_base else ()
+        return self.smooth(np.concatenate([obs, self._hot, seen])).astype(np.float32)
 
     def reset(self, **kwargs):
         obs, info = self.env.reset(**kwargs)
@@ -277,10 +284,12 @@ class ResidualPolicy:
         operators: tuple[str, ...] = (),
         give_up: bool = False,
         smoothing: float = 0.0,
+        observe_base: bool = True,
     ):
         self.model, self.observe, self.actions, self.scale = model, observe, actions, scale
         self.make_base, self.operators, self.give_up = make_base, operators, give_up
         self.smooth = Smoother(smoothing)
+        self.observe_base = observe_base
 
     def reset(self, world, operator) -> None:
         self._operator = operator
@@ -293,7 +302,8 @@ class ResidualPolicy:
         b = self.base(world)
         if self.give_up and self.base.done:
             return None
-        obs = self.smooth(np.concatenate([self.observe(world, self._operator, None), self._hot, b]))
+        seen = b if self.observe_base else ()
+        obs = self.smooth(np.concatenate([self.observe(world, self._operator, None), self._hot, seen]))
         obs = obs.astype(np.float32)
         r, _ = self.model.predict(obs, deterministic=True)
         return self.actions.to_world(combine(b, r, self.scale))
@@ -312,6 +322,7 @@ def _residual_wrap(env, agent: SB3Agent):
         give_up_step=step,
         progress_reward=c.progress_reward,
         smoothing=c.obs_smoothing,
+        observe_base=c.observe_base,
     )
 
 
@@ -538,6 +549,7 @@ def _executor(name, model, family, operator, operators, c, make_base, initiation
             operators=several,
             give_up=c.end_on_give_up,
             smoothing=c.obs_smoothing,
+            observe_base=c.observe_base,
         ),
         max_steps=max_steps,
         initiation=initiation,

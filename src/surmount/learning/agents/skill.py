@@ -396,6 +396,9 @@ class HierarchyConfig(SkillConfig):
     control_smoothing: float = 0.0
     """α of the moving average over what the global residual reads (its ``obs_smoothing``;
     0: none). With ``control=sac`` it has no effect."""
+    control_observe_base: bool = True
+    """Whether the global residual reads its base executor's action (its ``observe_base``).
+    With ``control=sac`` it has no effect."""
     control_mix: str = "uniform"
     """How the global residual's episodes draw their operator (its ``mix``): ``uniform`` or
     ``failures`` (where it still fails). With ``control=sac`` it has no effect."""
@@ -458,6 +461,7 @@ class HierarchyAgent(AdaptationAgent):
                     mix=c.control_mix,
                     progress_reward=c.control_progress,
                     obs_smoothing=c.control_smoothing,
+                    observe_base=c.control_observe_base,
                 )
                 self.inner = ResidualAgent(residual, context)
             else:
