@@ -158,6 +158,9 @@ def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
         (["--agent", "sac", "--set", "start=nowhere"], "unknown start 'nowhere'"),
         (["--agent", "sac", "--set", "device=gpu"], "unknown device 'gpu'"),
         (["--agent", "hierarchy", "--set", "control_operators=all"], "unknown control_operators 'all'"),
+        (["--agent", "hierarchy", "--set", "control_mix=worst"], "unknown control_mix 'worst'"),
+        (["--agent", "hierarchy", "--set", "control_smoothing=1.5"], "control_smoothing in [0, 1)"),
+        (["--agent", "residual", "--set", "mix=worst"], "unknown mix 'worst'"),
         pytest.param(
             ["--agent", "sac", "--set", "device=cuda"],
             "device=cuda: this machine has no CUDA GPU",

@@ -413,6 +413,15 @@ class HierarchyConfig(SkillConfig):
             raise UnknownNameError("control_operators", self.control_operators, CONTROL_OPERATORS)
         if self.control_initiation not in CONTROL_INITIATIONS:
             raise UnknownNameError("control_initiation", self.control_initiation, CONTROL_INITIATIONS)
+        from surmount.envs.operator_mdp import MIX_DRAWS
+
+        if self.control_mix not in MIX_DRAWS:
+            raise UnknownNameError("control_mix", self.control_mix, MIX_DRAWS)
+        if self.control_progress < 0 or not 0.0 <= self.control_smoothing < 1.0:
+            raise ValidationError(
+                f"control_progress must be >= 0 and control_smoothing in [0, 1), got "
+                f"{self.control_progress} and {self.control_smoothing}"
+            )
 
 
 def given_locality(label: str | None, family: Any) -> str:
