@@ -2,6 +2,7 @@
 
     python benchmarks/diag_driving_outcomes.py run RUN_DIR [--episodes 20] [--no-executor]
     python benchmarks/diag_driving_outcomes.py oracle-parts --novelty TireRain [--episodes 20]
+    python benchmarks/diag_driving_outcomes.py offsets --novelty TireRain [--episodes 20]
 
 ``run``: the run's evaluation (its config, its eval seeds, with the fallback as configured) with
 its learned executor (``RUN_DIR/executor``: a run directory under ``runs/``, since ``results/``
@@ -11,6 +12,11 @@ and, per (executor, operator name, status), how many executions ended so.
 ``oracle-parts``: the scripted agent under the novelty with the oracle's settings on some
 operators only (pre-novelty; the oracle's goforward only; a slower approach only; the oracle's
 turns only; the whole oracle): which part of the oracle breaks the novelty.
+
+``offsets``: the pre-novelty turn controller with a fixed throttle correction ``r`` and
+Gaussian exploration noise (σ before tanh) added as the residual adds its action (×2, its
+scale): how large a correction the turns need, and whether the learner's exploration lets the
+turns it would learn from succeed.
 """
 
 from __future__ import annotations
@@ -92,6 +98,59 @@ def _oracle_parts(novelty: str, episodes: int) -> None:
     world.close()
 
 
+OFFSETS = ((0.0, 0.0), (0.0, 0.22), (-0.2, 0.0), (-0.35, 0.0), (-0.35, 0.1), (-0.35, 0.22))
+"""(throttle correction r, exploration σ before tanh); 0.22 is the residual's initial σ."""
+
+
+def _offsets(novelty: str, episodes: int) -> None:
+    import numpy as np
+
+    from surmount.agent import EventLog, PlanningAgent
+    from surmount.envs.driving.executors import PRE_NOVELTY, PathPolicy
+    from surmount.envs.family import family
+    from surmount.executors.base import Executor, ExecutorLibrary
+    from surmount.novelties import apply_novelties
+    from surmount.planning import make_planner
+
+    class Corrected(PathPolicy):
+        def __init__(self, r: float, sigma: float, rng):
+            super().__init__(PRE_NOVELTY)
+            self.r, self.sigma, self.rng = r, sigma, rng
+
+        def act(self, world):
+            a = super().act(world)
+            if a is None:
+                return None
+            noise = np.tanh(self.rng.normal(0.0, self.sigma, 2)) if self.sigma else np.zeros(2)
+            return np.clip(a + 2.0 * (noise + np.array([0.0, self.r])), -1.0, 1.0)
+
+    world = family("Driving").world()
+    apply_novelties(world, novelty, seed=0)
+    rng = np.random.default_rng(0)
+    for r, sigma in OFFSETS:
+        library = ExecutorLibrary(
+            [
+                Executor("goforward/s", "goforward", PathPolicy(PRE_NOVELTY), max_steps=600),
+                Executor("turnleft/c", "turnleft", Corrected(r, sigma, rng), max_steps=150),
+                Executor("turnright/c", "turnright", Corrected(r, sigma, rng), max_steps=150),
+            ]
+        )
+        log = Path(tempfile.mkdtemp()) / "events.jsonl"
+        agent = PlanningAgent(world, library, make_planner(), events=EventLog(log))
+        ok = sum(agent.run_episode(i, seed=100_000 + i).success for i in range(episodes))
+        agent.events.close()
+        turns: collections.Counter = collections.Counter()
+        for line in log.read_text().splitlines():
+            e = json.loads(line)
+            if e["event"] == "executor" and e["executor"].startswith("turn"):
+                turns[e["status"]] += 1
+        print(
+            f"r={r:+.2f} sigma={sigma:.2f}: tasks {ok}/{episodes}, turns {dict(sorted(turns.items()))}",
+            flush=True,
+        )
+    world.close()
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="what", required=True)
@@ -102,6 +161,9 @@ def main(argv: list[str] | None = None) -> int:
     o = sub.add_parser("oracle-parts")
     o.add_argument("--novelty", default="TireRain")
     o.add_argument("--episodes", type=int, default=20)
+    f = sub.add_parser("offsets")
+    f.add_argument("--novelty", default="TireRain")
+    f.add_argument("--episodes", type=int, default=20)
     args = p.parse_args(argv)
     if args.what == "run":
         if not (args.run_dir / "config.yaml").exists():
@@ -114,6 +176,8 @@ def main(argv: list[str] | None = None) -> int:
             )
             return 2
         _run(args.run_dir, args.episodes, not args.no_executor)
+    elif args.what == "offsets":
+        _offsets(args.novelty, args.episodes)
     else:
         _oracle_parts(args.novelty, args.episodes)
     return 0

@@ -1,4 +1,5 @@
 """Diagnostic only: TireRain without its perception noise (is the noise what stops the control?)."""
+
 from surmount.envs.driving.novelties import TireRain, _register
 
 
