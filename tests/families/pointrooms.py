@@ -415,3 +415,21 @@ def adapt_context(novelty: str, out: Path, seed: int = 0):
     world.reset(seed)
     op, _ = PlanningAgent(world, fam.make_library(), make_planner()).reach("move")
     return AdaptContext(fam, op, world.detect(), None, seed, out, make_world, world.task, novelty)
+
+
+def mirror_run(max_steps: int, agent: str = "sac", params: dict | None = None, **protocol: Any):
+    """The :class:`~surmount.experiments.harness.AdaptConfig` of a seconds-long run on Mirror
+    that does not stop at convergence (evaluations every 60 steps, 2 episodes, seed 0, unless
+    ``protocol`` says otherwise)."""
+    from surmount.experiments.harness import AdaptConfig
+
+    kw: dict[str, Any] = {"seed": 0, "eval_every": 60, "eval_episodes": 2, **protocol}
+    return AdaptConfig(
+        env=NAME,
+        novelty="Mirror",
+        agent=agent,
+        max_steps=max_steps,
+        stop_at_convergence=False,
+        agent_params=params or {},
+        **kw,
+    )

@@ -10,7 +10,7 @@ from surmount.agent import PlanningAgent
 from surmount.envs import environment_ids, family
 from surmount.novelties import apply_novelties, family_novelties
 from surmount.planning import make_planner
-from tests.families.pointrooms import register
+from tests.families.pointrooms import mirror_run, register
 
 register()
 
@@ -244,21 +244,10 @@ def test_an_extended_run_goes_on_to_the_evaluations_of_a_run_made_with_the_large
     import csv
 
     from surmount.errors import ConfigError
-    from surmount.experiments.harness import AdaptConfig, run_adaptation
+    from surmount.experiments.harness import run_adaptation
 
     def cfg(max_steps, **kw):
-        return AdaptConfig(
-            env="PointRooms",
-            novelty="Mirror",
-            agent="sac",
-            seed=0,
-            max_steps=max_steps,
-            eval_every=60,
-            eval_episodes=2,
-            stop_at_convergence=False,
-            agent_params=TINY,
-            **kw,
-        )
+        return mirror_run(max_steps, params=TINY, **kw)
 
     def rows(out):
         with open(out / "results.csv") as f:
@@ -271,7 +260,7 @@ def test_an_extended_run_goes_on_to_the_evaluations_of_a_run_made_with_the_large
     with pytest.raises(ConfigError, match="use another --out"):  # without --extend: refused as before
         run_adaptation(cfg(180), short, progress=False)
     with pytest.raises(ConfigError, match="--extend changes max_steps only; .* differs in seed"):
-        run_adaptation(replace_seed(cfg(180), 1), short, progress=False, extend=True)
+        run_adaptation(cfg(180, seed=1), short, progress=False, extend=True)
     with pytest.raises(ConfigError, match="--extend raises max_steps; .* has 120, got 60"):
         run_adaptation(cfg(60), short, progress=False, extend=True)
     assert (short / "summary.json").exists()  # nothing was lost by the refusals
@@ -284,30 +273,14 @@ def test_an_extended_run_goes_on_to_the_evaluations_of_a_run_made_with_the_large
     assert run_adaptation(cfg(180), short, progress=False, extend=True) == extended
 
 
-def replace_seed(cfg, seed):
-    import dataclasses
-
-    return dataclasses.replace(cfg, seed=seed)
-
-
 def test_a_finished_run_without_checkpoints_cannot_be_extended(tmp_path):
     import shutil
 
     from surmount.errors import ConfigError
-    from surmount.experiments.harness import AdaptConfig, run_adaptation
+    from surmount.experiments.harness import run_adaptation
 
     def cfg(max_steps):
-        return AdaptConfig(
-            env="PointRooms",
-            novelty="Mirror",
-            agent="sac",
-            seed=0,
-            max_steps=max_steps,
-            eval_every=60,
-            eval_episodes=1,
-            stop_at_convergence=False,
-            agent_params=TINY,
-        )
+        return mirror_run(max_steps, params=TINY, eval_episodes=1)
 
     out = tmp_path / "run"
     run_adaptation(cfg(60), out, progress=False)

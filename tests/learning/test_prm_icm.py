@@ -363,20 +363,11 @@ del HER_PARAMS["icm_schedule"]
 
 
 def test_prm_her_trains_and_goes_on_from_its_checkpoint_to_the_evaluations_of_a_longer_run(tmp_path):
-    from surmount.experiments.harness import AdaptConfig, run_adaptation
+    from surmount.experiments.harness import run_adaptation
+    from tests.families.pointrooms import mirror_run
 
     def cfg(max_steps):
-        return AdaptConfig(
-            env="PointRooms",
-            novelty="Mirror",
-            agent="prm_her",
-            seed=2,
-            max_steps=max_steps,
-            eval_every=100,
-            eval_episodes=2,
-            stop_at_convergence=False,
-            agent_params=HER_PARAMS,
-        )
+        return mirror_run(max_steps, "prm_her", HER_PARAMS, seed=2, eval_every=100)
 
     run_adaptation(cfg(300), tmp_path / "whole", progress=False)
     run_adaptation(cfg(200), tmp_path / "part", progress=False)
