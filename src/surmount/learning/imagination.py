@@ -41,7 +41,6 @@ from surmount.learning.grid import (
 )
 from surmount.learning.operators import Constraint, LearnerConfig, LiftedOperatorLearner
 from surmount.learning.reward_machine import (
-    GOAL_MACHINES_CAP,
     PlanMachine,
     PlanMachineConfig,
     PlanRewardMachine,
@@ -393,17 +392,7 @@ class GridPlanRewardMachine(PlanRewardMachine):
     def _value_of_key(self, row: np.ndarray) -> float:
         assert self.goals is not None
         n = self.goals.n
-        goal = self.goals.conjunction(row[n:])
-        if goal not in self._goal_machines:
-            if len(self._goal_machines) >= GOAL_MACHINES_CAP:
-                self._goal_machines.pop(next(iter(self._goal_machines)))  # the oldest
-            self._goal_machines[goal] = self._machine_for_goal(goal)
-        machine = self._goal_machines[goal]
-        state = self.goals.state(row[:n])
-        if machine is None:
-            ok = self.required.holds(state)  # type: ignore[arg-type]
-            return self.config.step_reward if ok else self.config.violation_reward
-        return machine.evaluate(state)  # type: ignore[arg-type]
+        return self._value(self.goals.state(row[:n]), self.goals.conjunction(row[n:]))
 
     def _state(self, info: Mapping[str, Any]) -> GridState:  # type: ignore[override]
         if self._step_state is not None:  # read once per step (term), used twice

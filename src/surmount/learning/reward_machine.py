@@ -292,14 +292,17 @@ class PlanRewardMachine(RewardTerm):
         return out.reshape(achieved.shape[:-1])
 
     def _relabelled(self, achieved: np.ndarray, desired: np.ndarray) -> float:
-        assert self.machine_for_goal and self.goal_state and self.goal_conjunction
-        goal = self.goal_conjunction(desired)
+        assert self.goal_state and self.goal_conjunction
+        return self._value(self.goal_state(achieved), self.goal_conjunction(desired))
+
+    def _value(self, state: Any, goal: Conjunction[Atom]) -> float:
+        """The history-free value of ``state`` under the (cached) machine of ``goal``."""
+        assert self.machine_for_goal
         if goal not in self._goal_machines:
             if len(self._goal_machines) >= GOAL_MACHINES_CAP:
                 self._goal_machines.pop(next(iter(self._goal_machines)))  # the oldest
             self._goal_machines[goal] = self.machine_for_goal(goal)
         machine = self._goal_machines[goal]
-        state = self.goal_state(achieved)
         if machine is None:
             ok = self.required.holds(state)
             return self.config.step_reward if ok else self.config.violation_reward
