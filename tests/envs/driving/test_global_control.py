@@ -104,4 +104,21 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
     first = HierarchyConfig(control_operators="failed", control_initiation="failure", control_give_up=False)
     old = HierarchyAgent(first, ctx).inner
     assert old.context.initiation == ctx.initiation and old.config == replace(ResidualConfig())
+    switches = HierarchyConfig(
+        control_mix="failures",
+        control_progress=100.0,
+        control_smoothing=0.7,
+        control_observe_base=False,
+        control_log_std=-2.3,
+    )  # each maps to its residual setting
+    assert HierarchyAgent(switches, ctx).inner.config == replace(
+        ResidualConfig(),
+        operators="family",
+        end_on_give_up=True,
+        mix="failures",
+        progress_reward=100.0,
+        obs_smoothing=0.7,
+        observe_base=False,
+        initial_log_std=-2.3,
+    )
     assert HierarchyAgent(HierarchyConfig(), replace(ctx, novelty_label="Obstacle")).locality == "local"

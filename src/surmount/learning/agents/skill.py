@@ -399,6 +399,9 @@ class HierarchyConfig(SkillConfig):
     control_observe_base: bool = True
     """Whether the global residual reads its base executor's action (its ``observe_base``).
     With ``control=sac`` it has no effect."""
+    control_log_std: float = -1.5
+    """The global residual actor's log σ at the start (its ``initial_log_std``; −1.5: σ ≈ 0.22
+    before tanh, the first version). With ``control=sac`` it has no effect."""
     control_mix: str = "uniform"
     """How the global residual's episodes draw their operator (its ``mix``): ``uniform`` or
     ``failures`` (where it still fails). With ``control=sac`` it has no effect."""
@@ -471,6 +474,7 @@ class HierarchyAgent(AdaptationAgent):
                     progress_reward=c.control_progress,
                     obs_smoothing=c.control_smoothing,
                     observe_base=c.control_observe_base,
+                    initial_log_std=c.control_log_std,
                 )
                 self.inner = ResidualAgent(residual, context)
             else:
