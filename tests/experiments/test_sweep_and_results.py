@@ -263,3 +263,46 @@ def test_a_run_that_another_live_process_runs_is_not_run_twice(tmp_path):
     assert _live_claim(pid_file) is None  # its process is gone: a resume may take the run
     pid_file.write_text(str(os.getpid()))
     assert _live_claim(pid_file) is None  # this process's own claim
+
+
+def _alive(pid: int) -> bool:
+    """Running (a zombie that nobody has reaped yet is not)."""
+    try:
+        status = Path(f"/proc/{pid}/status").read_text()
+    except FileNotFoundError:
+        return False
+    return "\nState:\tZ" not in status
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="prctl(PR_SET_PDEATHSIG) is Linux's")
+def test_the_workers_of_a_killed_sweep_stop_with_it(tmp_path):
+    """A sweep killed by SIGKILL (or SIGTERM to its own pid) left its pool workers running their
+    runs; a restarted sweep then ran the same runs beside them, both writing one directory."""
+    sweep = write(
+        tmp_path / "s.yaml",
+        "name: orphans\nenv: PointRooms\nagents: [sac]\nnovelties: [Mirror]\nseeds: [0, 1]\n"
+        "max_steps: 1000000\neval_every: 500000\neval_episodes: 1\n"
+        "agent_params: {net_arch: [16, 16], learning_starts: 50, buffer_size: 2000, batch_size: 16}\n",
+    )
+    out = tmp_path / "out"
+    env = {**os.environ, "PYTHONPATH": str(REPO), "OMP_NUM_THREADS": "1"}
+    plugin = str(REPO / "tests" / "families" / "pointrooms_plugin.py")
+    cmd = [sys.executable, "-m", "surmount.cli", "--plugin", plugin, "sweep", str(sweep), "--out", str(out)]
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    pid_files = [out / f"sac__Mirror__seed{s}" / "worker.pid" for s in (0, 1)]
+    deadline = time.time() + 300
+    while not all(f.exists() and f.read_text() for f in pid_files) and time.time() < deadline:
+        time.sleep(0.2)
+    workers = [int(f.read_text()) for f in pid_files]
+    try:
+        assert all(_alive(pid) for pid in workers)
+        proc.kill()
+        proc.wait()
+        deadline = time.time() + 30
+        while any(_alive(pid) for pid in workers) and time.time() < deadline:
+            time.sleep(0.2)
+        assert not any(_alive(pid) for pid in workers), "a worker outlived its sweep"
+    finally:  # whatever the outcome, leave nothing running
+        proc.kill()
+        for pid in filter(_alive, workers):
+            os.kill(pid, signal.SIGKILL)

@@ -9,6 +9,8 @@ single-threaded); with a Ray address each run is a Ray task, retried when its wo
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
+import signal
 import sys
 import time
 import traceback
@@ -90,8 +92,6 @@ def load_sweep(path: str | Path) -> SweepConfig:
 def _run_one(cfg_dict: dict[str, Any], out: str, plugins: tuple[PluginSpec, ...] = ()) -> dict[str, Any]:
     """Run one adaptation (in a worker process or a Ray task), after importing the plug-ins that
     register the names it uses: a worker starts without the driver's imports."""
-    import os
-
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     import_plugins(plugins)
     cfg = from_dict(AdaptConfig, cfg_dict)
@@ -109,8 +109,6 @@ def _run_one(cfg_dict: dict[str, Any], out: str, plugins: tuple[PluginSpec, ...]
 def _live_claim(pid_file: Path) -> int | None:
     """The live process, other than this one, that wrote ``pid_file`` for an unfinished run, if
     any. (Process ids are this host's: a Ray task on another node is not seen.)"""
-    import os
-
     if not pid_file.exists() or status(pid_file.parent) == "finished":
         return None
     try:
@@ -207,6 +205,22 @@ def _run_local(
     return results
 
 
+def _die_with_parent(parent: int) -> None:
+    """A pool worker's initializer: the worker gets SIGTERM when the sweep process dies. Without it
+    a sweep killed by a signal it cannot pass on (SIGTERM or SIGKILL to its own pid, not to its
+    process group) left its workers running their runs, writing into the run directories that a
+    restarted sweep then ran as well. Linux only (``prctl``); elsewhere a no-op."""
+    import ctypes
+
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent:  # the sweep died before the call
+        os.kill(os.getpid(), signal.SIGTERM)
+
+
 CRASHES_PER_RUN = 2
 """Times a run may kill its worker (alone in its pool) before the sweep reports it failed."""
 
@@ -232,7 +246,13 @@ def _run_pool(
     ctx = mp.get_context("spawn")
     broken = False
     per_child = 1 if _fresh_process_per_run(jobs) else None
-    with ProcessPoolExecutor(workers, mp_context=ctx, max_tasks_per_child=per_child) as pool:
+    with ProcessPoolExecutor(
+        workers,
+        mp_context=ctx,
+        max_tasks_per_child=per_child,
+        initializer=_die_with_parent,
+        initargs=(os.getpid(),),
+    ) as pool:
         order = [(pool.submit(_safe_run_one, job), job) for job in jobs]
         pending = dict(order)
         while pending and not broken:
