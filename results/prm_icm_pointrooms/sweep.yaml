@@ -12,6 +12,7 @@ agents:
 - icm
 - prm
 - sac_augmented
+- prm_her
 novelties:
 - Gate
 - Mirror
