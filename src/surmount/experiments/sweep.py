@@ -212,6 +212,8 @@ def _die_with_parent(parent: int) -> None:
     restarted sweep then ran as well. Linux only (``prctl``); elsewhere a no-op."""
     import ctypes
 
+    if not sys.platform.startswith("linux"):
+        return
     try:
         libc = ctypes.CDLL(None, use_errno=True)
         libc.prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
