@@ -2,7 +2,7 @@
 
     python benchmarks/diag_driving_outcomes.py run RUN_DIR [--episodes 20] [--no-executor]
     python benchmarks/diag_driving_outcomes.py oracle-parts --novelty TireRain [--episodes 20]
-    python benchmarks/diag_driving_outcomes.py offsets --novelty TireRain [--episodes 20]
+    python benchmarks/diag_driving_outcomes.py offsets --novelty TireRain [--episodes 20] [--noise pink]
 
 ``run``: the run's evaluation (its config, its eval seeds, with the fallback as configured) with
 its learned executor (``RUN_DIR/executor``: a run directory under ``runs/``, since ``results/``
@@ -16,7 +16,9 @@ turns only; the whole oracle): which part of the oracle breaks the novelty.
 ``offsets``: the pre-novelty turn controller with a fixed throttle correction ``r`` and
 Gaussian exploration noise (σ before tanh) added as the residual adds its action (×2, its
 scale): how large a correction the turns need, and whether the learner's exploration lets the
-turns it would learn from succeed.
+turns it would learn from succeed. ``--noise pink``: the noise is pink (a 1/f power spectrum over
+the turn's 150 steps, ``pink-noise-rl``'s process, the residual's ``control_noise=pink``) instead
+of white, so that it drifts slowly, as a fixed correction does, instead of changing every step.
 """
 
 from __future__ import annotations
@@ -102,7 +104,7 @@ OFFSETS = ((0.0, 0.0), (0.0, 0.22), (-0.2, 0.0), (-0.35, 0.0), (-0.35, 0.1), (-0
 """(throttle correction r, exploration σ before tanh); 0.22 is the residual's initial σ."""
 
 
-def _offsets(novelty: str, episodes: int) -> None:
+def _offsets(novelty: str, episodes: int, noise: str = "white") -> None:
     import numpy as np
 
     from surmount.agent import EventLog, PlanningAgent
@@ -116,18 +118,29 @@ def _offsets(novelty: str, episodes: int) -> None:
         def __init__(self, r: float, sigma: float, rng):
             super().__init__(PRE_NOVELTY)
             self.r, self.sigma, self.rng = r, sigma, rng
+            if noise == "pink":
+                from pink.cnrl import ColoredNoiseProcess
+
+                self.pink = ColoredNoiseProcess(beta=1.0, size=(2, 150), rng=rng)
+
+        def draw(self):
+            if noise == "pink":
+                return self.sigma * self.pink.sample()
+            return self.rng.normal(0.0, self.sigma, 2)
 
         def act(self, world):
             a = super().act(world)
             if a is None:
                 return None
-            noise = np.tanh(self.rng.normal(0.0, self.sigma, 2)) if self.sigma else np.zeros(2)
+            noise = np.tanh(self.draw()) if self.sigma else np.zeros(2)
             return np.clip(a + 2.0 * (noise + np.array([0.0, self.r])), -1.0, 1.0)
 
     world = family("Driving").world()
     apply_novelties(world, novelty, seed=0)
     rng = np.random.default_rng(0)
     for r, sigma in OFFSETS:
+        if noise != "white" and not sigma:
+            continue
         library = ExecutorLibrary(
             [
                 Executor("goforward/s", "goforward", PathPolicy(PRE_NOVELTY), max_steps=600),
@@ -145,7 +158,7 @@ def _offsets(novelty: str, episodes: int) -> None:
             if e["event"] == "executor" and e["executor"].startswith("turn"):
                 turns[e["status"]] += 1
         print(
-            f"r={r:+.2f} sigma={sigma:.2f}: tasks {ok}/{episodes}, turns {dict(sorted(turns.items()))}",
+            f"r={r:+.2f} sigma={sigma:.2f} ({noise}): tasks {ok}/{episodes}, turns {dict(sorted(turns.items()))}",
             flush=True,
         )
     world.close()
@@ -164,6 +177,7 @@ def main(argv: list[str] | None = None) -> int:
     f = sub.add_parser("offsets")
     f.add_argument("--novelty", default="TireRain")
     f.add_argument("--episodes", type=int, default=20)
+    f.add_argument("--noise", choices=("white", "pink"), default="white")
     args = p.parse_args(argv)
     if args.what == "run":
         if not (args.run_dir / "config.yaml").exists():
@@ -177,7 +191,7 @@ def main(argv: list[str] | None = None) -> int:
             return 2
         _run(args.run_dir, args.episodes, not args.no_executor)
     elif args.what == "offsets":
-        _offsets(args.novelty, args.episodes)
+        _offsets(args.novelty, args.episodes, args.noise)
     else:
         _oracle_parts(args.novelty, args.episodes)
     return 0

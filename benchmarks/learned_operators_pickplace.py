@@ -9,6 +9,11 @@ whose effects change ``locked(door)`` or ``light_off``:
 
     python benchmarks/learned_operators_pickplace.py --novelty Door --out docs/results/learned_door.pddl
     python benchmarks/learned_operators_pickplace.py --novelty Lightoff --out docs/results/learned_lightoff.pddl
+    python benchmarks/learned_operators_pickplace.py --novelty Lightoff --landmarks --out docs/results/learned_lightoff_landmarks.pddl
+
+``--landmarks``: the imagination's landmark memory (``Imagination.landmarks``, the agents'
+``imagination_landmarks``): the areas seen with the light on are remembered, and with it off the
+gripper's distances to them come from its own pose.
 """
 
 from __future__ import annotations
@@ -27,6 +32,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--episodes", type=int, default=6)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", type=Path, required=True)
+    p.add_argument(
+        "--landmarks",
+        action="store_true",
+        help="the imagination remembers the areas it saw and, blinded, recalls the gripper's distances to them",
+    )
     args = p.parse_args(argv)
 
     from surmount.agent import PlanningAgent
@@ -34,7 +44,7 @@ def main(argv: list[str] | None = None) -> int:
     from surmount.envs.pickplace.executors import scripted_library
     from surmount.envs.pickplace.world import PickPlaceWorld
     from surmount.errors import SurmountError
-    from surmount.learning.imagination import grid_state, imagination_for
+    from surmount.learning.imagination import imagination_for
     from surmount.novelties import apply_novelties
     from surmount.planning import make_planner
 
@@ -47,12 +57,12 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     library = scripted_library()
     move = world.task.ground_operator("move", "pick", "drop", "gripper")
-    im = imagination_for(fam, world, move)
+    im = imagination_for(fam, world, move, landmarks=args.landmarks)
     real_step = world.step
 
     def step(action):
         real_step(action)
-        im.observe(grid_state(world.detector, im.grid))
+        im.observe(im.sense(world.detector))
 
     world.step = step  # type: ignore[method-assign]
     detours = ("activate", "lightswitch", "drop")
@@ -62,7 +72,7 @@ def main(argv: list[str] | None = None) -> int:
         op, _ = agent.reach("move")
         if op is None:
             continue
-        im.start(grid_state(world.detector, im.grid))
+        im.start(im.sense(world.detector))
         here = op.objects[0].name
         for to in (detours[e % len(detours)], "drop"):
             if to == here:

@@ -131,6 +131,25 @@ class TableDetector:
     def blinded(self) -> bool:
         return False
 
+    def landmarks(self) -> dict[str, list[float]]:
+        """Where the static landmarks are, as the robot sees them now (none while blinded).
+
+        A robot that has seen a landmark can remember it: :meth:`recall` then gives, while it is
+        blinded, the rows it can still compute from its own body's pose. Default: no landmarks."""
+        return {}
+
+    def pose(self) -> dict[str, list[float]]:
+        """The robot's own pose as it senses it blind (proprioception). Default: none."""
+        return {}
+
+    def recall(
+        self, landmarks: Mapping[str, Sequence[float]], pose: Mapping[str, Sequence[float]] | None = None
+    ) -> dict[str, tuple[bool, float]]:
+        """``{key: (truth, value)}`` of the rows computed from the robot's pose (:meth:`pose`;
+        None: now) and ``landmarks`` (remembered positions from :meth:`landmarks`), for use while
+        blinded. Default: none."""
+        return {}
+
     def cache_key(self) -> object:
         return None
 

@@ -376,3 +376,44 @@ def test_prm_her_trains_and_goes_on_from_its_checkpoint_to_the_evaluations_of_a_
     run_adaptation(cfg(300), tmp_path / "part", progress=False, extend=True)
     assert _rows(tmp_path / "part") == _rows(tmp_path / "whole")
     assert "(:action" in (tmp_path / "whole" / "executor" / "learned_domain.pddl").read_text()
+
+
+def test_the_imagination_remembers_the_areas_it_saw_and_recalls_the_grippers_distances_blind():
+    """Light-off: the light-on operator gets its place only if the blind state before it says
+    where the gripper was. With ``landmarks`` the imagination remembers the areas it saw with the
+    light on, recalls the gripper's distances to them from its pose in the dark, and, the first
+    time the light comes on, rewrites the blind state before in hindsight."""
+    from surmount.envs.pickplace.world import PickPlaceWorld
+    from surmount.novelties import apply_novelties
+
+    world = PickPlaceWorld(seed=0)  # this module's ``world`` fixture is PointRooms'
+    apply_novelties(world, "Lightoff", seed=0)
+    world.reset(seed=3)
+    det = world.detector
+    fam = family("PickPlaceCan")
+    move = world.task.ground_operator("move", "pick", "drop", "gripper")
+    switch = world.task.atom("at_gripper", "gripper", "lightswitch")
+    blind = imagination_for(fam, world, move)  # the original: the blind reading alone
+    im = imagination_for(fam, world, move, landmarks=True)
+    cells = im.grid.to_cells
+    truth = det.compute()["at_gripper(gripper,lightswitch)"][1]  # unmasked
+    assert det.blinded() and cells(truth) < cells(10.0)
+    assert blind.sense(det).value(switch) == cells(10.0)
+    first = im.sense(det)
+    assert first.value(switch) == cells(10.0) and im.memory == {}  # nothing seen yet
+    im.start(first)
+    world.env.light_on = True  # the light comes on: the areas are seen
+    det.invalidate()
+    lit = im.sense(det)
+    assert set(im.memory) == {"pick", "drop", "activate", "lightswitch"}
+    assert im._state.value(switch) == cells(truth)  # the state before, in hindsight
+    assert lit.value(switch) == cells(truth)
+    world.env.light_on = False
+    det.invalidate()
+    dark = im.sense(det)
+    assert dark.value(switch) == cells(truth)  # recalled from the pose
+    assert dark.value(world.task.atom("at", "can", "pick")) == cells(10.0)  # the can is not
+    again = imagination_for(fam, world, move, landmarks=True)
+    again.load_json(im.to_json())  # the memory is saved with the model
+    assert again.memory == im.memory and again.sense(det) == dark
+    world.close()

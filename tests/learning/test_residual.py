@@ -125,6 +125,51 @@ def test_the_observation_smoothing_averages_what_the_policy_reads_in_training_an
     assert smoothed.executor("move/residual").policy.smooth.alpha == 0.5
 
 
+def test_the_reading_stack_shows_the_last_readings_newest_first_in_training_and_deployed(tmp_path):
+    from surmount.errors import ValidationError
+    from surmount.learning.agents.residual import Reader, ResidualAction
+
+    r = Reader(stack=3)
+    np.testing.assert_allclose(r(np.array([1.0, 2.0])), [1, 2, 1, 2, 1, 2])  # the first, repeated
+    np.testing.assert_allclose(r(np.array([3.0, 4.0])), [3, 4, 1, 2, 1, 2])
+    np.testing.assert_allclose(r(np.array([5.0, 6.0])), [5, 6, 3, 4, 1, 2])
+    np.testing.assert_allclose(r(np.array([7.0, 8.0])), [7, 8, 5, 6, 3, 4])  # the oldest drops out
+    r.reset()
+    np.testing.assert_allclose(r(np.array([0.0, 9.0])), [0, 9, 0, 9, 0, 9])
+    both = Reader(alpha=0.5, stack=2)  # the stack holds the averages
+    both(np.array([4.0]))
+    np.testing.assert_allclose(both(np.array([0.0])), [2.0, 4.0])
+    agent = _agent(tmp_path, {})
+    inner = agent.wrappers[-1].env
+    one = agent.wrappers[-1].observation_space.shape[0]
+    stacked = ResidualAction(inner, agent.make_base, 2.0, stack=3)
+    assert stacked.observation_space.shape == (3 * one,)
+    first, _ = stacked.reset(seed=5)
+    assert stacked.observation_space.contains(first)
+    np.testing.assert_allclose(first[:one], first[one : 2 * one])
+    second = stacked.step(np.zeros(stacked.action_space.shape))[0]
+    np.testing.assert_allclose(second[one : 2 * one], first[:one])  # the last reading moved back
+    assert not np.allclose(second[:one], first[:one], atol=1e-4)
+    with pytest.raises(ValidationError, match="obs_stack must be >= 1"):
+        ResidualConfig(obs_stack=0)
+    # the deployed executor reads the same stack: its model takes it, step after step
+    deep = ResidualAgent(ResidualConfig(**SMALL, obs_stack=3), adapt_context("Mirror", tmp_path / "b"))
+    deep.setup()
+    assert deep.wrappers[-1].observation_space.shape == (3 * one,)
+    policy = deep.executor("move/residual").policy
+    world = deep.core.world
+    policy.reset(world, deep.core._op)
+    for _ in range(3):
+        assert policy.act(world).shape == (world.action_dim,)
+    assert len(policy.smooth.recent) == 3
+    from surmount.executors.store import load_executor, save_executor
+
+    save_executor(deep.executor("move/residual"), tmp_path / "x")  # and so does a reloaded one
+    fam = family("PointRooms")
+    again = load_executor(tmp_path / "x", fam.world().task, fam).policy
+    assert again.smooth.stack == 3
+
+
 def test_the_base_action_can_be_left_out_of_what_the_policy_reads(tmp_path):
     blind = ResidualAgent(ResidualConfig(**SMALL, observe_base=False), adapt_context("Mirror", tmp_path))
     blind.setup()

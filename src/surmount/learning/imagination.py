@@ -55,18 +55,30 @@ def fluent_predicates(table: Any) -> frozenset[str]:
     return frozenset(r.name for r in table.rows if r.has_distance)
 
 
-def grid_state(detector: Any, config: GridConfig) -> GridState:
+def grid_state(
+    detector: Any,
+    config: GridConfig,
+    recalled: Mapping[str, tuple[bool, float]] | None = None,
+    readings: Any = None,
+) -> GridState:
     """The grid state of a :class:`~surmount.detection.TableDetector`'s current reading (§3.5).
 
     Rows of a fluent predicate give a value in cells (a row of it without a distance: 0 or 1);
-    the other rows are booleans, true or known false.
+    the other rows are booleans, true or known false. ``recalled``: readings that replace the
+    detector's for their keys (:meth:`Imagination.sense`: remembered landmarks while blinded);
+    ``readings``: an earlier reading of the detector's instead of its current one.
     """
-    readings = detector.readings()
+    from surmount.detection import MAX_DISTANCE
+
+    readings = readings if readings is not None else detector.readings()
     fluents = fluent_predicates(detector.table)
     true, false, values = [], [], {}
+    recalled = recalled or {}
     for atom, row, truth, value in zip(
         detector.atoms, detector.table.rows, readings.truth, readings.vector, strict=True
     ):
+        if row.key in recalled:
+            truth, value = recalled[row.key][0], min(float(recalled[row.key][1]), MAX_DISTANCE)
         if row.name in fluents:
             values[atom] = config.to_cells(float(value)) if row.has_distance else int(truth)
         elif truth:
@@ -191,14 +203,43 @@ class Imagination:
     """Search budget of one imagined plan, in A* expansions (reproducible; see ``grid_astar``)."""
     timeout_s: float = 30.0
     """Safety time limit of one plan (the original's Metric-FF limit)."""
+    landmarks: bool = False
+    """Remember where the detector saw its static landmarks (``TableDetector.landmarks``) and,
+    while it is blinded, read the rows it recalls from them (the gripper's distance to each area
+    of Pick&Place, from its own pose, with the light off). False: the blinded reading alone, the
+    original's (the light-on operator then has no location)."""
     history: list[tuple[GridState, GridState, int]] = field(default_factory=list)
     plans: int = 0
     """Imagined plans found so far."""
+    memory: dict[str, list[float]] = field(default_factory=dict)
+    """The landmarks seen so far (with ``landmarks``), by name."""
 
     def __post_init__(self) -> None:
         self.learner = LiftedOperatorLearner(self.signature, self.spec.generalisable, self.learner_config)
         self._state: GridState | None = None
         self._steps = 0
+        self._dark: tuple[GridState, Any, dict[str, list[float]]] | None = None
+        """The last blind reading (its state, readings and the robot's pose), for :meth:`sense`."""
+
+    def sense(self, detector: Any) -> GridState:
+        """The grid state of ``detector``'s reading now (:func:`grid_state`); with ``landmarks``,
+        what it sees of them is remembered and, while it is blinded, recalled."""
+        if not self.landmarks:
+            return grid_state(detector, self.grid)
+        if not detector.blinded():
+            seen = detector.landmarks()
+            fresh = any(k not in self.memory for k in seen)
+            self.memory.update(seen)
+            dark, self._dark = self._dark, None
+            if fresh and dark is not None and self._state == dark[0]:
+                # Hindsight: the state before this one was read blind, but the robot knew its own
+                # pose then; with the landmarks now in sight, it knows where it was among them
+                # (the light-on transition's state before: the gripper in the switch's area).
+                self._state = grid_state(detector, self.grid, detector.recall(self.memory, dark[2]), dark[1])
+            return grid_state(detector, self.grid)
+        state = grid_state(detector, self.grid, detector.recall(self.memory) if self.memory else None)
+        self._dark = (state, detector.readings(), detector.pose())
+        return state
 
     def start(self, state: GridState) -> None:
         """A new episode starts in ``state`` (no transition across a reset)."""
@@ -264,6 +305,7 @@ class Imagination:
         return {
             "transitions": [[_state_json(b), _state_json(a), n] for b, a, n in self.history],
             "plans": self.plans,
+            "landmarks": self.memory,
         }
 
     def load_json(self, data: Mapping[str, Any]) -> None:
@@ -275,6 +317,7 @@ class Imagination:
             self.history.append((before, after, int(n)))
             self.learner.observe(before, after, int(n))
         self.plans = int(data.get("plans", 0))
+        self.memory = {k: [float(x) for x in v] for k, v in (data.get("landmarks") or {}).items()}
         self._state, self._steps = None, 0
 
     def save(self, path: Path) -> None:
@@ -397,7 +440,7 @@ class GridPlanRewardMachine(PlanRewardMachine):
     def _state(self, info: Mapping[str, Any]) -> GridState:  # type: ignore[override]
         if self._step_state is not None:  # read once per step (term), used twice
             return self._step_state
-        return grid_state(self._detector(), self.imagination.grid)
+        return self.imagination.sense(self._detector())
 
     def build(self, init: Any, plan: Any) -> PlanMachine | None:
         if plan is None:
@@ -411,7 +454,7 @@ class GridPlanRewardMachine(PlanRewardMachine):
         return obs, info
 
     def term(self, obs: Any, action: Any, info: dict[str, Any]) -> float:
-        self._step_state = grid_state(self._detector(), self.imagination.grid)
+        self._step_state = self.imagination.sense(self._detector())
         try:
             self.imagination.observe(self._step_state)
             return super().term(obs, action, info)

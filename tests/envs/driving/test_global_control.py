@@ -110,6 +110,7 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         control_smoothing=0.7,
         control_observe_base=False,
         control_log_std=-2.3,
+        control_stack=3,
     )  # each maps to its residual setting
     assert HierarchyAgent(switches, ctx).inner.config == replace(
         ResidualConfig(),
@@ -120,5 +121,6 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         obs_smoothing=0.7,
         observe_base=False,
         initial_log_std=-2.3,
+        obs_stack=3,
     )
     assert HierarchyAgent(HierarchyConfig(), replace(ctx, novelty_label="Obstacle")).locality == "local"

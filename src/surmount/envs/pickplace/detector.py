@@ -9,7 +9,7 @@ the light off the detector is blinded: ``at``, ``at_gripper``, ``grasped``, ``ov
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
@@ -125,6 +125,28 @@ class PickPlaceDetector(TableDetector):
             if a.predicate.name in ("at", "at_gripper") and a.objects[0].name in there:
                 value = float(np.linalg.norm(areas[a.objects[1].name] - areas[there[a.objects[0].name]]))
             out[self.key_of[a]] = value
+        return out
+
+    def landmarks(self) -> dict[str, list[float]]:
+        """The four areas' centres, as seen with the light on (the areas do not move)."""
+        if self.blinded():
+            return {}
+        return {k: [float(x) for x in p] for k, p in self.area_positions().items()}
+
+    def pose(self) -> dict[str, list[float]]:
+        """The gripper's position, from the arm's joints (it needs no light)."""
+        return {"gripper": [float(x) for x in self.env.eef_pos]}
+
+    def recall(
+        self, landmarks: Mapping[str, Sequence[float]], pose: Mapping[str, Sequence[float]] | None = None
+    ) -> dict[str, tuple[bool, float]]:
+        """The gripper's distance to each remembered area, from its own pose (proprioception:
+        the arm's joints give it in the dark); the can's are not, since the camera finds it."""
+        eef = np.asarray((pose or self.pose())["gripper"])
+        out: dict[str, tuple[bool, float]] = {}
+        for area, centre in landmarks.items():
+            d = float(np.linalg.norm(eef - np.asarray(centre)))
+            out[f"at_gripper(gripper,{area})"] = (d < AREA_RADIUS[area], d)
         return out
 
     def area_positions(self) -> dict[str, np.ndarray]:

@@ -55,6 +55,10 @@ class PRMICMConfig(SACConfig):
     imagination_assign_jumps: bool = True
     """The learner turns a fluent's jump of more than one cell into ``(assign f v)``
     (``LearnerConfig.assign_jumps``); False: the original, which drops jumps (§6.3)."""
+    imagination_landmarks: bool = False
+    """The imagination remembers where it saw the static landmarks and, while the detector is
+    blinded, reads the gripper's distances to them from its own pose (``Imagination.landmarks``;
+    Light-off's light-on operator gets its place). False: the original's blinded reading."""
     imagination_expansions: int = 300
     """Search budget of one imagined plan (A* expansions: the same on every machine, so runs
     resume exactly; the original gave Metric-FF 30 s)."""
@@ -72,14 +76,25 @@ class PRMICMConfig(SACConfig):
 def _with_machine(env: Any, agent: Any) -> Any:
     c = agent.config
     return attach_plan_machine(
-        env, agent, c.imagination_assign_jumps, c.imagination_expansions, c.prm_monotonic
+        env,
+        agent,
+        c.imagination_assign_jumps,
+        c.imagination_expansions,
+        c.prm_monotonic,
+        landmarks=c.imagination_landmarks,
     )
 
 
 def _with_her_machine(env: Any, agent: Any) -> Any:
     c = agent.config
     return attach_plan_machine(
-        env, agent, c.imagination_assign_jumps, c.imagination_expansions, c.prm_monotonic, her=True
+        env,
+        agent,
+        c.imagination_assign_jumps,
+        c.imagination_expansions,
+        c.prm_monotonic,
+        her=True,
+        landmarks=c.imagination_landmarks,
     )
 
 
@@ -90,6 +105,7 @@ def attach_plan_machine(
     expansions: int = 300,
     monotonic: bool = True,
     her: bool = False,
+    landmarks: bool = False,
 ) -> Any:
     """Wrap ``env`` in the plan reward machine of imagined plans; the agent keeps the
     imagination and the machine as ``agent.imagination`` and ``agent.machine``. ``her``: ``env``
@@ -105,6 +121,7 @@ def attach_plan_machine(
         ctx.operator,
         learner_config=LearnerConfig(assign_jumps=assign_jumps),
         max_expanded=expansions,
+        landmarks=landmarks,
     )
     detector = core.world.detector
     goals = GoalGrid(core.encoding, detector.table, detector.atoms, agent.imagination.grid) if her else None

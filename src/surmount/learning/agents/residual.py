@@ -95,6 +95,10 @@ class ResidualConfig(SACConfig):
     observe_base: bool = True
     """The policy reads the base executor's action (the first version); False: not (it is
     computed from the perceived pose, and carries its noise)."""
+    obs_stack: int = 1
+    """The policy reads its last ``obs_stack`` readings (after the smoothing), newest first; an
+    episode starts with its first reading repeated. A stack lets the network average a noisy
+    sensor without the moving average's lag. 1: the current reading alone (the first version)."""
     mix: str = "uniform"
     """With ``operators=family``: how each episode's operator is drawn, ``uniform`` or
     ``failures`` (weighted by its recent failure rate; :class:`~surmount.envs.operator_mdp.OperatorMix`)."""
@@ -107,6 +111,8 @@ class ResidualConfig(SACConfig):
             raise ValidationError(f"progress_reward must be >= 0, got {self.progress_reward}")
         if not 0.0 <= self.obs_smoothing < 1.0:
             raise ValidationError(f"obs_smoothing must be in [0, 1), got {self.obs_smoothing}")
+        if self.obs_stack < 1:
+            raise ValidationError(f"obs_stack must be >= 1, got {self.obs_stack}")
         if self.prior_steps < 0 or not 0.0 <= self.prior_ratio <= 1.0:
             raise ValidationError(
                 f"prior_steps must be >= 0 and prior_ratio in [0, 1], got {self.prior_steps} and {self.prior_ratio}"
@@ -185,6 +191,32 @@ class Smoother:
         return self.value
 
 
+class Reader:
+    """What the policy reads of its readings: their moving average (:class:`Smoother`, α) and the
+    last ``stack`` of those, newest first, concatenated; an episode starts with its first reading
+    repeated."""
+
+    def __init__(self, alpha: float = 0.0, stack: int = 1):
+        self.smooth = Smoother(alpha)
+        self.stack = stack
+        self.recent: list[np.ndarray] = []
+
+    @property
+    def alpha(self) -> float:
+        return self.smooth.alpha
+
+    def reset(self) -> None:
+        self.smooth.reset()
+        self.recent = []
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        x = self.smooth(x)
+        if self.stack == 1:
+            return x
+        self.recent = [x, *(self.recent or [x] * (self.stack - 1))][: self.stack]
+        return np.concatenate(self.recent)
+
+
 def combine(base: np.ndarray, residual: np.ndarray, scale: float) -> np.ndarray:
     return np.clip(base + scale * np.asarray(residual, dtype=np.float64), -1.0, 1.0)
 
@@ -211,10 +243,11 @@ class ResidualAction(gym.Wrapper):
         progress_reward: float = 0.0,
         smoothing: float = 0.0,
         observe_base: bool = True,
+        stack: int = 1,
     ):
         super().__init__(env)
         self.progress_reward = progress_reward
-        self.smooth = Smoother(smoothing)
+        self.smooth = Reader(smoothing, stack)
         self.observe_base = observe_base
         self.core = env.unwrapped
         self.names: tuple[str, ...] = getattr(self.core, "operator_names", ())
@@ -227,8 +260,8 @@ class ResidualAction(gym.Wrapper):
         k = len(self.names) if len(self.names) > 1 else 0  # the one-hot's length
         n = n if observe_base else 0
         self.observation_space = gym.spaces.Box(
-            np.concatenate([obs.low, np.zeros(k), -np.ones(n)]).astype(np.float32),
-            np.concatenate([obs.high, np.ones(k), np.ones(n)]).astype(np.float32),
+            np.tile(np.concatenate([obs.low, np.zeros(k), -np.ones(n)]), stack).astype(np.float32),
+            np.tile(np.concatenate([obs.high, np.ones(k), np.ones(n)]), stack).astype(np.float32),
             dtype=np.float32,
         )
         self.scale = scale
@@ -285,10 +318,11 @@ class ResidualPolicy:
         give_up: bool = False,
         smoothing: float = 0.0,
         observe_base: bool = True,
+        stack: int = 1,
     ):
         self.model, self.observe, self.actions, self.scale = model, observe, actions, scale
         self.make_base, self.operators, self.give_up = make_base, operators, give_up
-        self.smooth = Smoother(smoothing)
+        self.smooth = Reader(smoothing, stack)
         self.observe_base = observe_base
 
     def reset(self, world, operator) -> None:
@@ -323,6 +357,7 @@ def _residual_wrap(env, agent: SB3Agent):
         progress_reward=c.progress_reward,
         smoothing=c.obs_smoothing,
         observe_base=c.observe_base,
+        stack=c.obs_stack,
     )
 
 
@@ -550,6 +585,7 @@ def _executor(name, model, family, operator, operators, c, make_base, initiation
             give_up=c.end_on_give_up,
             smoothing=c.obs_smoothing,
             observe_base=c.observe_base,
+            stack=c.obs_stack,
         ),
         max_steps=max_steps,
         initiation=initiation,

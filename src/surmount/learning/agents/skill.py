@@ -399,6 +399,9 @@ class HierarchyConfig(SkillConfig):
     control_observe_base: bool = True
     """Whether the global residual reads its base executor's action (its ``observe_base``).
     With ``control=sac`` it has no effect."""
+    control_stack: int = 1
+    """How many of its last readings the global residual reads (its ``obs_stack``; 1: the
+    current one, the first version). With ``control=sac`` it has no effect."""
     control_log_std: float = -1.5
     """The global residual actor's log σ at the start (its ``initial_log_std``; −1.5: σ ≈ 0.22
     before tanh, the first version). With ``control=sac`` it has no effect."""
@@ -474,6 +477,7 @@ class HierarchyAgent(AdaptationAgent):
                     progress_reward=c.control_progress,
                     obs_smoothing=c.control_smoothing,
                     observe_base=c.control_observe_base,
+                    obs_stack=c.control_stack,
                     initial_log_std=c.control_log_std,
                 )
                 self.inner = ResidualAgent(residual, context)
