@@ -20,8 +20,20 @@ def _reward_stack(env):
 
 
 # Pick&Place's ids; the driving ids are checked in tests/envs/driving (one MetaDrive engine per
-# process), the test family's in tests/families.
-@pytest.mark.parametrize("env_id", list(family("PickPlaceCan").gym_ids))
+# process), the test family's in tests/families. A move MDP runs the scripted pick at every reset
+# (about 7 s of checking an id): by default the move ids of no novelty and of Light-off (the
+# blinded detector) are checked, the other novelties' move ids with ``-m slow``; every novelty's
+# whole-task id is checked by default.
+SLOW_MOVE_IDS = {f"surmount/PickPlaceCan-Move-{n}-v0" for n in ("Hole", "Elevated", "Obstacle", "Door")}
+
+
+@pytest.mark.parametrize(
+    "env_id",
+    [
+        pytest.param(i, marks=pytest.mark.slow) if i in SLOW_MOVE_IDS else i
+        for i in family("PickPlaceCan").gym_ids
+    ],
+)
 def test_check_env(env_id):
     from gymnasium.utils.env_checker import check_env
     from stable_baselines3.common.env_checker import check_env as sb3_check_env
