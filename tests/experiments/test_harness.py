@@ -40,8 +40,9 @@ def test_sigkill_and_resume_gives_the_same_evaluations(tmp_path):
     script = tmp_path / "run.py"
     script.write_text(SCRIPT)
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
-    subprocess.run(
-        [sys.executable, str(script), str(tmp_path / "a")], check=True, env=env, capture_output=True
+    # the uninterrupted run "a" goes on beside the run "b" that is killed (two cores)
+    uninterrupted = subprocess.Popen(
+        [sys.executable, str(script), str(tmp_path / "a")], env=env, stdout=subprocess.DEVNULL
     )
     proc = subprocess.Popen(
         [sys.executable, str(script), str(tmp_path / "b")],
@@ -58,6 +59,7 @@ def test_sigkill_and_resume_gives_the_same_evaluations(tmp_path):
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     assert not (tmp_path / "b" / "summary.json").exists()
+    assert uninterrupted.wait(timeout=600) == 0
     subprocess.run(
         [sys.executable, str(script), str(tmp_path / "b")], check=True, env=env, capture_output=True
     )

@@ -182,7 +182,8 @@ def test_prm_icm_trains_writes_its_model_and_resumes_a_kill_exactly(tmp_path):
     script.write_text(SCRIPT)
     env = {**os.environ, "OMP_NUM_THREADS": "1", "PYTHONPATH": str(root)}
     run = [sys.executable, str(script)]
-    subprocess.run([*run, str(tmp_path / "a")], check=True, env=env, capture_output=True, cwd=root)
+    # the uninterrupted run "a" goes on beside the run "b" that is killed (two cores)
+    uninterrupted = subprocess.Popen([*run, str(tmp_path / "a")], env=env, stdout=subprocess.DEVNULL, cwd=root)
     proc = subprocess.Popen(
         [*run, str(tmp_path / "b")], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=root
     )
@@ -194,6 +195,7 @@ def test_prm_icm_trains_writes_its_model_and_resumes_a_kill_exactly(tmp_path):
     time.sleep(0.5)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
+    assert uninterrupted.wait(timeout=600) == 0
     subprocess.run([*run, str(tmp_path / "b")], check=True, env=env, capture_output=True, cwd=root)
     a, b = _rows(tmp_path / "a"), _rows(tmp_path / "b")
     assert [r["steps"] for r in a] == ["0", "120", "240", "360"] and a == b
@@ -417,3 +419,17 @@ def test_the_imagination_remembers_the_areas_it_saw_and_recalls_the_grippers_dis
     again.load_json(im.to_json())  # the memory is saved with the model
     assert again.memory == im.memory and again.sense(det) == dark
     world.close()
+
+
+def test_the_landmark_switch_reaches_the_agents_imagination(tmp_path):
+    from surmount.learning.agents.base import AGENTS
+    from tests.families.pointrooms import adapt_context
+
+    for name in ("prm", "prm_her"):
+        cls = AGENTS.get(name)
+        for on in (False, True):
+            config = cls.Config(imagination_landmarks=on, buffer_size=1000, net_arch=(16, 16))
+            agent = cls(config, adapt_context("Gate", tmp_path / f"{name}{on}"))
+            agent.setup()
+            assert agent.imagination.landmarks is on
+            agent.close()
