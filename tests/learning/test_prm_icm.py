@@ -183,7 +183,9 @@ def test_prm_icm_trains_writes_its_model_and_resumes_a_kill_exactly(tmp_path):
     env = {**os.environ, "OMP_NUM_THREADS": "1", "PYTHONPATH": str(root)}
     run = [sys.executable, str(script)]
     # the uninterrupted run "a" goes on beside the run "b" that is killed (two cores)
-    uninterrupted = subprocess.Popen([*run, str(tmp_path / "a")], env=env, stdout=subprocess.DEVNULL, cwd=root)
+    uninterrupted = subprocess.Popen(
+        [*run, str(tmp_path / "a")], env=env, stdout=subprocess.DEVNULL, cwd=root
+    )
     proc = subprocess.Popen(
         [*run, str(tmp_path / "b")], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=root
     )
