@@ -423,6 +423,8 @@ class HierarchyConfig(SkillConfig):
 
         if self.control_mix not in MIX_DRAWS:
             raise UnknownNameError("control_mix", self.control_mix, MIX_DRAWS)
+        if self.control_stack < 1:
+            raise ValidationError(f"control_stack must be >= 1, got {self.control_stack}")
         if self.control_progress < 0 or not 0.0 <= self.control_smoothing < 1.0:
             raise ValidationError(
                 f"control_progress must be >= 0 and control_smoothing in [0, 1), got "
