@@ -17,8 +17,8 @@ turns only; the whole oracle): which part of the oracle breaks the novelty.
 Gaussian exploration noise (σ before tanh) added as the residual adds its action (×2, its
 scale): how large a correction the turns need, and whether the learner's exploration lets the
 turns it would learn from succeed. ``--noise pink``: the noise is pink (a 1/f power spectrum over
-the turn's 150 steps, ``pink-noise-rl``'s process, the residual's ``control_noise=pink``) instead
-of white, so that it drifts slowly, as a fixed correction does, instead of changing every step.
+the turn's 150 steps, ``pink-noise-rl``'s process; the residual itself has no such switch)
+instead of white, so that it drifts slowly, as a fixed correction does, instead of changing every step.
 """
 
 from __future__ import annotations

@@ -36,7 +36,7 @@ def rows(run: Path) -> list[dict]:
 
 
 @pytest.mark.integration
-def test_sigkill_and_resume_gives_the_same_evaluations(tmp_path):
+def test_sigkill_and_resume_gives_the_same_evaluations(tmp_path, request):
     script = tmp_path / "run.py"
     script.write_text(SCRIPT)
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
@@ -44,6 +44,7 @@ def test_sigkill_and_resume_gives_the_same_evaluations(tmp_path):
     uninterrupted = subprocess.Popen(
         [sys.executable, str(script), str(tmp_path / "a")], env=env, stdout=subprocess.DEVNULL
     )
+    request.addfinalizer(uninterrupted.kill)  # nothing left running if the test fails early
     proc = subprocess.Popen(
         [sys.executable, str(script), str(tmp_path / "b")],
         env=env,

@@ -176,7 +176,7 @@ def _rows(run: Path) -> list[dict]:
 
 
 @pytest.mark.integration
-def test_prm_icm_trains_writes_its_model_and_resumes_a_kill_exactly(tmp_path):
+def test_prm_icm_trains_writes_its_model_and_resumes_a_kill_exactly(tmp_path, request):
     root = Path(__file__).resolve().parents[2]
     script = tmp_path / "run.py"
     script.write_text(SCRIPT)
@@ -186,6 +186,7 @@ def test_prm_icm_trains_writes_its_model_and_resumes_a_kill_exactly(tmp_path):
     uninterrupted = subprocess.Popen(
         [*run, str(tmp_path / "a")], env=env, stdout=subprocess.DEVNULL, cwd=root
     )
+    request.addfinalizer(uninterrupted.kill)  # nothing left running if the test fails early
     proc = subprocess.Popen(
         [*run, str(tmp_path / "b")], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=root
     )
