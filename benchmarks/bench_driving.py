@@ -14,8 +14,9 @@ docs/results/driving.md is rewritten from it after each):
   (seeds 2000, ...; with an obstacle, tasks whose route passes it).
 - rate, alternating rounds in one process: the agent (detector + monitor + planner + scripted
   executors) runs episodes and its actions are recorded; bare MetaDrive replays the same actions
-  from the same starts with ``env.step`` and nothing on top. The ratio is the median of the
-  per-round ratios.
+  from the same starts with ``env.step`` and nothing on top, and then with its simulator step
+  alone (``_step_simulator``, what the world's ``fast_step`` calls: ``env.step`` without its
+  reward, termination and observation). The ratios are the medians of the per-round ratios.
 """
 
 from __future__ import annotations
@@ -81,14 +82,21 @@ def part_rate(world, args) -> dict:
     from surmount.envs.driving.runs import run_episodes
     from surmount.planning import make_planner
 
-    rates: dict[str, list[float]] = {"agent_cold": [], "agent_warm": [], "bare": []}
+    rates: dict[str, list[float]] = {
+        "agent_cold": [],
+        "agent_warm": [],
+        "agent_warm_env_step": [],
+        "bare": [],
+        "bare_simulator": [],
+    }
     step = world.step
     planner = make_planner()
     for r in range(args.rounds):
         seeds = [3000 + r * args.episodes + i for i in range(args.episodes)]
         recorded: dict[int, list[np.ndarray]] = {}
-        for kind in ("agent_cold", "agent_warm"):
+        for kind in ("agent_cold", "agent_warm", "agent_warm_env_step"):
             t, n = 0.0, 0
+            world.fast_step = kind != "agent_warm_env_step"  # the world stepping with env.step
             for seed in seeds:
                 actions: list[np.ndarray] = []
                 world.step = lambda a, _acts=actions: (_acts.append(np.asarray(a)), step(a))[1]  # noqa: B023
@@ -97,6 +105,7 @@ def part_rate(world, args) -> dict:
                 recorded[seed] = actions
                 t, n = t + s.wall_s, n + s.steps
             rates[kind].append(n / t)
+        world.fast_step = True
         t, n = 0.0, 0
         for seed in seeds:
             world.reset(seed)
@@ -106,11 +115,23 @@ def part_rate(world, args) -> dict:
             t += time.perf_counter() - start
             n += len(recorded[seed])
         rates["bare"].append(n / t)
+        t, n = 0.0, 0
+        for seed in seeds:
+            world.reset(seed)
+            env = world.env
+            start = time.perf_counter()
+            for a in recorded[seed]:
+                env._step_simulator(env._preprocess_actions(a))
+            t += time.perf_counter() - start
+            n += len(recorded[seed])
+        rates["bare_simulator"].append(n / t)
         print(f"round {r}: " + ", ".join(f"{k} {v[-1]:.1f}/s" for k, v in rates.items()), flush=True)
     out: dict = {f"{k}_steps_per_s": [round(x, 1) for x in v] for k, v in rates.items()}
-    for kind in ("agent_cold", "agent_warm"):
+    for kind in ("agent_cold", "agent_warm", "agent_warm_env_step"):
         ratios = [a / b for a, b in zip(rates[kind], rates["bare"], strict=True)]
         out[f"ratio_{kind.removeprefix('agent_')}_median"] = round(statistics.median(ratios), 3)
+        ratios = [a / b for a, b in zip(rates[kind], rates["bare_simulator"], strict=True)]
+        out[f"ratio_{kind.removeprefix('agent_')}_simulator_median"] = round(statistics.median(ratios), 3)
     return {**out, "rounds": args.rounds, "episodes_per_round": args.episodes}
 
 
@@ -208,22 +229,27 @@ def render(results: dict) -> str:
             "",
             "`python benchmarks/bench_driving.py rate`: rounds in one process. Per round the agent drives",
             "new tasks (cold: each plan is new), then the same tasks again with its plan cache warm (a",
-            "long run meets the town's 72 start/goal tasks again and again); bare MetaDrive replays the",
-            "agent's recorded actions through `MetaDriveEnv.step` from the same starts.",
+            "long run meets the town's 72 start/goal tasks again and again), then again with the world",
+            "stepping through `MetaDriveEnv.step` (`fast_step=False`, the world before this change);",
+            "bare MetaDrive replays the agent's recorded actions from the same starts through",
+            "`MetaDriveEnv.step`, then through its simulator step alone (`_step_simulator`, what the world",
+            "calls: `env.step` without the reward, termination, cost and observation it computes after",
+            "the physics, none of which this domain reads).",
             "",
-            "| | steps/s per round | ÷ bare (median) |",
-            "|---|---|---|",
-            f"| agent, plans cold | {r['agent_cold_steps_per_s']} | {r['ratio_cold_median']} |",
-            f"| agent, plan cache warm | {r['agent_warm_steps_per_s']} | **{r['ratio_warm_median']}** |",
-            f"| bare MetaDrive | {r['bare_steps_per_s']} | 1 |",
+            "| | steps/s per round | ÷ bare `env.step` (median) | ÷ bare simulator step (median) |",
+            "|---|---|---|---|",
+            f"| agent, plans cold | {r['agent_cold_steps_per_s']} | {r['ratio_cold_median']} | {r.get('ratio_cold_simulator_median', '–')} |",
+            f"| agent, plan cache warm | {r['agent_warm_steps_per_s']} | **{r['ratio_warm_median']}** | {r.get('ratio_warm_simulator_median', '–')} |",
+            f"| agent, plan cache warm, world on `env.step` | {r.get('agent_warm_env_step_steps_per_s', '–')} | {r.get('ratio_warm_env_step_median', '–')} | – |",
+            f"| bare MetaDrive, `env.step` | {r['bare_steps_per_s']} | 1 | – |",
+            f"| bare MetaDrive, simulator step | {r.get('bare_simulator_steps_per_s', '–')} | – | 1 |",
             "",
-            "The goal (≥ 0.9) is not met. Grounding is cached per map (`surmount.symbolic.grounding`: the",
-            "static-consistent ground operators of a domain, its objects and static facts; it was 50 of the",
-            "60 ms of a plan on this 10-location town), so a cold plan is a few ms of search. What is left is",
-            "per step: the detector (its table's readings, the lane projection), the executor loop and the",
-            "controller, about 0.2 ms of the 1.3 ms a bare step takes here. Seeded resets teleport the car",
-            "(1 ms); the Gymnasium ids use MetaDrive's own reset (`exact_reset`, 0.1 s) so that a seeded",
-            "episode repeats exactly.",
+            "Grounding is cached per map (`surmount.symbolic.grounding`: the static-consistent ground",
+            "operators of a domain, its objects and static facts; it was 50 of the 60 ms of a plan on this",
+            "10-location town), so a cold plan is a few ms of search. What the agent adds per step is the",
+            "detector (its table's readings, the lane projection), the executor loop and the controller.",
+            "Seeded resets teleport the car (1 ms); the Gymnasium ids use MetaDrive's own reset",
+            "(`exact_reset`, 0.1 s) so that a seeded episode repeats exactly.",
         ]
     if "gallery" in results:
         lines += ["", "## Gallery", ""]

@@ -63,6 +63,11 @@ class DrivingConfig:
     """Reset MetaDrive itself at every episode (about 0.1 s) instead of teleporting the car (about
     1 ms): a teleport leaves Bullet's sub-step time accumulator behind, so a seeded episode
     repeats only to about 0.1 mm; the Gymnasium ids reset exactly."""
+    fast_step: bool = True
+    """Step MetaDrive's simulator alone (its ``_step_simulator``: the vehicle's action, the
+    physics, the scene's after-step updates) and skip what ``env.step`` computes after it, its
+    reward, termination, cost and observation, which this domain never reads (about a fifth of
+    a step). The physics is the same (``tests/envs/driving/test_world_step.py``); False: ``env.step``."""
     tasks_through_obstacles: bool = True
     """With an obstacle in the scene, draw only tasks whose route passes it (as the original
     reset at the obstacle's road, §7.4)."""
@@ -130,6 +135,7 @@ class DrivingWorld:
         self.rng = np.random.default_rng(seed)
         self._fixed: tuple[str | None, str | None, str | None] | None = None
         self.exact_reset = self.config.exact_reset
+        self.fast_step = self.config.fast_step
         self._pose_key: tuple | None = None
         self._pose: Pose | None = None
         self._projection_key: tuple | None = None
@@ -181,7 +187,11 @@ class DrivingWorld:
         a = np.clip(np.asarray(action, dtype=np.float64).reshape(-1), -1.0, 1.0)
         if a.shape != (2,):
             raise ValidationError(f"a driving action is [steer, throttle/brake], got shape {a.shape}")
-        self.env.step(a)
+        if self.fast_step:
+            env = self.env
+            env._step_simulator(env._preprocess_actions(a))
+        else:
+            self.env.step(a)
         self._steps += 1
 
     def detect(self) -> State:
