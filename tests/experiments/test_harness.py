@@ -117,6 +117,10 @@ def test_outputs_of_a_run(tmp_path, monkeypatch):
     ]
     meta = json.loads((out / "meta.json").read_text())
     assert meta["packages"]["stable-baselines3"] == "2.9.2" and "git_commit" in meta
+    from surmount.config import to_dict
+
+    assert meta["agent_config"] == to_dict(cfg.agent_config())  # every setting, defaults included
+    assert meta["agent_config"]["gamma"] == cfg.agent_config().gamma and "gamma" not in cfg.agent_params
     # a finished run is not re-run
     t = time.time()
     assert run_adaptation(cfg, out, progress=False) == summary and time.time() - t < 5

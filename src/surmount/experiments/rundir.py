@@ -1,6 +1,7 @@
 """A run directory: what one adaptation run leaves on disk, written atomically.
 
-``config.yaml`` (the resolved config), ``meta.json`` (git commit, package versions, host),
+``config.yaml`` (the resolved config), ``meta.json`` (git commit, package versions, host, and
+the agent's every setting, its defaults included),
 ``events.jsonl``, ``results.csv`` (one row per evaluation), ``tensorboard/eval``, ``checkpoints/``,
 ``executor/`` (the learned executor) and, once finished, ``summary.json``. ``surmount table`` and
 ``surmount plot`` read run directories only.
@@ -88,7 +89,11 @@ class RunDir:
         self.path.mkdir(parents=True, exist_ok=True)
         dump_yaml(config, saved)
         if not (self.path / "meta.json").exists():
-            atomic_write_json(self.path / "meta.json", run_metadata())
+            meta = run_metadata()
+            resolved = getattr(config, "agent_config", None)
+            if callable(resolved):  # every setting, defaults included: a default may change later
+                meta["agent_config"] = to_dict(resolved())
+            atomic_write_json(self.path / "meta.json", meta)
         return None
 
     def extend(self, saved: Path, config: Any) -> None:
