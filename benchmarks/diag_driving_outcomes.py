@@ -3,6 +3,7 @@
     python benchmarks/diag_driving_outcomes.py run RUN_DIR [--episodes 20] [--no-executor]
     python benchmarks/diag_driving_outcomes.py oracle-parts --novelty TireRain [--episodes 20]
     python benchmarks/diag_driving_outcomes.py offsets --novelty TireRain [--episodes 20] [--noise pink]
+    python benchmarks/diag_driving_outcomes.py setpoints --novelty TireRain [--episodes 20]
 
 ``run``: the run's evaluation (its config, its eval seeds, with the fallback as configured) with
 its learned executor (``RUN_DIR/executor``: a run directory under ``runs/``, since ``results/``
@@ -19,12 +20,18 @@ scale): how large a correction the turns need, and whether the learner's explora
 turns it would learn from succeed. ``--noise pink``: the noise is pink (a 1/f power spectrum over
 the turn's 150 steps, ``pink-noise-rl``'s process; the residual itself has no such switch)
 instead of white, so that it drifts slowly, as a fixed correction does, instead of changing every step.
+
+``setpoints``: the same in the space of the controller's parameters, as
+``ResidualConfig.correction = "parameters"`` explores it: the turn controller's five numeric
+settings are set every step to the default plus ``r`` (on ``turn_mps`` only) and white noise (σ
+before tanh, on all five), each in units of its range; r = −0.4 is a turn speed of 4 m/s.
 """
 
 from __future__ import annotations
 
 import argparse
 import collections
+import functools
 import json
 import sys
 import tempfile
@@ -104,15 +111,86 @@ OFFSETS = ((0.0, 0.0), (0.0, 0.22), (-0.2, 0.0), (-0.35, 0.0), (-0.35, 0.1), (-0
 """(throttle correction r, exploration σ before tanh); 0.22 is the residual's initial σ."""
 
 
+SETPOINT_OFFSETS = ((0.0, 0.0), (0.0, 0.22), (0.0, 0.10), (-0.4, 0.0), (-0.4, 0.10), (-0.4, 0.22))
+"""(correction r of ``turn_mps`` in units of its range, exploration σ before tanh on every
+continuous parameter); r = −0.4 takes the turn speed from 8 to 4 m/s, the oracle's."""
+
+
+def _corrected_turns(world, make_turn, episodes: int) -> tuple[int, dict[str, int]]:
+    """The agent on ``episodes`` tasks with the pre-novelty goforward and ``make_turn()`` as the
+    policy of both turns: (tasks that succeeded, the turn executors' outcomes)."""
+    from surmount.agent import EventLog, PlanningAgent
+    from surmount.envs.driving.executors import PRE_NOVELTY, PathPolicy
+    from surmount.executors.base import Executor, ExecutorLibrary
+    from surmount.planning import make_planner
+
+    library = ExecutorLibrary(
+        [
+            Executor("goforward/s", "goforward", PathPolicy(PRE_NOVELTY), max_steps=600),
+            Executor("turnleft/c", "turnleft", make_turn(), max_steps=150),
+            Executor("turnright/c", "turnright", make_turn(), max_steps=150),
+        ]
+    )
+    log = Path(tempfile.mkdtemp()) / "events.jsonl"
+    agent = PlanningAgent(world, library, make_planner(), events=EventLog(log))
+    ok = sum(agent.run_episode(i, seed=100_000 + i).success for i in range(episodes))
+    agent.events.close()
+    turns: collections.Counter = collections.Counter()
+    for line in log.read_text().splitlines():
+        e = json.loads(line)
+        if e["event"] == "executor" and e["executor"].startswith("turn"):
+            turns[e["status"]] += 1
+    return ok, dict(sorted(turns.items()))
+
+
+def _setpoints(novelty: str, episodes: int) -> None:
+    import numpy as np
+
+    from surmount.envs.driving.executors import DRIVE_PARAMETERS, PRE_NOVELTY, PathPolicy
+    from surmount.envs.family import family
+    from surmount.novelties import apply_novelties
+
+    numeric = [p for p in DRIVE_PARAMETERS if not p.choices and p.active_if is None]
+
+    class Corrected(PathPolicy):
+        def __init__(self, r: float, sigma: float, rng):
+            super().__init__(PRE_NOVELTY)
+            self.r, self.sigma, self.rng = r, sigma, rng
+
+        def act(self, world):
+            u = (
+                np.tanh(self.rng.normal(0.0, self.sigma, len(numeric)))
+                if self.sigma
+                else np.zeros(len(numeric))
+            )
+            u = np.clip(u + np.array([self.r if p.name == "turn_mps" else 0.0 for p in numeric]), -1, 1)
+            self.settings = replace(
+                PRE_NOVELTY,
+                **{
+                    p.name: float(np.clip(p.default + x * (p.high - p.low), p.low, p.high))
+                    for p, x in zip(numeric, u, strict=False)
+                },
+            )
+            return super().act(world)
+
+    world = family("Driving").world()
+    apply_novelties(world, novelty, seed=0)
+    rng = np.random.default_rng(0)
+    for r, sigma in SETPOINT_OFFSETS:
+        ok, turns = _corrected_turns(world, functools.partial(Corrected, r, sigma, rng), episodes)
+        print(
+            f"turn_mps r={r:+.2f} sigma={sigma:.2f}: tasks {ok}/{episodes}, turns {turns}",
+            flush=True,
+        )
+    world.close()
+
+
 def _offsets(novelty: str, episodes: int, noise: str = "white") -> None:
     import numpy as np
 
-    from surmount.agent import EventLog, PlanningAgent
     from surmount.envs.driving.executors import PRE_NOVELTY, PathPolicy
     from surmount.envs.family import family
-    from surmount.executors.base import Executor, ExecutorLibrary
     from surmount.novelties import apply_novelties
-    from surmount.planning import make_planner
 
     class Corrected(PathPolicy):
         def __init__(self, r: float, sigma: float, rng):
@@ -141,24 +219,9 @@ def _offsets(novelty: str, episodes: int, noise: str = "white") -> None:
     for r, sigma in OFFSETS:
         if noise != "white" and not sigma:
             continue
-        library = ExecutorLibrary(
-            [
-                Executor("goforward/s", "goforward", PathPolicy(PRE_NOVELTY), max_steps=600),
-                Executor("turnleft/c", "turnleft", Corrected(r, sigma, rng), max_steps=150),
-                Executor("turnright/c", "turnright", Corrected(r, sigma, rng), max_steps=150),
-            ]
-        )
-        log = Path(tempfile.mkdtemp()) / "events.jsonl"
-        agent = PlanningAgent(world, library, make_planner(), events=EventLog(log))
-        ok = sum(agent.run_episode(i, seed=100_000 + i).success for i in range(episodes))
-        agent.events.close()
-        turns: collections.Counter = collections.Counter()
-        for line in log.read_text().splitlines():
-            e = json.loads(line)
-            if e["event"] == "executor" and e["executor"].startswith("turn"):
-                turns[e["status"]] += 1
+        ok, turns = _corrected_turns(world, functools.partial(Corrected, r, sigma, rng), episodes)
         print(
-            f"r={r:+.2f} sigma={sigma:.2f} ({noise}): tasks {ok}/{episodes}, turns {dict(sorted(turns.items()))}",
+            f"r={r:+.2f} sigma={sigma:.2f} ({noise}): tasks {ok}/{episodes}, turns {turns}",
             flush=True,
         )
     world.close()
@@ -178,6 +241,9 @@ def main(argv: list[str] | None = None) -> int:
     f.add_argument("--novelty", default="TireRain")
     f.add_argument("--episodes", type=int, default=20)
     f.add_argument("--noise", choices=("white", "pink"), default="white")
+    sp = sub.add_parser("setpoints")
+    sp.add_argument("--novelty", default="TireRain")
+    sp.add_argument("--episodes", type=int, default=20)
     args = p.parse_args(argv)
     if args.what == "run":
         if not (args.run_dir / "config.yaml").exists():
@@ -190,6 +256,8 @@ def main(argv: list[str] | None = None) -> int:
             )
             return 2
         _run(args.run_dir, args.episodes, not args.no_executor)
+    elif args.what == "setpoints":
+        _setpoints(args.novelty, args.episodes)
     elif args.what == "offsets":
         _offsets(args.novelty, args.episodes, args.noise)
     else:

@@ -21,3 +21,4 @@ agent_params:
   control_operators: failed
   control_initiation: failure
   control_give_up: false
+  control_correction: action

@@ -22,5 +22,6 @@ agent_params:
   control_operators: failed
   control_initiation: failure
   control_give_up: false
+  control_correction: action
 agent_overrides: {}
 world: {}

@@ -17,6 +17,7 @@ novelties:
 seeds:
 - 0
 - 1
-agent_params: {}
+agent_params:
+  control_correction: action
 agent_overrides: {}
 world: {}

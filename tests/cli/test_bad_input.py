@@ -163,6 +163,16 @@ def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
         (["--agent", "hierarchy", "--set", "control_stack=0"], "control_stack must be >= 1, got 0"),
         (["--agent", "residual", "--set", "obs_stack=0"], "obs_stack must be >= 1, got 0"),
         (["--agent", "residual", "--set", "mix=worst"], "unknown mix 'worst'"),
+        (["--agent", "residual", "--set", "correction=gains"], "unknown correction 'gains'"),
+        (
+            ["--agent", "residual", "--set", "correction=parameters"],
+            "family PickPlaceCan has none (its parametrised executors: move); use correction=action",
+        ),
+        (["--agent", "hierarchy", "--set", "control_correction=gains"], "unknown control_correction 'gains'"),
+        (
+            ["--agent", "hierarchy", "--set", "locality=global", "control_correction=parameters"],
+            "needs parametrised executors whose policies have retune(params)",
+        ),
         pytest.param(
             ["--agent", "sac", "--set", "device=cuda"],
             "device=cuda: this machine has no CUDA GPU",

@@ -216,5 +216,6 @@ def test_the_hierarchy_through_the_harness_writes_its_class(tmp_path):
     run_adaptation(cfg, tmp_path / "run", progress=False)
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
     assert (summary["locality"], summary["learner"]) == ("global", "residual")
+    assert summary["correction"] == "action"  # auto: PointRooms' executor cannot be retuned
     sidecar = json.loads((tmp_path / "run" / "executor" / "agent.json").read_text())
     assert sidecar["agent"] == "hierarchy" and sidecar["learner"] == "residual"

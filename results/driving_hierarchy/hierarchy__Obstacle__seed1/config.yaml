@@ -13,6 +13,7 @@ agent_params:
   control_operators: failed
   control_initiation: failure
   control_give_up: false
+  control_correction: action
 world: {}
 prior_executors: []
 transfer: false

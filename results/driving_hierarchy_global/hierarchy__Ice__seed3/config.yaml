@@ -9,7 +9,8 @@ env: Driving
 novelty: Ice
 agent: hierarchy
 seed: 3
-agent_params: {}
+agent_params:
+  control_correction: action
 world: {}
 prior_executors: []
 transfer: false

@@ -9,7 +9,8 @@ env: Driving
 novelty: Obstacle+Mist
 agent: hierarchy
 seed: 1
-agent_params: {}
+agent_params:
+  control_correction: action
 world: {}
 prior_executors: []
 transfer: false

@@ -11,6 +11,7 @@ agent: hierarchy
 seed: 0
 agent_params:
   control_log_std: -2.3
+  control_correction: action
 world: {}
 prior_executors: []
 transfer: false

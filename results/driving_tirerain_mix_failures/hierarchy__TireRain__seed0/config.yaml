@@ -11,6 +11,7 @@ agent: hierarchy
 seed: 0
 agent_params:
   control_mix: failures
+  control_correction: action
 world: {}
 prior_executors: []
 transfer: false

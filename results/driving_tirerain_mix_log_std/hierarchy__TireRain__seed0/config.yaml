@@ -12,6 +12,7 @@ seed: 0
 agent_params:
   control_mix: failures
   control_log_std: -2.3
+  control_correction: action
 world: {}
 prior_executors: []
 transfer: false

@@ -11,6 +11,7 @@ agent: hierarchy
 seed: 1
 agent_params:
   control_observe_base: false
+  control_correction: action
 world: {}
 prior_executors: []
 transfer: false

@@ -11,6 +11,7 @@ agent: hierarchy
 seed: 1
 agent_params:
   control_progress: 100
+  control_correction: action
 world: {}
 prior_executors: []
 transfer: false

@@ -9,7 +9,8 @@ env: Driving
 novelty: TireRainQuiet
 agent: hierarchy
 seed: 0
-agent_params: {}
+agent_params:
+  control_correction: action
 world: {}
 prior_executors: []
 transfer: false

@@ -4,6 +4,7 @@ episodes that end when the base executor gives up, and an executor that serves e
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from surmount.envs import family
 from surmount.envs.driving.novelties import make_driving_novelties
@@ -101,7 +102,13 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
     now = HierarchyAgent(HierarchyConfig(), ctx).inner
     assert isinstance(now, ResidualAgent) and now.context.initiation is None
     assert now.config.operators == "family" and now.config.end_on_give_up
-    first = HierarchyConfig(control_operators="failed", control_initiation="failure", control_give_up=False)
+    assert now.config.correction == "parameters"  # auto: Driving's controller can be retuned
+    first = HierarchyConfig(
+        control_operators="failed",
+        control_initiation="failure",
+        control_give_up=False,
+        control_correction="action",
+    )
     old = HierarchyAgent(first, ctx).inner
     assert old.context.initiation == ctx.initiation and old.config == replace(ResidualConfig())
     switches = HierarchyConfig(
@@ -111,6 +118,7 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         control_observe_base=False,
         control_log_std=-2.3,
         control_stack=3,
+        control_correction="parameters",
     )  # each maps to its residual setting
     assert HierarchyAgent(switches, ctx).inner.config == replace(
         ResidualConfig(),
@@ -122,5 +130,60 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         observe_base=False,
         initial_log_std=-2.3,
         obs_stack=3,
+        correction="parameters",
     )
     assert HierarchyAgent(HierarchyConfig(), replace(ctx, novelty_label="Obstacle")).locality == "local"
+    from surmount.learning.agents.skill import _correction
+    from tests.families.pointrooms import register
+
+    register()
+    assert _correction("auto", family("PointRooms")) == "action"  # its executor has no retune
+    assert _correction("action", fam) == "action"
+
+
+def test_the_parameter_map_tunes_the_numeric_parameters_active_at_the_base():
+    from surmount.envs.driving.executors import PRE_NOVELTY
+    from surmount.learning.agents.residual import ParameterMap
+
+    spec = family("Driving").parametrised["turnleft"]
+    m = ParameterMap(spec, {}, scale=2.0)
+    assert m.names == ("cruise_mps", "approach_mps", "approach_m", "turn_mps", "speed_gain")
+    assert m(np.zeros(m.dim)) == {n: getattr(PRE_NOVELTY, n) for n in m.names}  # r = 0: the base
+    low, high = m(-np.ones(m.dim)), m(np.ones(m.dim))  # the default scale reaches the whole range
+    assert low["turn_mps"] == 2.0 and high["turn_mps"] == 12.0 and low["speed_gain"] == 0.1
+    assert m(np.array([0, 0, 0, -0.4, 0]))["turn_mps"] == 4.0  # 8 - 0.4 * (12 - 2)
+    half = ParameterMap(spec, {"turn_mps": 6.0}, scale=1.0)  # around the base's value, half as far
+    assert half(np.array([0, 0, 0, 1.0, 0]))["turn_mps"] == 11.0
+    passing = ParameterMap(spec, {"avoid_obstacles": True}, scale=2.0)  # what becomes active
+    assert {"avoid_lateral_m", "avoid_before_m", "avoid_mps"} <= set(passing.names)
+
+
+def test_a_control_that_sets_the_controllers_parameters(clean_world, tmp_path):
+    from surmount.executors.store import load_executor
+
+    agent = _agent(clean_world, tmp_path, operators="family", end_on_give_up=True, correction="parameters")
+    wrapper = agent.wrappers[-1]
+    assert wrapper.action_space.shape == (5,)  # the five parameters, not [steer, throttle]
+    obs, _ = wrapper.reset(seed=0)
+    inner = wrapper.env.observation_space.shape[0]
+    assert obs.shape == (inner + 3,)  # the one-hot; no base action
+    slow = np.array([-0.4, -0.4, 0.0, -0.4, 0.0], dtype=np.float32)  # cruise 6.8, approach and turn 4
+    for _ in range(5):
+        wrapper.step(slow)
+        assert clean_world.target_speed in (
+            pytest.approx(6.8),
+            pytest.approx(4.0),
+        )  # the controller drives so
+    # the deployed executor outputs the base's action under the parameters its model sets
+    x = agent.executor(f"{agent.context.operator.name}/global")
+    agent.save_executor(tmp_path / "executor")
+    again = load_executor(tmp_path / "executor", clean_world.task, family("Driving"))
+    assert again.policy.tune is not None and again.policy.tune.names == x.policy.tune.names
+    wrapper.reset(seed=0)  # back at the start of an operator's episode
+    op = agent.core._op
+    nominal = agent.make_base(op.name).policy
+    for policy in (x.policy, again.policy, nominal):
+        policy.reset(clean_world, op)
+    a, b, c = x.policy.act(clean_world), again.policy.act(clean_world), nominal.act(clean_world)
+    np.testing.assert_allclose(a, b, atol=1e-6)
+    np.testing.assert_allclose(a, np.clip(c, -1, 1), atol=1e-6)  # the untrained model's mean is r = 0

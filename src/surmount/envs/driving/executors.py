@@ -65,7 +65,13 @@ class PathPolicy:
     """Pure pursuit along the operator's path with a speed profile; see the module docstring."""
 
     def __init__(self, settings: DriveSettings = PRE_NOVELTY):
-        self.settings = settings
+        self.settings = self.nominal = settings
+
+    def retune(self, params) -> None:
+        """Drive from now on with ``params`` (names of :class:`DriveSettings`) over the settings it
+        was made with: a learned control that sets the controller's parameters every step
+        (``ResidualConfig.correction = "parameters"``)."""
+        self.settings = replace(self.nominal, **params)
 
     def reset(self, world, operator: GroundOperator) -> None:
         self.path = world.operator_path(operator)

@@ -34,6 +34,18 @@ parametrised executor of the operator at the best searched parameters, or its no
   ``max_episode_steps``: on Driving's ice, 420 of 500 steps of an average episode after the car
   had left the road.
 
+- ``correction = "parameters"``: the policy does not correct the base's action; every step it
+  sets the base executor's parameters (its numeric parameters active at the base, each
+  ``θ = clip(θ₀ + (residual_scale / 2) · r · (high − low), low, high)``, so that r = 0 is the
+  base and the default scale reaches the whole range), and the action is the base's under them
+  (:class:`ParameterMap`; the base's policy must have ``retune(params)``). On Driving that is the
+  scripted controller's speeds and throttle gain. The correction a turn under TireRain needs is
+  then one steady value (the turn speed 8 → 4 m/s), which exploration noise around it does not
+  spoil: with it and σ = 0.22 on every parameter the turns succeed in 20 of 20 tasks, where a
+  steady throttle correction gets 10 at best and none with that noise
+  (``benchmarks/diag_driving_outcomes.py setpoints``). ``action`` (the default) is the first
+  version. The policy then reads no base action (there is none before it has chosen).
+
 ``residual`` is also an agent of its own (base: the nominal motion); the ``unified`` agent runs it
 as its stage 3 on the best executor its search found.
 """
@@ -55,6 +67,7 @@ from surmount.learning.agents.base import register_agent
 from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent
 
 SHAPINGS = ("none", "plan")
+CORRECTIONS = ("action", "parameters")
 OPERATOR_SCOPES = ("failed", "family")
 
 
@@ -102,6 +115,9 @@ class ResidualConfig(SACConfig):
     mix: str = "uniform"
     """With ``operators=family``: how each episode's operator is drawn, ``uniform`` or
     ``failures`` (weighted by its recent failure rate; :class:`~surmount.envs.operator_mdp.OperatorMix`)."""
+    correction: str = "action"
+    """``action``: the policy corrects the base's action (the first version); ``parameters``: it
+    sets the base executor's parameters every step (see the module docstring)."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -127,6 +143,8 @@ class ResidualConfig(SACConfig):
 
         if self.mix not in MIX_DRAWS:
             raise UnknownNameError("mix", self.mix, MIX_DRAWS)
+        if self.correction not in CORRECTIONS:
+            raise UnknownNameError("correction", self.correction, CORRECTIONS)
         if self.operators == "family" and self.shaping != "none":
             raise ValidationError("operators=family takes shaping=none (a plan machine is of one operator)")
         if self.prior_steps >= self.buffer_size:
@@ -139,23 +157,105 @@ BaseFactory = Callable[[str], Any]
 """Makes a fresh base executor of an operator name (its policy is stateful: one per episode)."""
 
 
+class ParameterMap:
+    """``correction = "parameters"``: the policy's action r in [−1, 1]^k → the base executor's
+    parameters. The tuned ones are the numeric parameters active at the base (θ₀: ``base_params``
+    over the defaults), each ``θ = clip(θ₀ + (scale / 2) · r · (high − low), low, high)``."""
+
+    def __init__(self, spec: Any, base_params: dict[str, Any], scale: float):
+        values = {**spec.defaults(), **base_params}
+        self.tuned = tuple(
+            p
+            for p in spec.parameters
+            if not p.choices and (p.active_if is None or values.get(p.active_if[0]) == p.active_if[1])
+        )
+        if not self.tuned:
+            raise ValidationError(
+                f"correction=parameters: the executor of {spec.operator!r} has no numeric parameter"
+            )
+        self.names = tuple(p.name for p in self.tuned)
+        self.centre = np.array([float(values[p.name]) for p in self.tuned])
+        self.low = np.array([p.low for p in self.tuned], dtype=np.float64)
+        self.high = np.array([p.high for p in self.tuned], dtype=np.float64)
+        self.half = scale / 2.0 * (self.high - self.low)
+
+    @property
+    def dim(self) -> int:
+        return len(self.tuned)
+
+    def __call__(self, r: np.ndarray) -> dict[str, float]:
+        x = np.clip(self.centre + self.half * np.asarray(r, dtype=np.float64), self.low, self.high)
+        return dict(zip(self.names, map(float, x), strict=True))
+
+
+def parameter_map(
+    family: Any, operators: tuple[str, ...], base_params: dict[str, Any], scale: float
+) -> ParameterMap:
+    """The :class:`ParameterMap` of ``operators[0]``'s parametrised executor; every operator served
+    must tune the same parameters (one policy outputs them)."""
+    maps = [ParameterMap(family.parametrised[o], base_params, scale) for o in operators]
+    for o, m in zip(operators[1:], maps[1:], strict=True):
+        if m.names != maps[0].names:
+            raise ValidationError(
+                f"correction=parameters: {o!r} tunes {', '.join(m.names)}, {operators[0]!r} "
+                f"{', '.join(maps[0].names)}; one control serves operators with the same parameters"
+            )
+    return maps[0]
+
+
+def retunable(family: Any) -> bool:
+    """Whether every parametrised executor of ``family`` can be retuned every step (its policy
+    has ``retune``), and there is one."""
+    ops = sorted(family.parametrised)
+    return bool(ops) and all(
+        hasattr(family.parametrised[o].make(f"{o}/check", {}).policy, "retune") for o in ops
+    )
+
+
+def require_retune(family: Any) -> None:
+    """Refuse ``correction=parameters`` on a family whose parametrised executors cannot be
+    retuned every step (see :func:`retunable`)."""
+    ops = sorted(family.parametrised)
+    if not retunable(family):
+        raise ValidationError(
+            f"correction=parameters needs parametrised executors whose policies have retune(params); "
+            f"family {family.name} has none (its parametrised executors: {', '.join(ops) or 'none'}); "
+            f"use correction=action"
+        )
+
+
 class BaseAction:
     """The base executor's next action in the policy's action space (zeros once it gives up).
 
     ``done`` says the base has given up: its policy returned None, or (``cap``) it has run its
-    executor's ``max_steps``."""
+    executor's ``max_steps``. ``tune`` (a :class:`ParameterMap`): each call takes the policy's
+    action and retunes the base with it first."""
 
-    def __init__(self, make_base: BaseFactory, actions: ActionMap, world_dim: int, cap: bool = False):
+    def __init__(
+        self,
+        make_base: BaseFactory,
+        actions: ActionMap,
+        world_dim: int,
+        cap: bool = False,
+        tune: ParameterMap | None = None,
+    ):
         self.make_base, self.actions, self.world_dim, self.cap = make_base, actions, world_dim, cap
+        self.tune = tune
 
     def reset(self, world, operator) -> None:
         base = self.make_base(operator.name)
         self.policy, self.max_steps = base.policy, base.max_steps
+        if self.tune is not None and not hasattr(self.policy, "retune"):
+            raise ValidationError(
+                f"correction=parameters: the executor of {operator.name!r} has no retune(params)"
+            )
         self.policy.reset(world, operator)
         self.done = False
         self.t = 0
 
-    def __call__(self, world) -> np.ndarray:
+    def __call__(self, world, r: np.ndarray | None = None) -> np.ndarray:
+        if r is not None and self.tune is not None and not self.done:
+            self.policy.retune(self.tune(r))
         a = None if self.done or (self.cap and self.t >= self.max_steps) else self.policy.act(world)
         self.t += 1
         if not isinstance(a, np.ndarray):  # gave up (None) or handed over to an option: hold
@@ -232,7 +332,12 @@ class ResidualAction(gym.Wrapper):
     ``progress_reward`` (> 0): each step also earns that much per unit of progress the base
     executor reports along its own reference (its policy's ``progress(world)`` in [0, 1]: the
     Driving controller's arc length along the operator's path), a dense term where the task
-    reward is sparse. A base without ``progress`` adds nothing."""
+    reward is sparse. A base without ``progress`` adds nothing.
+
+    ``tune`` (a :class:`ParameterMap`, ``correction = "parameters"``): the learner's action sets the
+    base's parameters instead, and the world takes the base's action under them; the policy reads
+    no base action. A base that gives up before its action ends the episode in that step, and the
+    world does not move."""
 
     def __init__(
         self,
@@ -244,21 +349,27 @@ class ResidualAction(gym.Wrapper):
         smoothing: float = 0.0,
         observe_base: bool = True,
         stack: int = 1,
+        tune: ParameterMap | None = None,
     ):
         super().__init__(env)
         self.progress_reward = progress_reward
         self.smooth = Reader(smoothing, stack)
-        self.observe_base = observe_base
+        self.tune = tune
+        self.observe_base = observe_base and tune is None
         self.core = env.unwrapped
         self.names: tuple[str, ...] = getattr(self.core, "operator_names", ())
         world = self.core.world
-        self.base = BaseAction(make_base, self.core.actions, world.action_dim, cap=give_up_step is not None)
+        self.base = BaseAction(
+            make_base, self.core.actions, world.action_dim, cap=give_up_step is not None, tune=tune
+        )
         self.give_up_step = give_up_step
         obs, n = env.observation_space, env.action_space.shape[0]
+        if tune is not None:
+            self.action_space = gym.spaces.Box(-1.0, 1.0, (tune.dim,), dtype=np.float32)
         if not isinstance(obs, gym.spaces.Box):
             raise ValidationError("a residual policy takes flat (Box) observations, not goal dictionaries")
         k = len(self.names) if len(self.names) > 1 else 0  # the one-hot's length
-        n = n if observe_base else 0
+        n = n if self.observe_base else 0
         self.observation_space = gym.spaces.Box(
             np.tile(np.concatenate([obs.low, np.zeros(k), -np.ones(n)]), stack).astype(np.float32),
             np.tile(np.concatenate([obs.high, np.ones(k), np.ones(n)]), stack).astype(np.float32),
@@ -276,19 +387,29 @@ class ResidualAction(gym.Wrapper):
         op = self.core._op
         self._hot = one_hot(self.names, op.name)
         self.base.reset(self.core.world, op)
-        self._b = self.base(self.core.world)
+        self._b = self.base(self.core.world) if self.tune is None else np.zeros(0)
         self._t = 0
         self._progress = self._base_progress()
-        return self._obs(obs), info
+        self._last = self._obs(obs)
+        return self._last, info
 
     def _base_progress(self) -> float:
         progress = getattr(self.base.policy, "progress", None)
         return float(progress(self.core.world)) if progress is not None and self.progress_reward else 0.0
 
     def step(self, action):
-        obs, reward, terminated, truncated, info = self.env.step(combine(self._b, action, self.scale))
+        if self.tune is not None:
+            a = self.base(self.core.world, action)
+            if self.give_up_step is not None and self.base.done:  # gave up before acting
+                reward = self.give_up_step * max(1, self.core.max_episode_steps - self._t)
+                self._t += 1
+                return self._last, reward, True, False, {"is_success": False, "gave_up": True}
+        else:
+            a = combine(self._b, action, self.scale)
+        obs, reward, terminated, truncated, info = self.env.step(a)
         self._t += 1
-        self._b = self.base(self.core.world)
+        if self.tune is None:
+            self._b = self.base(self.core.world)
         if self.progress_reward:
             now = self._base_progress() if not self.base.done else self._progress
             reward += self.progress_reward * (now - self._progress)
@@ -298,7 +419,8 @@ class ResidualAction(gym.Wrapper):
             reward += self.give_up_step * max(0, self.core.max_episode_steps - self._t)
             terminated, truncated = True, False
             info = {**info, "gave_up": True}
-        return self._obs(obs), reward, terminated, truncated, info
+        self._last = self._obs(obs)
+        return self._last, reward, terminated, truncated, info
 
 
 class ResidualPolicy:
@@ -319,20 +441,29 @@ class ResidualPolicy:
         smoothing: float = 0.0,
         observe_base: bool = True,
         stack: int = 1,
+        tune: ParameterMap | None = None,
     ):
         self.model, self.observe, self.actions, self.scale = model, observe, actions, scale
         self.make_base, self.operators, self.give_up = make_base, operators, give_up
         self.smooth = Reader(smoothing, stack)
-        self.observe_base = observe_base
+        self.tune = tune
+        self.observe_base = observe_base and tune is None
 
     def reset(self, world, operator) -> None:
         self._operator = operator
         self.smooth.reset()
         self._hot = one_hot(self.operators, operator.name)
-        self.base = BaseAction(self.make_base, self.actions, world.action_dim, cap=self.give_up)
+        self.base = BaseAction(
+            self.make_base, self.actions, world.action_dim, cap=self.give_up, tune=self.tune
+        )
         self.base.reset(world, operator)
 
     def act(self, world):
+        if self.tune is not None:
+            obs = self.smooth(np.concatenate([self.observe(world, self._operator, None), self._hot]))
+            r, _ = self.model.predict(obs.astype(np.float32), deterministic=True)
+            b = self.base(world, r)
+            return None if self.give_up and self.base.done else self.actions.to_world(b)
         b = self.base(world)
         if self.give_up and self.base.done:
             return None
@@ -358,6 +489,7 @@ def _residual_wrap(env, agent: SB3Agent):
         smoothing=c.obs_smoothing,
         observe_base=c.observe_base,
         stack=c.obs_stack,
+        tune=agent.parameter_map(),
     )
 
 
@@ -391,6 +523,19 @@ class ResidualAgent(SB3Agent):
                 f"family {ctx.family.name} has them for: {', '.join(sorted(ctx.family.parametrised)) or 'none'}"
             )
         return spec
+
+    def parameter_map(self) -> ParameterMap | None:
+        """What the policy's action sets with ``correction = "parameters"`` (else None)."""
+        if self.config.correction != "parameters":
+            return None
+        return parameter_map(
+            self.context.family, self.operator_names, self.base_params, self.config.residual_scale
+        )
+
+    @classmethod
+    def check(cls, config: Any, family: Any, novelty: str) -> None:
+        if config.correction == "parameters":
+            require_retune(family)
 
     def make_base(self, operator: str | None = None):
         """A fresh base executor of ``operator`` (default: the failed one) at :attr:`base_params`."""
@@ -510,6 +655,7 @@ class ResidualAgent(SB3Agent):
             ctx.initiation,
             ctx.novelty_pattern,
             self.describe_executor(),
+            self.parameter_map(),
         )
 
     def describe_executor(self) -> dict[str, Any]:
@@ -536,18 +682,26 @@ class ResidualAgent(SB3Agent):
 
             policy_cls = CrossQPolicy
         model = policy_cls.load(str(Path(path) / "policy.pth"), device="cpu")
-        make_base = base_factory(family, op.name, meta.get("base_params") or {})
+        base_params = meta.get("base_params") or {}
+        make_base = base_factory(family, op.name, base_params)
+        operators = tuple(meta.get("operators") or (op.name,))
+        tune = (
+            parameter_map(family, operators, base_params, c.residual_scale)
+            if c.correction == "parameters"
+            else None
+        )
         return _executor(
             name or f"{op.name}/residual/{meta['novelty']}",
             model,
             family,
             op.name,
-            tuple(meta.get("operators") or (op.name,)),
+            operators,
             c,
             make_base,
             initiation_from_literals(meta.get("initiation"), task),
             frozenset((meta.get("novelty") or "").split("+")) - {""},
             meta,
+            tune,
         )
 
 
@@ -563,7 +717,9 @@ def base_factory(family: Any, default: str, params: dict[str, Any]) -> Callable[
     return make
 
 
-def _executor(name, model, family, operator, operators, c, make_base, initiation, novelty_pattern, meta):
+def _executor(
+    name, model, family, operator, operators, c, make_base, initiation, novelty_pattern, meta, tune=None
+):
     """The residual executor of ``operator`` (and of ``operators[1:]`` when it serves several)."""
     from surmount.executors import Executor
 
@@ -586,6 +742,7 @@ def _executor(name, model, family, operator, operators, c, make_base, initiation
             smoothing=c.obs_smoothing,
             observe_base=c.observe_base,
             stack=c.obs_stack,
+            tune=tune,
         ),
         max_steps=max_steps,
         initiation=initiation,

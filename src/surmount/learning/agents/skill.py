@@ -369,6 +369,7 @@ LOCALITIES = ("label", "local", "global")
 CONTROLS = ("residual", "sac")
 CONTROL_OPERATORS = ("family", "failed")
 CONTROL_INITIATIONS = ("everywhere", "failure")
+CONTROL_CORRECTIONS = ("auto", "action", "parameters")
 
 
 @dataclass(frozen=True)
@@ -408,6 +409,12 @@ class HierarchyConfig(SkillConfig):
     control_mix: str = "uniform"
     """How the global residual's episodes draw their operator (its ``mix``): ``uniform`` or
     ``failures`` (where it still fails). With ``control=sac`` it has no effect."""
+    control_correction: str = "auto"
+    """What the global residual's policy outputs (its ``correction``): ``action``, a correction
+    of the pre-novelty executor's action (the first version: a control over primitive actions);
+    ``parameters``, the pre-novelty executor's parameters every step; ``auto``, ``parameters``
+    where the family's parametrised executors can be retuned every step (Driving's controller)
+    and ``action`` elsewhere. With ``control=sac`` it has no effect."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -423,6 +430,8 @@ class HierarchyConfig(SkillConfig):
 
         if self.control_mix not in MIX_DRAWS:
             raise UnknownNameError("control_mix", self.control_mix, MIX_DRAWS)
+        if self.control_correction not in CONTROL_CORRECTIONS:
+            raise UnknownNameError("control_correction", self.control_correction, CONTROL_CORRECTIONS)
         if self.control_stack < 1:
             raise ValidationError(f"control_stack must be >= 1, got {self.control_stack}")
         if self.control_progress < 0 or not 0.0 <= self.control_smoothing < 1.0:
@@ -442,6 +451,15 @@ def given_locality(label: str | None, family: Any) -> str:
         )
     classes = parse_novelty_spec(label, family.name)
     return "local" if len(classes) == 1 and classes[0].local else "global"
+
+
+def _correction(setting: str, family: Any) -> str:
+    """The global residual's ``correction`` for the hierarchy's ``control_correction``."""
+    if setting != "auto":
+        return setting
+    from surmount.learning.agents.residual import retunable
+
+    return "parameters" if retunable(family) else "action"
 
 
 def _locality(config: HierarchyConfig, label: str | None, family: Any) -> str:
@@ -481,6 +499,7 @@ class HierarchyAgent(AdaptationAgent):
                     observe_base=c.control_observe_base,
                     obs_stack=c.control_stack,
                     initial_log_std=c.control_log_std,
+                    correction=_correction(c.control_correction, context.family),
                 )
                 self.inner = ResidualAgent(residual, context)
             else:
@@ -493,6 +512,10 @@ class HierarchyAgent(AdaptationAgent):
     def check(cls, config: Any, family: Any, novelty: str) -> None:
         if _locality(config, novelty, family) == "local":
             SkillAgent.check(config, family, novelty)
+        elif config.control == "residual" and config.control_correction == "parameters":
+            from surmount.learning.agents.residual import require_retune
+
+            require_retune(family)
 
     def setup(self) -> None:
         self.inner.setup()
@@ -511,7 +534,11 @@ class HierarchyAgent(AdaptationAgent):
         self.inner.warm_start(executor)
 
     def describe_run(self) -> dict[str, Any]:
-        return {"locality": self.locality, "learner": self.inner.name}
+        out = {"locality": self.locality, "learner": self.inner.name}
+        correction = getattr(self.inner.config, "correction", None)
+        if correction is not None:  # the global residual: what its policy outputs
+            out["correction"] = correction
+        return out
 
     def save(self, path: Path) -> None:
         self.inner.save(path)
