@@ -169,6 +169,8 @@ def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
             "family PickPlaceCan has none (its parametrised executors: move); use correction=action",
         ),
         (["--agent", "hierarchy", "--set", "control_correction=gains"], "unknown control_correction 'gains'"),
+        (["--agent", "hierarchy", "--set", "control_gamma=1.5"], "control_gamma must be in (0, 1], got 1.5"),
+        (["--agent", "sac", "--set", "gamma=0"], "gamma must be in (0, 1], got 0"),
         (
             ["--agent", "hierarchy", "--set", "locality=global", "control_correction=parameters"],
             "needs parametrised executors whose policies have retune(params)",

@@ -119,6 +119,7 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         control_log_std=-2.3,
         control_stack=3,
         control_correction="parameters",
+        control_gamma=0.999,
     )  # each maps to its residual setting
     assert HierarchyAgent(switches, ctx).inner.config == replace(
         ResidualConfig(),
@@ -131,6 +132,7 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         initial_log_std=-2.3,
         obs_stack=3,
         correction="parameters",
+        gamma=0.999,
     )
     assert HierarchyAgent(HierarchyConfig(), replace(ctx, novelty_label="Obstacle")).locality == "local"
     from surmount.learning.agents.skill import _correction

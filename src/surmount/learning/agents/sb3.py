@@ -86,6 +86,8 @@ class SACConfig:
             raise ValidationError("learning_starts >= 0, buffer_size > 0 and batch_size > 0 are required")
         if not self.net_arch or any(n <= 0 for n in self.net_arch):
             raise ValidationError(f"net_arch must be positive layer sizes, got {self.net_arch}")
+        if not 0.0 < self.gamma <= 1.0:
+            raise ValidationError(f"gamma must be in (0, 1], got {self.gamma}")
 
 
 STARTS = ("first", "failure")

@@ -409,6 +409,13 @@ class HierarchyConfig(SkillConfig):
     control_mix: str = "uniform"
     """How the global residual's episodes draw their operator (its ``mix``): ``uniform`` or
     ``failures`` (where it still fails). With ``control=sac`` it has no effect."""
+    control_gamma: float = 0.99
+    """The global residual's discount (its ``gamma``; 0.99: the first version). Under the task's
+    reward (+1000 when the operator succeeds, −1 a step) and γ = 0.99, a turn done in 70 steps
+    is worth 0.99^70 ≈ 0.49 of the success reward and one in 150 steps 0.99^150 ≈ 0.22: the fast
+    turn pays even when it fails half the time, while a whole task needs every turn. With γ =
+    0.999 (0.93 against 0.86) it pays only below a failure rate of about 7 %. With
+    ``control=sac`` it has no effect."""
     control_correction: str = "auto"
     """What the global residual's policy outputs (its ``correction``): ``action``, a correction
     of the pre-novelty executor's action (the first version: a control over primitive actions);
@@ -432,6 +439,8 @@ class HierarchyConfig(SkillConfig):
             raise UnknownNameError("control_mix", self.control_mix, MIX_DRAWS)
         if self.control_correction not in CONTROL_CORRECTIONS:
             raise UnknownNameError("control_correction", self.control_correction, CONTROL_CORRECTIONS)
+        if not 0.0 < self.control_gamma <= 1.0:
+            raise ValidationError(f"control_gamma must be in (0, 1], got {self.control_gamma}")
         if self.control_stack < 1:
             raise ValidationError(f"control_stack must be >= 1, got {self.control_stack}")
         if self.control_progress < 0 or not 0.0 <= self.control_smoothing < 1.0:
@@ -500,6 +509,7 @@ class HierarchyAgent(AdaptationAgent):
                     obs_stack=c.control_stack,
                     initial_log_std=c.control_log_std,
                     correction=_correction(c.control_correction, context.family),
+                    gamma=c.control_gamma,
                 )
                 self.inner = ResidualAgent(residual, context)
             else:
