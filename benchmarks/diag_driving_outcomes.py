@@ -8,7 +8,8 @@
 ``run``: the run's evaluation (its config, its eval seeds, with the fallback as configured) with
 its learned executor (``RUN_DIR/executor``: a run directory under ``runs/``, since ``results/``
 keeps no executors) or, with ``--no-executor``, the pre-novelty agent; prints the task success
-and, per (executor, operator name, status), how many executions ended so.
+and, per (executor, operator name, status), how many executions ended so; for a control that sets
+the controller's parameters, also the mean of each setting it gave, per operator.
 
 ``oracle-parts``: the scripted agent under the novelty with the oracle's settings on some
 operators only (pre-novelty; the oracle's goforward only; a slower approach only; the oracle's
@@ -47,6 +48,7 @@ def _run(run: Path, episodes: int, with_executor: bool) -> None:
     from surmount.experiments.library import load_executor
 
     cfg = from_dict(AdaptConfig, load_yaml(run / "config.yaml"))
+    settings = _record_retunes()
     ev = Evaluator(cfg.evaluation_spec())
     extra = [load_executor(run / "executor", ev.world.task, None)] if with_executor else []
     log = Path(tempfile.mkdtemp()) / "events.jsonl"
@@ -68,6 +70,29 @@ def _run(run: Path, episodes: int, with_executor: bool) -> None:
     print(f"task success {ok}/{episodes} ({'learned executor' if with_executor else 'pre-novelty agent'})")
     for (executor, operator, status), n in sorted(counts.items()):
         print(f"  {n:3d}  {executor:32s} on {operator:10s} {status}")
+    for operator, rows in sorted(settings.items()):  # a control with correction=parameters
+        mean = {k: round(sum(r[k] for r in rows) / len(rows), 2) for k in rows[0]}
+        print(f"  settings the control set on {operator} (mean over {len(rows)} steps): {mean}")
+
+
+def _record_retunes() -> dict[str, list[dict[str, float]]]:
+    """Record, per operator name, every parameter set a learned control gives the scripted
+    controller (``PathPolicy.retune``, ``correction = "parameters"``) from now on in this process."""
+    from surmount.envs.driving.executors import PathPolicy
+
+    settings: dict[str, list[dict[str, float]]] = collections.defaultdict(list)
+    reset, retune = PathPolicy.reset, PathPolicy.retune
+
+    def recording_reset(self, world, operator):
+        self.operator_name = operator.name
+        return reset(self, world, operator)
+
+    def recording_retune(self, params):
+        settings[getattr(self, "operator_name", "?")].append(dict(params))
+        return retune(self, params)
+
+    PathPolicy.reset, PathPolicy.retune = recording_reset, recording_retune
+    return settings
 
 
 def _oracle_parts(novelty: str, episodes: int) -> None:
