@@ -141,6 +141,26 @@ def test_table_from_run_directories(tmp_path):
     assert "| hygoal | – | **0.93 ± 0.32** (n=2) |" in peak
 
 
+def test_two_variants_of_one_agent_are_told_apart_by_a_label(tmp_path, capsys):
+    from surmount.cli.main import main
+
+    fixture_runs(tmp_path / "a")
+    fixture_runs(tmp_path / "b")
+    merged = table([tmp_path / "a", tmp_path / "b"])
+    assert "| sac | **0.00 ± 0.00** (n=2) | 0.77 ± 0.14 (n=4) |" in merged  # one agent, 4 seeds
+    text = table([f"{tmp_path / 'a'}=first", f"{tmp_path / 'b'}=second"])
+    assert "| sac (first) | **0.00 ± 0.00** (n=1) | 0.77 ± 0.95 (n=2) |" in text
+    assert "| sac (second) | **0.00 ± 0.00** (n=1) | 0.77 ± 0.95 (n=2) |" in text
+    assert "| sac |" not in text
+    with pytest.raises(ValidationError, match="an empty label"):
+        load_runs(f"{tmp_path / 'a'}=")
+    assert main(["table", f"{tmp_path / 'nowhere'}=x"]) == 2
+    assert "no such directory" in capsys.readouterr().err
+    out = tmp_path / "curves.png"
+    assert main(["plot", f"{tmp_path / 'a'}=first", f"{tmp_path / 'b'}=second", "--out", str(out)]) == 0
+    assert out.stat().st_size > 10_000
+
+
 def test_a_curve_ends_where_its_run_stopped_unless_it_converged():
     import math
 

@@ -216,9 +216,15 @@ def _out_dir(path: str) -> Path:
     return out
 
 
+DIRS_HELP = (
+    "sweep directories, or any directories holding run directories; DIR=LABEL shows the runs "
+    "under DIR as 'AGENT (LABEL)' (two variants of one agent side by side)"
+)
+
+
 def add_table_parser(sub) -> None:
     p = sub.add_parser("table", help="print Table I (Markdown) from run directories")
-    p.add_argument("dir", nargs="+", help="sweep directories, or any directories holding run directories")
+    p.add_argument("dir", nargs="+", help=DIRS_HELP)
     p.set_defaults(func=table)
 
 
@@ -231,7 +237,7 @@ def table(args: argparse.Namespace) -> int:
 
 def add_plot_parser(sub) -> None:
     p = sub.add_parser("plot", help="plot learning curves from run directories")
-    p.add_argument("dir", nargs="+")
+    p.add_argument("dir", nargs="+", help=DIRS_HELP)
     p.add_argument("--out", required=True, help="output PNG")
     p.set_defaults(func=plot)
 

@@ -45,17 +45,31 @@ class Run:
         return first if first is not None else (self.curve[-1][1] if self.curve else 0.0)
 
 
+def labelled_root(spec: str | Path) -> tuple[Path, str | None]:
+    """``DIR`` or ``DIR=LABEL`` (a directory whose name holds ``=`` is taken whole)."""
+    text = str(spec)
+    if Path(text).is_dir() or "=" not in text:
+        return Path(text), None
+    path, label = text.rsplit("=", 1)
+    if not label.strip():
+        raise ValidationError(f"an empty label in {text!r}: DIR=LABEL names its runs 'AGENT (LABEL)'")
+    return Path(path), label.strip()
+
+
 def load_runs(root: str | Path | list) -> list[Run]:
     """Every run directory under ``root`` (one directory or several; a run dir holds
-    ``config.yaml`` and ``results.csv``)."""
+    ``config.yaml`` and ``results.csv``). A root given as ``DIR=LABEL`` shows its runs as
+    ``AGENT (LABEL)``: two variants of one agent, each in a directory of its own, side by side."""
     import yaml
 
-    roots = [Path(r) for r in root] if isinstance(root, list | tuple) else [Path(root)]
-    for r in roots:
+    specs = list(root) if isinstance(root, list | tuple) else [root]
+    roots = [labelled_root(r) for r in specs]
+    for r, _ in roots:
         if not r.is_dir():
             raise ValidationError(f"no such directory: {r}")
     runs = []
-    for cfg_path in sorted(p for r in roots for p in r.rglob("config.yaml")):
+    found = sorted((p, label) for r, label in roots for p in r.rglob("config.yaml"))
+    for cfg_path, label in found:
         d = cfg_path.parent
         if not (d / "results.csv").exists():
             continue
@@ -68,7 +82,7 @@ def load_runs(root: str | Path | list) -> list[Run]:
         runs.append(
             Run(
                 d,
-                cfg["agent"],
+                cfg["agent"] if label is None else f"{cfg['agent']} ({label})",
                 cfg["novelty"],
                 int(cfg["seed"]),
                 curve,
@@ -80,7 +94,7 @@ def load_runs(root: str | Path | list) -> list[Run]:
         )
     if not runs:
         raise ValidationError(
-            f"no run directories (config.yaml + results.csv) under {', '.join(map(str, roots))}"
+            f"no run directories (config.yaml + results.csv) under {', '.join(str(r) for r, _ in roots)}"
         )
     return runs
 
