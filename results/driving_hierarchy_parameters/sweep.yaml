@@ -1,0 +1,23 @@
+max_steps: 10000
+eval_every: 1000
+eval_episodes: 20
+threshold: 0.9
+stop_at_convergence: true
+eval_seed: 100000
+eval_fallback: true
+name: driving-hierarchy-parameters
+env: Driving
+agents:
+- hierarchy
+novelties:
+- Ice
+- TireRain
+seeds:
+- 0
+- 1
+- 2
+- 3
+agent_params:
+  control_correction: parameters
+agent_overrides: {}
+world: {}
