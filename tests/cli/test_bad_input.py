@@ -180,6 +180,11 @@ def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
             "device=cuda: this machine has no CUDA GPU",
             marks=pytest.mark.skipif(__import__("torch").cuda.is_available(), reason="a CUDA GPU is here"),
         ),
+        pytest.param(  # an agent with checks of its own keeps the SB3 agents' check
+            ["--agent", "residual", "--set", "device=cuda"],
+            "device=cuda: this machine has no CUDA GPU",
+            marks=pytest.mark.skipif(__import__("torch").cuda.is_available(), reason="a CUDA GPU is here"),
+        ),
     ],
 )
 def test_a_learner_the_family_cannot_serve_is_refused_before_anything_is_written(

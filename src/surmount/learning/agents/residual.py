@@ -534,6 +534,7 @@ class ResidualAgent(SB3Agent):
 
     @classmethod
     def check(cls, config: Any, family: Any, novelty: str) -> None:
+        super().check(config, family, novelty)
         if config.correction == "parameters":
             require_retune(family)
 
