@@ -23,6 +23,19 @@ def pytest_configure(config):
         pass
 
 
+@pytest.fixture(autouse=True)
+def _gl_backend_left_as_it_was():
+    """A test that runs ``surmount render`` in this process sets ``MUJOCO_GL=osmesa``; left set,
+    the next first import of robosuite in the process (a test worker's, under ``-n 2``) asks
+    MuJoCo for OSMesa after PyOpenGL chose its platform, and fails."""
+    before = os.environ.get("MUJOCO_GL")
+    yield
+    if before is None:
+        os.environ.pop("MUJOCO_GL", None)
+    else:
+        os.environ["MUJOCO_GL"] = before
+
+
 @pytest.fixture
 def pickplace_task():
     from surmount.symbolic import read_task
