@@ -14,4 +14,5 @@ eval_every: 1000
 eval_episodes: 20
 threshold: 0.9
 agent_params:
+  control_tune: [cruise_mps, approach_mps, approach_m, turn_mps, speed_gain]
   control_correction: parameters

@@ -18,6 +18,7 @@ seeds:
 - 2
 - 3
 agent_params:
+  control_tune: [cruise_mps, approach_mps, approach_m, turn_mps, speed_gain]
   control_correction: parameters
 agent_overrides: {}
 world: {}

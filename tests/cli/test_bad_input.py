@@ -195,3 +195,24 @@ def test_a_learner_the_family_cannot_serve_is_refused_before_anything_is_written
         capsys, ["adapt", "--novelty", "Door", *extra, "--max-steps", "10", "--out", str(out)], message
     )
     assert not out.exists()
+
+
+def test_a_parameter_the_driving_control_cannot_set_is_refused_before_anything_is_written(capsys, tmp_path):
+    out = tmp_path / "o"
+    one_line_error(
+        capsys,
+        [
+            "adapt",
+            "--env",
+            "Driving",
+            "--novelty",
+            "Ice",
+            "--agent",
+            "hierarchy",
+            "--set",
+            "control_tune=[steer]",
+        ]
+        + ["--out", str(out)],
+        "tune: family Driving has no numeric parameter 'steer'; accepted: approach_m",
+    )
+    assert not out.exists()

@@ -10,6 +10,7 @@ novelty: TireRain
 agent: hierarchy
 seed: 3
 agent_params:
+  control_tune: [cruise_mps, approach_mps, approach_m, turn_mps, speed_gain]
   control_correction: parameters
 world: {}
 prior_executors: []

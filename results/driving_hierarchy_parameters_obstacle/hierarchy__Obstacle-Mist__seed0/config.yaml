@@ -9,7 +9,8 @@ env: Driving
 novelty: Obstacle+Mist
 agent: hierarchy
 seed: 0
-agent_params: {}
+agent_params:
+  control_tune: [cruise_mps, approach_mps, approach_m, turn_mps, speed_gain]
 world: {}
 prior_executors: []
 transfer: false

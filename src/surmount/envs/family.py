@@ -71,9 +71,12 @@ class ParametrisedExecutor:
     operator: str
     parameters: tuple[SkillParameter, ...]
     make: Callable[[str, Mapping[str, Any]], Any]
+    control_parameters: tuple[SkillParameter, ...] = ()
+    """Numeric parameters that only a per-step control sets (its policy's ``retune``), never the
+    search: settings that help at one moment of a task and hurt at others, such as steering."""
 
     def defaults(self) -> dict[str, Any]:
-        return {p.name: p.default for p in self.parameters}
+        return {p.name: p.default for p in (*self.parameters, *self.control_parameters)}
 
 
 def _nothing_held(operator: str) -> Mapping[int, float]:

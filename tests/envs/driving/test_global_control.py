@@ -8,6 +8,7 @@ import pytest
 
 from surmount.envs import family
 from surmount.envs.driving.novelties import make_driving_novelties
+from surmount.errors import ValidationError
 from surmount.executors.base import ExecutorLibrary
 from surmount.experiments.harness import _LentWorld
 from surmount.learning.agents import AdaptContext
@@ -120,6 +121,7 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         control_stack=3,
         control_correction="parameters",
         control_gamma=0.999,
+        control_tune=("turn_mps", "pass_offset"),
     )  # each maps to its residual setting
     assert HierarchyAgent(switches, ctx).inner.config == replace(
         ResidualConfig(),
@@ -133,6 +135,7 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         obs_stack=3,
         correction="parameters",
         gamma=0.999,
+        tune=("turn_mps", "pass_offset"),
     )
     assert HierarchyAgent(HierarchyConfig(), replace(ctx, novelty_label="Obstacle")).locality == "local"
     from surmount.learning.agents.skill import _correction
@@ -149,13 +152,27 @@ def test_the_parameter_map_tunes_the_numeric_parameters_active_at_the_base():
 
     spec = family("Driving").parametrised["turnleft"]
     m = ParameterMap(spec, {}, scale=2.0)
-    assert m.names == ("cruise_mps", "approach_mps", "approach_m", "turn_mps", "speed_gain")
+    speeds = ("cruise_mps", "approach_mps", "approach_m", "turn_mps", "speed_gain")
+    assert m.names == (*speeds, "pass_offset")  # the control-only steering comes last
     assert m(np.zeros(m.dim)) == {n: getattr(PRE_NOVELTY, n) for n in m.names}  # r = 0: the base
     low, high = m(-np.ones(m.dim)), m(np.ones(m.dim))  # the default scale reaches the whole range
     assert low["turn_mps"] == 2.0 and high["turn_mps"] == 12.0 and low["speed_gain"] == 0.1
-    assert m(np.array([0, 0, 0, -0.4, 0]))["turn_mps"] == 4.0  # 8 - 0.4 * (12 - 2)
+    assert (low["pass_offset"], high["pass_offset"]) == (-1.0, 1.0)
+    assert m(np.array([0, 0, 0, -0.4, 0, 0]))["turn_mps"] == 4.0  # 8 - 0.4 * (12 - 2)
+    first = ParameterMap(spec, {}, scale=2.0, names=speeds)  # the first version's five
+    assert first.names == speeds and first.dim == 5
+    assert ParameterMap(spec, {}, scale=2.0, names=("pass_offset", "turn_mps")).names == (
+        "turn_mps",
+        "pass_offset",
+    )  # in the executor's order, whatever the order asked
+    with pytest.raises(ValidationError, match="no numeric parameter 'avoid_obstacles'; it has: cruise_mps"):
+        ParameterMap(spec, {}, scale=2.0, names=("avoid_obstacles",))  # categorical: not tuned
+    from surmount.envs.driving.executors import CONTROL_PARAMETERS, DRIVE_PARAMETERS
+
+    assert spec.parameters == DRIVE_PARAMETERS and spec.control_parameters == CONTROL_PARAMETERS
+    assert "pass_offset" not in {p.name for p in spec.parameters}  # the search never sets it
     half = ParameterMap(spec, {"turn_mps": 6.0}, scale=1.0)  # around the base's value, half as far
-    assert half(np.array([0, 0, 0, 1.0, 0]))["turn_mps"] == 11.0
+    assert half(np.array([0, 0, 0, 1.0, 0, 0]))["turn_mps"] == 11.0
     passing = ParameterMap(spec, {"avoid_obstacles": True}, scale=2.0)  # what becomes active
     assert {"avoid_lateral_m", "avoid_before_m", "avoid_mps"} <= set(passing.names)
 
@@ -165,11 +182,11 @@ def test_a_control_that_sets_the_controllers_parameters(clean_world, tmp_path):
 
     agent = _agent(clean_world, tmp_path, operators="family", end_on_give_up=True, correction="parameters")
     wrapper = agent.wrappers[-1]
-    assert wrapper.action_space.shape == (5,)  # the five parameters, not [steer, throttle]
+    assert wrapper.action_space.shape == (6,)  # the six parameters, not [steer, throttle]
     obs, _ = wrapper.reset(seed=0)
     inner = wrapper.env.observation_space.shape[0]
     assert obs.shape == (inner + 3,)  # the one-hot; no base action
-    slow = np.array([-0.4, -0.4, 0.0, -0.4, 0.0], dtype=np.float32)  # cruise 6.8, approach and turn 4
+    slow = np.array([-0.4, -0.4, 0.0, -0.4, 0.0, 0.0], dtype=np.float32)  # cruise 6.8, approach and turn 4
     for _ in range(5):
         wrapper.step(slow)
         assert clean_world.target_speed in (
@@ -181,6 +198,15 @@ def test_a_control_that_sets_the_controllers_parameters(clean_world, tmp_path):
     agent.save_executor(tmp_path / "executor")
     again = load_executor(tmp_path / "executor", clean_world.task, family("Driving"))
     assert again.policy.tune is not None and again.policy.tune.names == x.policy.tune.names
+    import json
+
+    meta_file = tmp_path / "executor" / "executor.json"
+    meta = json.loads(meta_file.read_text())
+    assert meta["tuned"][-1] == "pass_offset"
+    del meta["tuned"]  # an executor saved before control-only parameters: it tuned the five
+    meta_file.write_text(json.dumps(meta))
+    before = load_executor(tmp_path / "executor", clean_world.task, family("Driving"))
+    assert before.policy.tune.names == x.policy.tune.names[:5]
     wrapper.reset(seed=0)  # back at the start of an operator's episode
     op = agent.core._op
     nominal = agent.make_base(op.name).policy

@@ -43,3 +43,35 @@ def test_the_parametrised_goforward_at_its_defaults_is_the_scripted_one(clean_wo
         r = executor.execute(world, op, world.expected_effects(op))
         runs.append((r.status, r.steps, world.pose().x, world.pose().y))
     assert runs[0] == runs[1]
+
+
+def test_a_pass_offset_takes_the_car_past_an_obstacle_and_does_nothing_without_one(clean_world):
+    """``pass_offset`` (a control-only parameter, never searched): around an obstacle the sensor
+    sees, the reference moves over by ``offset_rate`` of the gap each step, so the controller
+    that crashes into the parked car with it at 0 passes it at one lane; with no obstacle in
+    sight the car drives exactly as without it."""
+    from dataclasses import replace
+
+    from surmount.envs.driving.executors import PRE_NOVELTY
+    from surmount.envs.driving.novelties import make_driving_novelties
+    from surmount.envs.driving.runs import run_episodes
+
+    world = clean_world
+    spec = family("Driving").parametrised["goforward"]
+    assert [p.name for p in spec.control_parameters] == ["pass_offset"]
+    assert "pass_offset" not in {p.name for p in spec.parameters}  # the search never sets it
+
+    def drive(offset: float):
+        r = run_episodes(world, scripted_library(replace(PRE_NOVELTY, pass_offset=offset)), 1, seed=2000)
+        return r.episodes[0], (world.pose().x, world.pose().y)
+
+    clear = [drive(0.0), drive(1.0)]
+    assert clear[0][0].success and (clear[0][0].steps, clear[0][1]) == (clear[1][0].steps, clear[1][1])
+    obstacle = make_driving_novelties("Obstacle", seed=0)[0]
+    obstacle.apply(world)
+    try:
+        crash, passed = drive(0.0)[0], drive(1.0)[0]
+    finally:
+        obstacle.revert(world)
+    assert not crash.success and crash.impasses[0].operator.name == "goforward"
+    assert passed.success and not passed.impasses, passed.reason

@@ -56,6 +56,12 @@ class DriveSettings:
     lane_shift: int = 0
     """Drive this many lanes to the left (+) or right (−) of the operator's lane (the options of
     a learned skill, :func:`lane_options`)."""
+    pass_offset: float = 0.0
+    """Lanes (left +) to move over around an obstacle the sensor sees ahead in the car's lane,
+    from ``avoid_before_m`` before it to ``avoid_after_m`` past it, gradually: each step the shift
+    closes ``offset_rate`` of its gap. 0: none (the pre-novelty controller). It is the steering of
+    a per-step control (:data:`CONTROL_PARAMETERS`), and has no effect where no obstacle is seen."""
+    offset_rate: float = 0.1
 
 
 PRE_NOVELTY = DriveSettings()
@@ -81,6 +87,8 @@ class PathPolicy:
         self.t = 0
         self.avoid_until_s = -math.inf
         self.offset_m = self.settings.lane_shift * world.config.lane_width_m
+        self.lane_width_m = world.config.lane_width_m
+        self.drift_m = 0.0
         world.set_reference(self.path, self._speed_target(0.0))
 
     def _arrival_s(self, world, operator: GroundOperator) -> float:
@@ -118,16 +126,19 @@ class PathPolicy:
         world.set_reference(self.path, world.target_speed)
         i, err = world.projection()
         s_now = float(self.path.s[i])
-        if world.crashed() or err > c.max_path_error_m + abs(self.offset_m):
+        if world.crashed() or err > c.max_path_error_m + abs(self.offset_m + self.drift_m):
             return None
         self.stalled = self.stalled + 1 if pose.speed < 0.3 and self.t > 20 else 0
         if self.stalled > c.stall_steps:
             return None
         v_target = self._speed_target(s_now)
-        lateral = self._avoidance(world, s_now)
+        passing = (c.avoid_obstacles or c.pass_offset != 0.0) and self._passing(world, s_now)
+        lateral = c.avoid_lateral_m if passing and c.avoid_obstacles else 0.0
         if lateral:
             v_target = min(v_target, c.avoid_mps)
-        lateral += self.offset_m
+        drift_to = c.pass_offset * self.lane_width_m if passing else 0.0
+        self.drift_m += c.offset_rate * (drift_to - self.drift_m)
+        lateral += self.offset_m + self.drift_m
         world.set_reference(self.path, v_target)
         look = max(c.lookahead_min_m, c.lookahead_s * pose.speed)
         j = min(int(np.searchsorted(self.path.s, s_now + look)), len(self.path.s) - 1)
@@ -140,15 +151,14 @@ class PathPolicy:
         throttle = c.speed_gain * (v_target - pose.speed)
         return np.array([np.clip(steer, -1.0, 1.0), np.clip(throttle, -1.0, 1.0)])
 
-    def _avoidance(self, world, s_now: float) -> float:
-        """Lateral shift (m, left positive) around an obstacle ahead in the car's lane."""
+    def _passing(self, world, s_now: float) -> bool:
+        """Whether the car is around an obstacle its sensor saw ahead in its lane: from
+        ``avoid_before_m`` before it to ``avoid_after_m`` past it."""
         c = self.settings
-        if not c.avoid_obstacles:
-            return 0.0
-        dist, lat = world.obstacle_ahead(lateral_band_m=1.8)
+        dist, _ = world.obstacle_ahead(lateral_band_m=1.8)
         if math.isfinite(dist) and dist < c.avoid_before_m:
             self.avoid_until_s = s_now + dist + c.avoid_after_m
-        return c.avoid_lateral_m if s_now < self.avoid_until_s else 0.0
+        return s_now < self.avoid_until_s
 
 
 def _wrap(a: float) -> float:
@@ -238,6 +248,13 @@ DRIVE_PARAMETERS = (
 hard it throttles and brakes, and whether and how it passes an obstacle its sensor sees. The
 ranges are the controller's, the same for every novelty; the defaults are the pre-novelty
 controller's."""
+
+CONTROL_PARAMETERS = (SkillParameter("pass_offset", PRE_NOVELTY.pass_offset, -1.0, 1.0),)
+"""The settings that only a per-step control sets (``correction = "parameters"``), never the
+search, which has ``avoid_obstacles`` for the same. A lateral offset applied everywhere (tried
+first) took the parameter control's Ice and TireRain seed 0 from T_adapt 2 000 and 3 000 to
+0.60 and 0.50 at 6 000–8 000 steps: its exploration noise steers the car on every road. Around
+an obstacle alone, it costs nothing where there is none."""
 
 
 def parametrised_drive(operator: str):

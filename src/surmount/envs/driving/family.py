@@ -73,10 +73,18 @@ def _initiation(state: State):
 
 
 def _parametrised() -> dict[str, Any]:
-    from surmount.envs.driving.executors import DRIVE_PARAMETERS, MAX_STEPS, parametrised_drive
+    from surmount.envs.driving.executors import (
+        CONTROL_PARAMETERS,
+        DRIVE_PARAMETERS,
+        MAX_STEPS,
+        parametrised_drive,
+    )
     from surmount.envs.family import ParametrisedExecutor
 
-    return {op: ParametrisedExecutor(op, DRIVE_PARAMETERS, parametrised_drive(op)) for op in MAX_STEPS}
+    return {
+        op: ParametrisedExecutor(op, DRIVE_PARAMETERS, parametrised_drive(op), CONTROL_PARAMETERS)
+        for op in MAX_STEPS
+    }
 
 
 def _skill_options(operator: str):

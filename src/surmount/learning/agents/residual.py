@@ -39,7 +39,10 @@ parametrised executor of the operator at the best searched parameters, or its no
   ``θ = clip(θ₀ + (residual_scale / 2) · r · (high − low), low, high)``, so that r = 0 is the
   base and the default scale reaches the whole range), and the action is the base's under them
   (:class:`ParameterMap`; the base's policy must have ``retune(params)``). On Driving that is the
-  scripted controller's speeds and throttle gain. The correction a turn under TireRain needs is
+  scripted controller's speeds and throttle gain, and ``pass_offset``, how far the car moves over
+  around an obstacle its sensor sees: the steering the speeds lack to pass a parked car. It is a control-only
+  parameter (``ParametrisedExecutor.control_parameters``), never searched; ``tune`` picks a subset
+  (the first version: the five speeds and gains). The correction a turn under TireRain needs is
   then one steady value (the turn speed 8 → 4 m/s), which exploration noise around it does not
   spoil: with it and σ = 0.22 on every parameter the turns succeed in 20 of 20 tasks, where a
   steady throttle correction gets 10 at best and none with that noise
@@ -118,6 +121,11 @@ class ResidualConfig(SACConfig):
     correction: str = "action"
     """``action``: the policy corrects the base's action (the first version); ``parameters``: it
     sets the base executor's parameters every step (see the module docstring)."""
+    tune: tuple[str, ...] = ()
+    """With ``correction = "parameters"``: the names of the parameters the policy sets; empty:
+    every numeric one active at the base, its control-only ones included (Driving's
+    ``pass_offset``). The first version set the searchable ones alone (Driving's five speeds and
+    gains)."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -160,15 +168,23 @@ BaseFactory = Callable[[str], Any]
 class ParameterMap:
     """``correction = "parameters"``: the policy's action r in [−1, 1]^k → the base executor's
     parameters. The tuned ones are the numeric parameters active at the base (θ₀: ``base_params``
-    over the defaults), each ``θ = clip(θ₀ + (scale / 2) · r · (high − low), low, high)``."""
+    over the defaults), its control-only ones included, each
+    ``θ = clip(θ₀ + (scale / 2) · r · (high − low), low, high)``; ``names`` picks some of them."""
 
-    def __init__(self, spec: Any, base_params: dict[str, Any], scale: float):
+    def __init__(self, spec: Any, base_params: dict[str, Any], scale: float, names: tuple[str, ...] = ()):
         values = {**spec.defaults(), **base_params}
-        self.tuned = tuple(
+        numeric = tuple(
             p
-            for p in spec.parameters
+            for p in (*spec.parameters, *spec.control_parameters)
             if not p.choices and (p.active_if is None or values.get(p.active_if[0]) == p.active_if[1])
         )
+        unknown = [n for n in names if n not in {p.name for p in numeric}]
+        if unknown:
+            raise ValidationError(
+                f"tune: the executor of {spec.operator!r} has no numeric parameter "
+                f"{', '.join(map(repr, unknown))}; it has: {', '.join(p.name for p in numeric) or 'none'}"
+            )
+        self.tuned = tuple(p for p in numeric if not names or p.name in names)
         if not self.tuned:
             raise ValidationError(
                 f"correction=parameters: the executor of {spec.operator!r} has no numeric parameter"
@@ -189,11 +205,15 @@ class ParameterMap:
 
 
 def parameter_map(
-    family: Any, operators: tuple[str, ...], base_params: dict[str, Any], scale: float
+    family: Any,
+    operators: tuple[str, ...],
+    base_params: dict[str, Any],
+    scale: float,
+    names: tuple[str, ...] = (),
 ) -> ParameterMap:
     """The :class:`ParameterMap` of ``operators[0]``'s parametrised executor; every operator served
     must tune the same parameters (one policy outputs them)."""
-    maps = [ParameterMap(family.parametrised[o], base_params, scale) for o in operators]
+    maps = [ParameterMap(family.parametrised[o], base_params, scale, names) for o in operators]
     for o, m in zip(operators[1:], maps[1:], strict=True):
         if m.names != maps[0].names:
             raise ValidationError(
@@ -201,6 +221,23 @@ def parameter_map(
                 f"{', '.join(maps[0].names)}; one control serves operators with the same parameters"
             )
     return maps[0]
+
+
+def check_tune(family: Any, names: tuple[str, ...]) -> None:
+    """Refuse, before a run starts, a ``tune`` name that no parametrised executor of ``family``
+    has as a numeric parameter."""
+    known = {
+        p.name
+        for spec in family.parametrised.values()
+        for p in (*spec.parameters, *spec.control_parameters)
+        if not p.choices
+    }
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        raise ValidationError(
+            f"tune: family {family.name} has no numeric parameter {', '.join(map(repr, unknown))}; "
+            f"accepted: {', '.join(sorted(known)) or 'none'}"
+        )
 
 
 def retunable(family: Any) -> bool:
@@ -529,7 +566,11 @@ class ResidualAgent(SB3Agent):
         if self.config.correction != "parameters":
             return None
         return parameter_map(
-            self.context.family, self.operator_names, self.base_params, self.config.residual_scale
+            self.context.family,
+            self.operator_names,
+            self.base_params,
+            self.config.residual_scale,
+            tuple(self.config.tune),
         )
 
     @classmethod
@@ -537,6 +578,7 @@ class ResidualAgent(SB3Agent):
         super().check(config, family, novelty)
         if config.correction == "parameters":
             require_retune(family)
+            check_tune(family, tuple(config.tune))
 
     def make_base(self, operator: str | None = None):
         """A fresh base executor of ``operator`` (default: the failed one) at :attr:`base_params`."""
@@ -665,6 +707,7 @@ class ResidualAgent(SB3Agent):
             "type": "residual",
             "base_params": dict(self.base_params),
             "operators": list(self.operator_names),
+            **({"tuned": list(tune.names)} if (tune := self.parameter_map()) is not None else {}),
         }
 
     @classmethod
@@ -686,11 +729,16 @@ class ResidualAgent(SB3Agent):
         base_params = meta.get("base_params") or {}
         make_base = base_factory(family, op.name, base_params)
         operators = tuple(meta.get("operators") or (op.name,))
-        tune = (
-            parameter_map(family, operators, base_params, c.residual_scale)
-            if c.correction == "parameters"
-            else None
-        )
+        tune = None
+        if c.correction == "parameters":
+            # an executor saved before control-only parameters existed tuned the searchable ones
+            spec = family.parametrised[op.name]
+            names = meta.get("tuned") or [
+                n
+                for n in ParameterMap(spec, base_params, c.residual_scale).names
+                if n in {p.name for p in spec.parameters}
+            ]
+            tune = parameter_map(family, operators, base_params, c.residual_scale, tuple(names))
         return _executor(
             name or f"{op.name}/residual/{meta['novelty']}",
             model,

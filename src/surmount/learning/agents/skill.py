@@ -422,6 +422,11 @@ class HierarchyConfig(SkillConfig):
     ``parameters``, the pre-novelty executor's parameters every step; ``auto``, ``parameters``
     where the family's parametrised executors can be retuned every step (Driving's controller)
     and ``action`` elsewhere. With ``control=sac`` it has no effect."""
+    control_tune: tuple[str, ...] = ()
+    """With the parameter control: the names of the parameters it sets (its ``tune``); empty:
+    every numeric one, Driving's ``pass_offset`` included. The first version set Driving's five
+    speeds and gains alone (``[cruise_mps, approach_mps, approach_m, turn_mps, speed_gain]``).
+    With ``control=sac`` or the action control it has no effect."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -510,6 +515,7 @@ class HierarchyAgent(AdaptationAgent):
                     initial_log_std=c.control_log_std,
                     correction=_correction(c.control_correction, context.family),
                     gamma=c.control_gamma,
+                    tune=tuple(c.control_tune),
                 )
                 self.inner = ResidualAgent(residual, context)
             else:
@@ -522,10 +528,13 @@ class HierarchyAgent(AdaptationAgent):
     def check(cls, config: Any, family: Any, novelty: str) -> None:
         if _locality(config, novelty, family) == "local":
             SkillAgent.check(config, family, novelty)
-        elif config.control == "residual" and config.control_correction == "parameters":
-            from surmount.learning.agents.residual import require_retune
+        elif config.control == "residual" and config.control_correction != "action":
+            from surmount.learning.agents.residual import check_tune, require_retune
 
-            require_retune(family)
+            if config.control_correction == "parameters":
+                require_retune(family)
+            if _correction(config.control_correction, family) == "parameters":
+                check_tune(family, tuple(config.control_tune))
 
     def setup(self) -> None:
         self.inner.setup()
