@@ -61,7 +61,10 @@ class DriveSettings:
     from ``avoid_before_m`` before it to ``avoid_after_m`` past it, gradually: each step the shift
     closes ``offset_rate`` of its gap. 0: none (the pre-novelty controller). It is the steering of
     a per-step control (:data:`CONTROL_PARAMETERS`), and has no effect where no obstacle is seen."""
-    offset_rate: float = 0.1
+    offset_rate: float = 0.5
+    """Under Mist the sensor sees the parked car 8–12 m ahead: at the Mist oracle's speeds and
+    ``pass_offset = 1`` the car passes it in 0 of 10 tasks at 0.1, 9 at 0.3, 10 at 0.5 and 1.0
+    (the oracle's own shift is at once); 0.5 halves the exploration noise's jitter."""
 
 
 PRE_NOVELTY = DriveSettings()
