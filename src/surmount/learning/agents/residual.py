@@ -225,13 +225,9 @@ def parameter_map(
 
 def check_tune(family: Any, names: tuple[str, ...]) -> None:
     """Refuse, before a run starts, a ``tune`` name that no parametrised executor of ``family``
-    has as a numeric parameter."""
-    known = {
-        p.name
-        for spec in family.parametrised.values()
-        for p in (*spec.parameters, *spec.control_parameters)
-        if not p.choices
-    }
+    has as a numeric parameter active at its defaults (the base of the hierarchy's control and
+    of the ``residual`` agent)."""
+    known = {n for spec in family.parametrised.values() for n in ParameterMap(spec, {}, 2.0).names}
     unknown = [n for n in names if n not in known]
     if unknown:
         raise ValidationError(
