@@ -1,6 +1,7 @@
 # The nested hierarchy's global control on Driving (issue 12) with the control that sets the
 # scripted controller's parameters every step (control_correction: parameters, what the default
-# `auto` gives on Driving) instead of correcting its action: Ice and TireRain, 4 seeds, the
+# `auto` gave on Driving until pass_offset; control_tune pins its five settings) instead of
+# correcting its action: Ice and TireRain, 4 seeds, the
 # protocol of sweeps/driving_hierarchy_global.yaml (20 full-task episodes every 1 000 steps,
 # threshold 0.9, cap 10 000 steps).
 #   surmount sweep sweeps/driving_hierarchy_parameters.yaml --out results/driving_hierarchy_parameters --workers 2
