@@ -152,6 +152,8 @@ def test_two_variants_of_one_agent_are_told_apart_by_a_label(tmp_path, capsys):
     assert "| sac (first) | **0.00 ± 0.00** (n=1) | 0.77 ± 0.95 (n=2) |" in text
     assert "| sac (second) | **0.00 ± 0.00** (n=1) | 0.77 ± 0.95 (n=2) |" in text
     assert "| sac |" not in text
+    both = table([tmp_path / "a", f"{tmp_path / 'a'}=again"])  # one directory, with and without a label
+    assert "| sac |" in both and "| sac (again) |" in both
     with pytest.raises(ValidationError, match="an empty label"):
         load_runs(f"{tmp_path / 'a'}=")
     assert main(["table", f"{tmp_path / 'nowhere'}=x"]) == 2

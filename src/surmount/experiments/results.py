@@ -68,7 +68,8 @@ def load_runs(root: str | Path | list) -> list[Run]:
         if not r.is_dir():
             raise ValidationError(f"no such directory: {r}")
     runs = []
-    found = sorted((p, label) for r, label in roots for p in r.rglob("config.yaml"))
+    # by path alone: a directory given twice, once with a label, has a None and a str to compare
+    found = sorted(((p, label) for r, label in roots for p in r.rglob("config.yaml")), key=lambda x: x[0])
     for cfg_path, label in found:
         d = cfg_path.parent
         if not (d / "results.csv").exists():
