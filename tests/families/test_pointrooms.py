@@ -240,6 +240,57 @@ def test_a_mix_drawn_by_failures_sends_the_episodes_where_the_control_still_fail
         OperatorMix([move], draw="worst")
 
 
+def test_a_mix_drawn_by_places_starts_episodes_where_a_ground_operator_failed():
+    """``draw="places"``: episodes start at the ground operators where episodes failed (the
+    impasse's, recorded by add_failure), by the prefix to that step; a place that succeeds no
+    longer draws; one no plan passes is dropped with a warning; the state round-trips."""
+    from surmount.envs.operator_mdp import OperatorMix, make_env
+    from surmount.errors import ValidationError
+
+    move = make_env("PointRooms", "move", max_episode_steps=5)
+    drop = make_env("PointRooms", "drop", world=move.unwrapped.world, max_episode_steps=5)
+    task = move.unwrapped.world.task
+    here = task.ground_operator("move", "home", "goal", "r")
+    mix = OperatorMix([drop, move], draw="places", place_share=1.0)
+    mix.reset(seed=0)
+    assert mix.place is None  # no failure seen yet: a uniform draw
+    mix.add_failure(here)
+    assert mix.places[str(here)].failure_rate == 1.0
+
+    def to_the_end() -> bool:
+        while True:
+            *_, terminated, truncated, info = mix.step(mix.action_space.sample())
+            if terminated or truncated:
+                return bool(info["is_success"])
+
+    for _ in range(3):
+        mix.reset()
+        assert mix.place == str(here) and mix.operator == here and mix.index == 1
+    assert mix.places[str(here)].outcomes[-1] == to_the_end()
+    mix.places[str(here)].outcomes = [True] * 20  # it succeeds there now: drawn no more
+    mix.reset()
+    assert mix.place is None
+    to_the_end()
+    mix.places[str(here)].outcomes = [True] * 20
+    state = mix.state_dict()
+    again = OperatorMix([drop, move], draw="places", place_share=1.0)
+    again.load_state_dict(state)
+    assert again.state_dict() == state
+    assert again.places[str(here)].where.holds(move.unwrapped.world.detect()) == (
+        mix.places[str(here)].where.holds(move.unwrapped.world.detect())
+    )
+    back = task.ground_operator("move", "goal", "home", "r")  # no task's plan moves back
+    mix.add_failure(back)
+    with pytest.warns(UserWarning, match=r"episodes cannot start at \(move goal home r\)"):
+        mix.reset()
+    assert str(back) not in mix.places
+    pick = task.ground_operator("pick", "t", "home", "r")
+    with pytest.raises(ValidationError, match="'pick' is none of this mix's operators"):
+        mix.add_failure(pick)
+    with pytest.raises(ValidationError, match="one MDP per operator"):
+        OperatorMix([move, move])
+
+
 def test_an_extended_run_goes_on_to_the_evaluations_of_a_run_made_with_the_larger_cap(tmp_path):
     import csv
 

@@ -34,6 +34,9 @@ PREFIX_RETRIES = 20
 MISSES_LIMIT = 1000
 """Drawn tasks whose plan never passes where the episode must start (``where``), before a reset
 gives up: each costs a world reset and a plan, no step."""
+PLACE_MISSES_LIMIT = 100
+"""The same for a place asked for at one reset (``options["where"]``: the operator mix's
+``draw="places"``), which may lie on few tasks' plans."""
 SAME_FAILURE_LIMIT = 3
 """A prefix that fails this many times in a row for the same reason on the same task fails the
 reset at once (drawn tasks that differ get ``PREFIX_RETRIES`` draws: Driving's share junctions)."""
@@ -277,7 +280,7 @@ class OperatorEnv(gym.Env):
             self.world.restore_state(self.impasse.snapshot)
             self._set_operator(self.impasse.operator)
         else:
-            self._start_by_prefix(world_seed)
+            self._start_by_prefix(world_seed, (options or {}).get("where"))
         self._t = 0
         if self.obs_spec.goals != "none":
             self._desired = (
@@ -287,14 +290,19 @@ class OperatorEnv(gym.Env):
             )
         return self.observation(), {"is_success": False}
 
-    def _start_by_prefix(self, world_seed: int) -> None:
+    def _start_by_prefix(self, world_seed: int, place: Conjunction[Atom] | None = None) -> None:
+        """Run a drawn task's plan prefix to the operator (where :attr:`where` holds). ``place``
+        (``reset(options={"where": ...})``): where this holds instead, for this reset alone; a
+        prefix that cannot get there raises RuntimeError (:attr:`where` is not given up), after
+        at most ``PLACE_MISSES_LIMIT`` tasks that never pass it."""
         from surmount.agent.agent import NOT_ON_PLAN
 
         reasons: list[str] = []
         tasks: list[tuple[Any, Any]] = []
         attempt = misses = 0
         while len(reasons) < PREFIX_RETRIES:
-            where = None if self.where is None else self.where.holds
+            target = self.where if place is None else place
+            where = None if target is None else target.holds
             self.world.reset(world_seed + attempt)
             attempt += 1
             if self.operator_name is None:
@@ -305,15 +313,17 @@ class OperatorEnv(gym.Env):
                 return
             if result.reason.startswith(NOT_ON_PLAN):  # a task that never gets there: draw another
                 misses += 1
-                if misses >= MISSES_LIMIT:
+                if misses >= (MISSES_LIMIT if place is None else PLACE_MISSES_LIMIT):
                     raise RuntimeError(
-                        f"none of {misses} drawn tasks has a plan that reaches {self.operator_name!r} where {self.where} holds"
+                        f"none of {misses} drawn tasks has a plan that reaches {self.operator_name!r} where {target} holds"
                     )
                 continue
             reasons.append(_failure_reason(result))
             tasks.append((self.world.task.init, self.world.task.goal))
             if len(reasons) < SAME_FAILURE_LIMIT or len(set(reasons[-SAME_FAILURE_LIMIT:])) > 1:
                 continue
+            if place is not None:
+                break  # this place's prefix keeps failing: the caller draws elsewhere
             if self.where is not None:
                 self.where_given_up = (
                     f"the prefix to {self.operator_name!r} where {self.where} holds failed "
@@ -373,7 +383,7 @@ class OperatorEnv(gym.Env):
         return self._op
 
 
-MIX_DRAWS = ("uniform", "failures")
+MIX_DRAWS = ("uniform", "failures", "places")
 FIRST_START_FAILURES = 3
 """Starts of the failed operator's episodes that may fail in a row (each already after the
 MDP's own retries of its plan prefix) before the mix stops the run: one that fails now and then
@@ -396,20 +406,42 @@ class OperatorMix(gym.Env):
     ``window`` episodes (at least ``floor``; 1 before its first episode), so that the episodes go
     where the control still fails (TireRain breaks the turns, not goforward). What it reads is the
     outcome of the agent's own episodes. ``draw="uniform"``: every live operator alike.
+
+    ``draw="places"``: the same at the grain of a *place*, a ground operator (Driving's
+    ``(goforward s3 j4 e e)``: one road). Every episode's outcome is kept per ground operator;
+    half the episodes (``place_share``) start at a place where the agent's own episodes failed,
+    drawn with a weight of its failure rate over its last ``window`` episodes there (the places
+    that never failed there are not drawn), and the other half as ``uniform``. An episode starts
+    at a place by its MDP's plan prefix to the first step of that ground operator
+    (``reset(options={"where": its precondition})``). A uniform episode starts at the first step
+    of its operator's name on a drawn task's plan, which is seldom the one place a local part of
+    a novelty breaks: under Obstacle+Mist 6 of 40 goforward episodes drove the road with the
+    parked car, on which every evaluation task fails. :meth:`add_failure` records a failure seen
+    elsewhere (the impasse's own operator). A place whose prefix cannot get there is dropped,
+    with a warning.
     """
 
     metadata = OperatorEnv.metadata
 
-    def __init__(self, envs: list[gym.Env], draw: str = "uniform", window: int = 20, floor: float = 0.1):
+    def __init__(
+        self,
+        envs: list[gym.Env],
+        draw: str = "uniform",
+        window: int = 20,
+        floor: float = 0.1,
+        place_share: float = 0.5,
+    ):
         if not envs:
             raise ValidationError("an operator mix needs at least one operator MDP")
         if draw not in MIX_DRAWS:
             from surmount.errors import UnknownNameError
 
             raise UnknownNameError("operator mix draw", draw, MIX_DRAWS)
-        if window < 1 or not 0.0 < floor <= 1.0:
-            raise ValidationError(f"window must be >= 1 and floor in (0, 1], got {window} and {floor}")
-        self.draw, self.window, self.floor = draw, window, floor
+        if window < 1 or not 0.0 < floor <= 1.0 or not 0.0 <= place_share <= 1.0:
+            raise ValidationError(
+                f"window must be >= 1, floor in (0, 1] and place_share in [0, 1], got {window}, {floor} and {place_share}"
+            )
+        self.draw, self.window, self.floor, self.place_share = draw, window, floor, place_share
         cores: list[OperatorEnv] = []
         for e in envs:
             c = e.unwrapped
@@ -424,6 +456,10 @@ class OperatorMix(gym.Env):
                 )
         self.envs, self.cores = envs, cores
         self.operator_names: tuple[str, ...] = tuple(str(c.operator_name) for c in cores)
+        if len(set(self.operator_names)) < len(cores):
+            raise ValidationError(
+                f"an operator mix has one MDP per operator, got {', '.join(self.operator_names)}"
+            )
         self.world = cores[0].world
         self.actions = cores[0].actions
         self.action_space, self.observation_space = envs[0].action_space, envs[0].observation_space
@@ -437,6 +473,10 @@ class OperatorMix(gym.Env):
         wrapper above ended, when its base gave up, counts as failed at the next reset)."""
         self._running = False
         self._first_failures = 0
+        self.places: dict[str, Place] = {}
+        """``draw="places"``: per ground operator (its name in PDDL), its MDP and outcomes."""
+        self.place: str | None = None
+        """The place the current episode was drawn at (None: a uniform draw)."""
 
     @property
     def core(self) -> OperatorEnv:
@@ -460,8 +500,11 @@ class OperatorMix(gym.Env):
         if self._running:  # ended by a wrapper above (a base that gave up): a failure
             self._record(False)
         while True:
+            if self.draw == "places" and (out := self._reset_at_place()) is not None:
+                return out
+            self.place = None
             live = [i for i in range(len(self.envs)) if i not in self.given_up]
-            if self.draw == "uniform":
+            if self.draw in ("uniform", "places"):
                 self.index = live[int(self.np_random.integers(len(live)))]
             else:
                 w = np.array([self.weight(i) for i in live])
@@ -490,6 +533,41 @@ class OperatorMix(gym.Env):
                     f"episodes of {name!r} cannot start ({e}); the mix draws the others", stacklevel=2
                 )
 
+    def _reset_at_place(self):
+        """``draw="places"``: with probability ``place_share``, reset at a place drawn by its
+        failure rate (None: a uniform draw this time, or no place has failed)."""
+        failing = [k for k, p in self.places.items() if p.failure_rate > 0.0]
+        if not failing or self.np_random.random() >= self.place_share:
+            return None
+        w = np.array([self.places[k].failure_rate for k in failing])
+        key = failing[int(self.np_random.choice(len(failing), p=w / w.sum()))]
+        place = self.places[key]
+        seed = int(self.np_random.integers(2**31 - 1))
+        self.index, self.place = place.index, key
+        try:
+            out = self.envs[place.index].reset(seed=seed, options={"where": place.where})
+        except RuntimeError as e:
+            del self.places[key]
+            warnings.warn(f"episodes cannot start at {key} ({e}); the mix draws elsewhere", stacklevel=3)
+            return None
+        self._running = True
+        return out
+
+    def add_failure(self, op: GroundOperator) -> None:
+        """Record a failed episode at ``op``'s place (one of the mix's operators) seen outside
+        the mix: the impasse's own operator."""
+        self._place(op).record(False, self.window)
+
+    def _place(self, op: GroundOperator) -> Place:
+        key = str(op)
+        if key not in self.places:
+            if op.name not in self.operator_names:
+                raise ValidationError(
+                    f"{op.name!r} is none of this mix's operators: {', '.join(self.operator_names)}"
+                )
+            self.places[key] = Place(self.operator_names.index(op.name), op.precondition)
+        return self.places[key]
+
     def weight(self, i: int) -> float:
         """The draw weight of MDP ``i`` under ``draw="failures"`` (see the class docstring)."""
         seen = self.outcomes[i]
@@ -508,6 +586,9 @@ class OperatorMix(gym.Env):
         seen.append(success)
         del seen[: -self.window]
         self._running = False
+        op = self.core.operator
+        if self.draw == "places" and op is not None:
+            self._place(op).record(success, self.window)
 
     def state_dict(self) -> dict[str, Any]:
         """What besides :attr:`np_random` the next draws depend on."""
@@ -517,6 +598,8 @@ class OperatorMix(gym.Env):
             "index": self.index,
             "running": self._running,
             "first_failures": self._first_failures,
+            "places": {k: p.state_dict() for k, p in self.places.items()},
+            "place": self.place,
         }
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
@@ -524,12 +607,43 @@ class OperatorMix(gym.Env):
         self.given_up = {int(k): v for k, v in state["given_up"].items()}
         self.index, self._running = int(state["index"]), bool(state["running"])
         self._first_failures = int(state.get("first_failures", 0))
+        task = self.world.task
+        self.places = {k: Place.from_state(p, task) for k, p in state.get("places", {}).items()}
+        self.place = state.get("place")
 
     def observation(self):
         return self.core.observation()
 
     def close(self):
         self.world.close()
+
+
+class Place:
+    """A ground operator of an :class:`OperatorMix` (``draw="places"``): its MDP's index, where
+    its episodes start (its precondition) and its last outcomes there."""
+
+    def __init__(self, index: int, where: Conjunction[Atom], outcomes: list[bool] | None = None):
+        self.index, self.where = index, where
+        self.outcomes: list[bool] = list(outcomes or [])
+
+    @property
+    def failure_rate(self) -> float:
+        return 1.0 - sum(self.outcomes) / len(self.outcomes) if self.outcomes else 0.0
+
+    def record(self, success: bool, window: int) -> None:
+        self.outcomes.append(success)
+        del self.outcomes[:-window]
+
+    def state_dict(self) -> dict[str, Any]:
+        return {"index": self.index, "where": self.where.literals(), "outcomes": list(self.outcomes)}
+
+    @classmethod
+    def from_state(cls, state: dict[str, Any], task: Any) -> Place:
+        from surmount.executors.store import initiation_from_literals
+
+        where = initiation_from_literals(state["where"], task)
+        assert where is not None
+        return cls(int(state["index"]), where, [bool(x) for x in state["outcomes"]])
 
 
 def _failure_reason(result) -> str:

@@ -64,6 +64,28 @@ def test_one_control_for_every_operator(clean_world, tmp_path):
     np.testing.assert_allclose(x.policy.act(clean_world), again.policy.act(clean_world), atol=1e-6)
 
 
+def test_a_places_mix_starts_episodes_at_the_impasses_ground_operator(clean_world, tmp_path):
+    """``mix="places"``: the impasse's own ground operator is the first failed place, so
+    episodes start there (the failed turn of a drawn task, not the first turn of any plan);
+    the places travel with the agent's checkpoint."""
+    agent = _agent(clean_world, tmp_path, operators="family", mix="places", end_on_give_up=True)
+    mix, failed = agent._mix(), agent.context.operator
+    mix.place_share = 1.0
+    assert list(mix.places) == [str(failed)]
+    at = []
+    for seed in range(4):  # (a reset also records the unfinished episode before it as failed)
+        agent.wrappers[-1].reset(seed=seed)
+        assert mix.place == str(agent.core._op)
+        at.append(agent.core._op == failed)
+    assert at[0] or at[1]
+    agent.learn(60)
+    agent.save(tmp_path / "ckpt")
+    state = mix.state_dict()
+    assert str(failed) in state["places"]
+    agent.load(tmp_path / "ckpt")
+    assert agent._mix().state_dict() == state
+
+
 def test_an_episode_ends_as_a_failure_when_the_base_gives_up(clean_world, tmp_path):
     for n in make_driving_novelties("Ice", seed=0):
         n.apply(clean_world)

@@ -116,8 +116,10 @@ class ResidualConfig(SACConfig):
     episode starts with its first reading repeated. A stack lets the network average a noisy
     sensor without the moving average's lag. 1: the current reading alone (the first version)."""
     mix: str = "uniform"
-    """With ``operators=family``: how each episode's operator is drawn, ``uniform`` or
-    ``failures`` (weighted by its recent failure rate; :class:`~surmount.envs.operator_mdp.OperatorMix`)."""
+    """With ``operators=family``: how each episode's operator is drawn, ``uniform``,
+    ``failures`` (weighted by its recent failure rate) or ``places`` (half the episodes start at
+    a ground operator where the agent's own episodes, or the impasse, failed;
+    :class:`~surmount.envs.operator_mdp.OperatorMix`)."""
     correction: str = "action"
     """``action``: the policy corrects the base's action (the first version); ``parameters``: it
     sets the base executor's parameters every step (see the module docstring)."""
@@ -599,10 +601,13 @@ class ResidualAgent(SB3Agent):
 
         world = self.context.make_world()
         failed = self.context.operator.name
-        return OperatorMix(
+        mix = OperatorMix(
             [self.operator_env(name, world, where=name == failed) for name in self.operator_names],
             draw=self.config.mix,
         )
+        if self.config.mix == "places":  # the impasse is the first failure the agent saw
+            mix.add_failure(self.context.operator)
+        return mix
 
     def model_kwargs(self) -> dict[str, Any]:
         kw = super().model_kwargs()

@@ -407,8 +407,10 @@ class HierarchyConfig(SkillConfig):
     """The global residual actor's log σ at the start (its ``initial_log_std``; −1.5: σ ≈ 0.22
     before tanh, the first version). With ``control=sac`` it has no effect."""
     control_mix: str = "uniform"
-    """How the global residual's episodes draw their operator (its ``mix``): ``uniform`` or
-    ``failures`` (where it still fails). With ``control=sac`` it has no effect."""
+    """How the global residual's episodes draw their operator (its ``mix``): ``uniform``,
+    ``failures`` (the operators where it still fails) or ``places`` (half of them at the ground
+    operators where it, or the impasse, failed: the road of a parked car). With ``control=sac``
+    it has no effect."""
     control_gamma: float = 0.99
     """The global residual's discount (its ``gamma``; 0.99: the first version). Under the task's
     reward (+1000 when the operator succeeds, −1 a step) and γ = 0.99, a turn done in 70 steps
