@@ -9,7 +9,9 @@
 its learned executor (``RUN_DIR/executor``: a run directory under ``runs/``, since ``results/``
 keeps no executors) or, with ``--no-executor``, the pre-novelty agent; prints the task success
 and, per (executor, operator name, status), how many executions ended so; for a control that sets
-the controller's parameters, also the mean of each setting it gave, per operator.
+the controller's parameters, also the mean of each setting it gave, per operator, over all its
+steps and over the steps where the controller acted around an obstacle its sensor saw (where
+``pass_offset`` applies).
 
 ``oracle-parts``: the scripted agent under the novelty with the oracle's settings on some
 operators only (pre-novelty; the oracle's goforward only; a slower approach only; the oracle's
@@ -71,27 +73,47 @@ def _run(run: Path, episodes: int, with_executor: bool) -> None:
     for (executor, operator, status), n in sorted(counts.items()):
         print(f"  {n:3d}  {executor:32s} on {operator:10s} {status}")
     for operator, rows in sorted(settings.items()):  # a control with correction=parameters
-        mean = {k: round(sum(r[k] for r in rows) / len(rows), 2) for k in rows[0]}
-        print(f"  settings the control set on {operator} (mean over {len(rows)} steps): {mean}")
+        passing = [r for r in rows if r.get("passing")]
+        for what, some in (("", rows), (" while passing an obstacle", passing)):
+            if some:
+                keys = [k for k in some[0] if k != "passing"]
+                mean = {k: round(sum(r[k] for r in some) / len(some), 2) for k in keys}
+                print(f"  settings the control set on {operator}{what} (mean over {len(some)} steps): {mean}")
 
 
 def _record_retunes() -> dict[str, list[dict[str, float]]]:
     """Record, per operator name, every parameter set a learned control gives the scripted
-    controller (``PathPolicy.retune``, ``correction = "parameters"``) from now on in this process."""
+    controller (``PathPolicy.retune``, ``correction = "parameters"``) from now on in this process,
+    each with ``passing`` (1.0 when the controller then acted around an obstacle its sensor saw:
+    where ``pass_offset`` applies)."""
     from surmount.envs.driving.executors import PathPolicy
 
     settings: dict[str, list[dict[str, float]]] = collections.defaultdict(list)
-    reset, retune = PathPolicy.reset, PathPolicy.retune
+    reset, retune, act, passing = PathPolicy.reset, PathPolicy.retune, PathPolicy.act, PathPolicy._passing
 
     def recording_reset(self, world, operator):
-        self.operator_name = operator.name
+        self.operator_name, self.retuned, self.was_passing = operator.name, None, False
         return reset(self, world, operator)
 
     def recording_retune(self, params):
-        settings[getattr(self, "operator_name", "?")].append(dict(params))
+        self.retuned = dict(params)
+        settings[getattr(self, "operator_name", "?")].append(self.retuned)
         return retune(self, params)
 
+    def recording_act(self, world):
+        self.was_passing = False
+        out = act(self, world)
+        if getattr(self, "retuned", None) is not None:
+            self.retuned["passing"] = float(self.was_passing)
+            self.retuned = None
+        return out
+
+    def recording_passing(self, world, s_now):
+        self.was_passing = passing(self, world, s_now)
+        return self.was_passing
+
     PathPolicy.reset, PathPolicy.retune = recording_reset, recording_retune
+    PathPolicy.act, PathPolicy._passing = recording_act, recording_passing
     return settings
 
 
