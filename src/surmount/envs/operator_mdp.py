@@ -293,8 +293,11 @@ class OperatorEnv(gym.Env):
     def _start_by_prefix(self, world_seed: int, place: Conjunction[Atom] | None = None) -> None:
         """Run a drawn task's plan prefix to the operator (where :attr:`where` holds). ``place``
         (``reset(options={"where": ...})``): where this holds instead, for this reset alone; a
-        prefix that cannot get there raises RuntimeError (:attr:`where` is not given up), after
-        at most ``PLACE_MISSES_LIMIT`` tasks that never pass it."""
+        prefix that cannot get there raises RuntimeError (:attr:`where` is not given up): after
+        ``PLACE_MISSES_LIMIT`` tasks that never pass it, or ``PREFIX_RETRIES`` failed prefixes.
+        Prefixes that fail in the same operator are not given up after ``SAME_FAILURE_LIMIT``,
+        as :attr:`where` is: under Obstacle+Ice the pre-novelty turn before the parked car's road
+        fails on some tasks' plans, and 121 of 200 drawn tasks reach that road without a turn."""
         from surmount.agent.agent import NOT_ON_PLAN
 
         reasons: list[str] = []
@@ -322,9 +325,7 @@ class OperatorEnv(gym.Env):
             tasks.append((self.world.task.init, self.world.task.goal))
             if len(reasons) < SAME_FAILURE_LIMIT or len(set(reasons[-SAME_FAILURE_LIMIT:])) > 1:
                 continue
-            if place is not None:
-                break  # this place's prefix keeps failing: the caller draws elsewhere
-            if self.where is not None:
+            if place is None and self.where is not None:
                 self.where_given_up = (
                     f"the prefix to {self.operator_name!r} where {self.where} holds failed "
                     f"{SAME_FAILURE_LIMIT} times: {reasons[-1]}"
