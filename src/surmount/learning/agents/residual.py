@@ -637,13 +637,7 @@ class ResidualAgent(SB3Agent):
     def save(self, path: Path) -> None:
         from surmount.io import atomic_write_json
 
-        # SB3 pickles the model's attributes: not the prior phase's sampler (it holds the env).
-        sampler = self.model.__dict__.pop("_sample_action", None)
-        try:
-            super().save(path)
-        finally:
-            if sampler is not None:
-                self.model._sample_action = sampler
+        super().save(path)  # (without the prior phase's sampler: it holds the env)
         if self.machine is not None:
             self.imagination.save(path / "imagination.json")
             atomic_write_json(path / "machine.json", self.machine.to_json())

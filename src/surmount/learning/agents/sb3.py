@@ -27,6 +27,7 @@ from surmount.experiments.checkpoint import load_buffer, load_rng, save_buffer, 
 from surmount.learning.agents.base import AdaptationAgent, AdaptContext, StepCallback, register_agent
 
 ALGORITHMS = ("sac", "crossq")
+NOISES = ("white", "pink")
 DEVICES = ("cpu", "cuda")
 
 
@@ -67,6 +68,15 @@ class SACConfig:
     device: str = "cpu"
     """Where the networks train: ``cpu`` or ``cuda`` (a GPU, where one is lent: issue 9, item 4).
     A saved executor is read back on the CPU either way."""
+    noise: str = "white"
+    """The exploration noise of the actions the agent acts with in training: ``white`` (SAC's
+    own: the squashed Gaussian's sample, independent every step) or ``pink`` (the same Gaussian
+    with its standard normal draws replaced by pink noise, a 1/f spectrum over
+    ``max_episode_steps``, drawn anew every episode: ``pink-noise-rl``'s process, as in
+    Eberhard et al., ICLR 2023). Pink noise drifts slowly, so an output held away from the mean
+    for many steps (Driving's ``pass_offset`` around a parked car) is explored. Only the
+    rollouts change: the updates, the entropy term and the deployed (deterministic) policy are
+    SAC's. SAC only (CrossQ's actor has no such hook here)."""
     start: str = "first"
     """Where a training episode starts: ``first``, the plan's first step with the failed
     operator's name; ``failure``, the first such step where I of the impasse holds (the failure's
@@ -78,6 +88,12 @@ class SACConfig:
             from surmount.errors import UnknownNameError
 
             raise UnknownNameError("algorithm", self.algorithm, ALGORITHMS)
+        if self.noise not in NOISES:
+            from surmount.errors import UnknownNameError
+
+            raise UnknownNameError("noise", self.noise, NOISES)
+        if self.noise != "white" and self.algorithm != "sac":
+            raise ValidationError(f"noise={self.noise} takes algorithm=sac, got {self.algorithm}")
         if self.device not in DEVICES:
             from surmount.errors import UnknownNameError
 
@@ -163,6 +179,8 @@ class SB3Agent(AdaptationAgent):
         self.env: Any = None
         self.core: OperatorEnv | None = None
         self.wrappers: list[Any] = []
+        self.noise: Any = None
+        """``noise = "pink"``: the colored-noise process of the training actions."""
 
     # ------------------------------------------------------------------ setup
 
@@ -261,6 +279,42 @@ class SB3Agent(AdaptationAgent):
             **self.model_kwargs(),
         )
         self.core.reset(seed=self.context.seed)
+        self._colored_noise()
+
+    def _colored_noise(self) -> None:
+        """``noise = "pink"``: the model samples its training actions with pink noise (see
+        :attr:`SACConfig.noise`); its generator is seeded by the run's seed and checkpointed."""
+        if self.config.noise == "white":
+            self.noise = None
+            return
+        import torch as th
+        from pink import ColoredNoiseProcess
+
+        model, dim = self.model, int(np.prod(self.model.action_space.shape))
+        self.noise = ColoredNoiseProcess(
+            beta=1.0, size=(dim, self.config.max_episode_steps), rng=np.random.default_rng(self.context.seed)
+        )
+        seen = {"episode": -1}
+        sample, noise = model._sample_action, self.noise
+
+        def sample_action(learning_starts, action_noise=None, n_envs=1):
+            if model.num_timesteps < learning_starts or n_envs != 1:
+                return sample(learning_starts, action_noise, n_envs)
+            if model._episode_num != seen["episode"]:  # a new episode: a new signal
+                seen["episode"] = model._episode_num
+                noise.reset()
+            obs, _ = model.policy.obs_to_tensor(model._last_obs)
+            with th.no_grad():
+                mean, log_std, _ = model.actor.get_action_dist_params(obs)
+                eps = th.as_tensor(noise.sample(), dtype=mean.dtype).reshape(mean.shape)
+                scaled = th.tanh(mean + log_std.exp() * eps).cpu().numpy()
+            return model.policy.unscale_action(scaled), scaled
+
+        def new_episode() -> None:
+            seen["episode"] = -1  # every slice starts a fresh episode (see learn)
+
+        model._sample_action = sample_action
+        self._noise_new_episode = new_episode
 
     def warm_start(self, executor) -> None:
         """Copy the weights of a prior executor's policy when the architectures match."""
@@ -303,6 +357,8 @@ class SB3Agent(AdaptationAgent):
         # Every slice starts a fresh episode, in an uninterrupted run as in a resumed one, so that
         # a resumed run continues exactly (the environment's state is not checkpointed).
         self._end_episode()
+        if self.noise is not None:
+            self._noise_new_episode()
         self.model.learn(
             total_timesteps=steps,
             callback=[_Step(), *self.callbacks()],
@@ -405,9 +461,19 @@ class SB3Agent(AdaptationAgent):
 
     def save(self, path: Path) -> None:
         path.mkdir(parents=True, exist_ok=True)
-        self.model.save(path / "model.zip")
+        # SB3 pickles the model's attributes: not a sampler of ours (it holds the env)
+        sampler = self.model.__dict__.pop("_sample_action", None)
+        try:
+            self.model.save(path / "model.zip")
+        finally:
+            if sampler is not None:
+                self.model._sample_action = sampler
         save_buffer(self.model.replay_buffer, path / "replay_buffer.npz")
         save_rng(path / "rng.npz", {"action_space": self.model.action_space, "env": self.core})
+        if self.noise is not None:
+            from surmount.io import atomic_write_json
+
+            atomic_write_json(path / "noise.json", self.noise.rng.bit_generator.state)
 
     def load(self, path: Path) -> None:
         cls = algorithm_class(self.config.algorithm)
@@ -420,6 +486,11 @@ class SB3Agent(AdaptationAgent):
         vec._seeds = [None] * vec.num_envs
         load_buffer(self.model.replay_buffer, path / "replay_buffer.npz")
         load_rng(path / "rng.npz", {"action_space": self.model.action_space, "env": self.core})
+        self._colored_noise()
+        if self.noise is not None:
+            import json
+
+            self.noise.rng.bit_generator.state = json.loads((path / "noise.json").read_text())
 
     def _load_kwargs(self) -> dict[str, Any]:
         return {"tensorboard_log": str(self.context.out / "tensorboard")}

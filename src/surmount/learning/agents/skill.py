@@ -424,6 +424,9 @@ class HierarchyConfig(SkillConfig):
     ``parameters``, the pre-novelty executor's parameters every step; ``auto``, ``parameters``
     where the family's parametrised executors can be retuned every step (Driving's controller)
     and ``action`` elsewhere. With ``control=sac`` it has no effect."""
+    control_noise: str = "white"
+    """The global residual's exploration noise (its ``noise``): ``white`` (SAC's, the first
+    version) or ``pink`` (slowly drifting). With ``control=sac`` it has no effect."""
     control_tune: tuple[str, ...] = ()
     """With the parameter control: the names of the parameters it sets (its ``tune``); empty:
     every numeric one, Driving's ``pass_offset`` included. The first version set Driving's five
@@ -448,6 +451,10 @@ class HierarchyConfig(SkillConfig):
             raise UnknownNameError("control_correction", self.control_correction, CONTROL_CORRECTIONS)
         if not 0.0 < self.control_gamma <= 1.0:
             raise ValidationError(f"control_gamma must be in (0, 1], got {self.control_gamma}")
+        from surmount.learning.agents.sb3 import NOISES
+
+        if self.control_noise not in NOISES:
+            raise UnknownNameError("control_noise", self.control_noise, NOISES)
         if self.control_stack < 1:
             raise ValidationError(f"control_stack must be >= 1, got {self.control_stack}")
         if self.control_progress < 0 or not 0.0 <= self.control_smoothing < 1.0:
@@ -518,6 +525,7 @@ class HierarchyAgent(AdaptationAgent):
                     correction=_correction(c.control_correction, context.family),
                     gamma=c.control_gamma,
                     tune=tuple(c.control_tune),
+                    noise=c.control_noise,
                 )
                 self.inner = ResidualAgent(residual, context)
             else:
