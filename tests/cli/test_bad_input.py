@@ -159,6 +159,7 @@ def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
         (["--agent", "sac", "--set", "device=gpu"], "unknown device 'gpu'"),
         (["--agent", "hierarchy", "--set", "control_operators=all"], "unknown control_operators 'all'"),
         (["--agent", "hierarchy", "--set", "control_mix=worst"], "unknown control_mix 'worst'"),
+        (["--agent", "hierarchy", "--set", "control_noise=red"], "unknown control_noise 'red'"),
         (["--agent", "hierarchy", "--set", "control_smoothing=1.5"], "control_smoothing in [0, 1)"),
         (["--agent", "hierarchy", "--set", "control_stack=0"], "control_stack must be >= 1, got 0"),
         (["--agent", "residual", "--set", "obs_stack=0"], "obs_stack must be >= 1, got 0"),

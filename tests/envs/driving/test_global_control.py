@@ -86,6 +86,26 @@ def test_a_places_mix_starts_episodes_at_the_impasses_ground_operator(clean_worl
     assert agent._mix().state_dict() == state
 
 
+def test_pink_noise_on_the_control_only_parameters_alone(clean_world, tmp_path):
+    """``pink_on="control_only"``: pass_offset explores with pink noise, the speeds and gains
+    with white; the run learns and its checkpoint has the noise's generator."""
+    agent = _agent(
+        clean_world,
+        tmp_path,
+        operators="family",
+        correction="parameters",
+        noise="pink",
+        pink_on="control_only",
+    )
+    names = agent.parameter_map().names
+    assert agent.pink_components().tolist() == [n == "pass_offset" for n in names]
+    agent.learn(40)
+    agent.save(tmp_path / "ckpt")
+    assert (tmp_path / "ckpt" / "noise.json").exists()
+    with pytest.raises(ValidationError, match="pink_on=control_only takes noise=pink"):
+        ResidualConfig(pink_on="control_only", correction="parameters")
+
+
 def test_an_episode_ends_as_a_failure_when_the_base_gives_up(clean_world, tmp_path):
     for n in make_driving_novelties("Ice", seed=0):
         n.apply(clean_world)

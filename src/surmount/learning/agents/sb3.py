@@ -291,11 +291,10 @@ class SB3Agent(AdaptationAgent):
         from pink import ColoredNoiseProcess
 
         model, dim = self.model, int(np.prod(self.model.action_space.shape))
-        self.noise = ColoredNoiseProcess(
-            beta=1.0, size=(dim, self.config.max_episode_steps), rng=np.random.default_rng(self.context.seed)
-        )
+        rng = np.random.default_rng(self.context.seed)
+        self.noise = ColoredNoiseProcess(beta=1.0, size=(dim, self.config.max_episode_steps), rng=rng)
         seen = {"episode": -1}
-        sample, noise = model._sample_action, self.noise
+        sample, noise, pink = model._sample_action, self.noise, self.pink_components()
 
         def sample_action(learning_starts, action_noise=None, n_envs=1):
             if model.num_timesteps < learning_starts or n_envs != 1:
@@ -306,7 +305,10 @@ class SB3Agent(AdaptationAgent):
             obs, _ = model.policy.obs_to_tensor(model._last_obs)
             with th.no_grad():
                 mean, log_std, _ = model.actor.get_action_dist_params(obs)
-                eps = th.as_tensor(noise.sample(), dtype=mean.dtype).reshape(mean.shape)
+                draw = noise.sample()
+                if not pink.all():  # the other components explore with white noise
+                    draw = np.where(pink, draw, rng.standard_normal(dim))
+                eps = th.as_tensor(draw, dtype=mean.dtype).reshape(mean.shape)
                 scaled = th.tanh(mean + log_std.exp() * eps).cpu().numpy()
             return model.policy.unscale_action(scaled), scaled
 
@@ -315,6 +317,11 @@ class SB3Agent(AdaptationAgent):
 
         model._sample_action = sample_action
         self._noise_new_episode = new_episode
+
+    def pink_components(self) -> np.ndarray:
+        """With ``noise = "pink"``: which components of the action explore with pink noise (the
+        others with white); all of them here."""
+        return np.ones(int(np.prod(self.model.action_space.shape)), dtype=bool)
 
     def warm_start(self, executor) -> None:
         """Copy the weights of a prior executor's policy when the architectures match."""

@@ -369,6 +369,7 @@ LOCALITIES = ("label", "local", "global")
 CONTROLS = ("residual", "sac")
 CONTROL_OPERATORS = ("family", "failed")
 CONTROL_INITIATIONS = ("everywhere", "failure")
+CONTROL_NOISES = ("white", "pink", "pink_control_only")
 CONTROL_CORRECTIONS = ("auto", "action", "parameters")
 
 
@@ -425,8 +426,10 @@ class HierarchyConfig(SkillConfig):
     where the family's parametrised executors can be retuned every step (Driving's controller)
     and ``action`` elsewhere. With ``control=sac`` it has no effect."""
     control_noise: str = "white"
-    """The global residual's exploration noise (its ``noise``): ``white`` (SAC's, the first
-    version) or ``pink`` (slowly drifting). With ``control=sac`` it has no effect."""
+    """The global residual's exploration noise: ``white`` (SAC's, the first version), ``pink``
+    (slowly drifting, on every output: its ``noise``) or ``pink_control_only`` (pink on the
+    control-only parameters of the parameter control, Driving's ``pass_offset``, white on the
+    others: its ``pink_on``). With ``control=sac`` it has no effect."""
     control_tune: tuple[str, ...] = ()
     """With the parameter control: the names of the parameters it sets (its ``tune``); empty:
     every numeric one, Driving's ``pass_offset`` included. The first version set Driving's five
@@ -451,10 +454,8 @@ class HierarchyConfig(SkillConfig):
             raise UnknownNameError("control_correction", self.control_correction, CONTROL_CORRECTIONS)
         if not 0.0 < self.control_gamma <= 1.0:
             raise ValidationError(f"control_gamma must be in (0, 1], got {self.control_gamma}")
-        from surmount.learning.agents.sb3 import NOISES
-
-        if self.control_noise not in NOISES:
-            raise UnknownNameError("control_noise", self.control_noise, NOISES)
+        if self.control_noise not in CONTROL_NOISES:
+            raise UnknownNameError("control_noise", self.control_noise, CONTROL_NOISES)
         if self.control_stack < 1:
             raise ValidationError(f"control_stack must be >= 1, got {self.control_stack}")
         if self.control_progress < 0 or not 0.0 <= self.control_smoothing < 1.0:
@@ -525,7 +526,8 @@ class HierarchyAgent(AdaptationAgent):
                     correction=_correction(c.control_correction, context.family),
                     gamma=c.control_gamma,
                     tune=tuple(c.control_tune),
-                    noise=c.control_noise,
+                    noise="white" if c.control_noise == "white" else "pink",
+                    pink_on="control_only" if c.control_noise == "pink_control_only" else "all",
                 )
                 self.inner = ResidualAgent(residual, context)
             else:
@@ -545,6 +547,18 @@ class HierarchyAgent(AdaptationAgent):
                 require_retune(family)
             if _correction(config.control_correction, family) == "parameters":
                 check_tune(family, tuple(config.control_tune))
+        if (
+            _locality(config, novelty, family) == "global"
+            and config.control_noise == "pink_control_only"
+            and (
+                config.control != "residual" or _correction(config.control_correction, family) != "parameters"
+            )
+        ):
+            raise ValidationError(
+                "control_noise=pink_control_only takes the parameter control (control=residual, "
+                f"control_correction=parameters or auto on a family that retunes); family {family.name} "
+                "with these settings has none"
+            )
 
     def setup(self) -> None:
         self.inner.setup()
