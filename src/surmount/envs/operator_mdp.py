@@ -416,8 +416,8 @@ class OperatorMix(gym.Env):
     at a place by its MDP's plan prefix to the first step of that ground operator
     (``reset(options={"where": its precondition})``). A uniform episode starts at the first step
     of its operator's name on a drawn task's plan, which is seldom the one place a local part of
-    a novelty breaks: under Obstacle+Mist 6 of 40 goforward episodes drove the road with the
-    parked car, on which every evaluation task fails. :meth:`add_failure` records a failure seen
+    a novelty breaks: under Obstacle+Mist 6 of 40 goforward episodes drove the parked car's
+    road, which every evaluation task drives. :meth:`add_failure` records a failure seen
     elsewhere (the impasse's own operator). A place whose prefix cannot get there is dropped,
     with a warning.
     """
