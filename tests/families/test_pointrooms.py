@@ -252,6 +252,7 @@ def test_a_mix_drawn_by_places_starts_episodes_where_a_ground_operator_failed():
     task = move.unwrapped.world.task
     here = task.ground_operator("move", "home", "goal", "r")
     mix = OperatorMix([drop, move], draw="places", place_share=1.0)
+    mix.action_space.seed(0)
     mix.reset(seed=0)
     assert mix.place is None  # no failure seen yet: a uniform draw
     mix.add_failure(here)
@@ -266,7 +267,8 @@ def test_a_mix_drawn_by_places_starts_episodes_where_a_ground_operator_failed():
     for _ in range(3):
         mix.reset()
         assert mix.place == str(here) and mix.operator == here and mix.index == 1
-    assert mix.places[str(here)].outcomes[-1] == to_the_end()
+    ok = to_the_end()  # (its outcome is recorded when it ends)
+    assert mix.places[str(here)].outcomes[-1] == ok
     mix.places[str(here)].outcomes = [True] * 20  # it succeeds there now: drawn no more
     mix.reset()
     assert mix.place is None
