@@ -3,14 +3,11 @@ checkpoint resumes to the same evaluations, and its executor reads back as a Cro
 
 from __future__ import annotations
 
-import csv
-
 import numpy as np
-import pytest
 
-from surmount.experiments import harness
 from surmount.experiments.harness import AdaptConfig, run_adaptation
 from tests.families.pointrooms import register
+from tests.resume import cut_after_first_checkpoint, rows
 
 register()
 PARAMS = {
@@ -39,34 +36,16 @@ def _cfg() -> AdaptConfig:
     )
 
 
-def _rows(run) -> list[dict]:
-    with open(run / "results.csv") as f:
-        return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(f)]
-
-
-class _Cut(Exception):
-    pass
-
-
 def test_crossq_resumes_a_cut_run_exactly_and_its_executor_reads_back(tmp_path, monkeypatch):
     from surmount.envs import family
     from surmount.experiments.library import load_executor
 
     whole = run_adaptation(_cfg(), tmp_path / "a", progress=False)
     assert whole["steps"] == 300
-    saved = harness._Adaptation._checkpoint
-
-    def cut_after_the_first(self, agent):
-        saved(self, agent)
-        raise _Cut
-
-    monkeypatch.setattr(harness._Adaptation, "_checkpoint", cut_after_the_first)
-    with pytest.raises(_Cut):
-        run_adaptation(_cfg(), tmp_path / "b", progress=False)
-    monkeypatch.setattr(harness._Adaptation, "_checkpoint", saved)
-    assert [r["steps"] for r in _rows(tmp_path / "b")] == ["0", "100"]
+    cut_after_first_checkpoint(_cfg(), tmp_path / "b", monkeypatch)
+    assert [r["steps"] for r in rows(tmp_path / "b")] == ["0", "100"]
     run_adaptation(_cfg(), tmp_path / "b", progress=False)
-    assert _rows(tmp_path / "a") == _rows(tmp_path / "b")
+    assert rows(tmp_path / "a") == rows(tmp_path / "b")
     assert "resumed" in (tmp_path / "b" / "events.jsonl").read_text()
 
     world = family("PointRooms").world()

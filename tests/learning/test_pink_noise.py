@@ -1,17 +1,17 @@
-"""``SACConfig.noise = "pink"``: the training actions explore with pink noise (pink-noise-rl's
-process), which drifts slowly; a run cut after a checkpoint resumes to the same evaluations."""
+"""``SACConfig.noise``: the training actions explore with pink noise (pink-noise-rl's process),
+which drifts slowly, or with held draws (each held for ``noise_hold`` steps); a run cut after a
+checkpoint resumes to the same evaluations and the same stored actions."""
 
 from __future__ import annotations
-
-import csv
 
 import numpy as np
 import pytest
 
-from surmount.experiments import harness
+from surmount.errors import ValidationError
 from surmount.experiments.harness import AdaptConfig, run_adaptation
-from surmount.learning.agents.sb3 import SACAgent, SACConfig
+from surmount.learning.agents.sb3 import HeldNoise, SACAgent, SACConfig
 from tests.families.pointrooms import adapt_context, register
+from tests.resume import cut_after_first_checkpoint, rows
 
 register()
 
@@ -25,9 +25,9 @@ def _lag1(agent) -> float:
     return float(np.corrcoef(x, y)[0, 1])
 
 
-def test_pink_noise_drifts_where_white_noise_does_not(tmp_path):
+def test_pink_and_held_noise_drift_where_white_noise_does_not(tmp_path):
     lag = {}
-    for noise in ("white", "pink"):
+    for noise in ("white", "pink", "held"):
         config = SACConfig(
             noise=noise, learning_starts=0, net_arch=(16,), buffer_size=1000, max_episode_steps=60
         )
@@ -39,18 +39,25 @@ def test_pink_noise_drifts_where_white_noise_does_not(tmp_path):
         lag[noise] = _lag1(agent)
         agent.close()
     assert lag["pink"] > 0.5 > lag["white"] + 0.2, lag
+    assert lag["held"] > 0.5, lag
 
 
-def _rows(run) -> list[dict]:
-    with open(run / "results.csv") as f:
-        return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(f)]
+def test_held_noise_holds_each_draw_and_starts_a_new_hold_at_reset():
+    noise = HeldNoise(2, 3, np.random.default_rng(0))
+    draws = np.array([noise.sample() for _ in range(7)])
+    assert (draws[0] == draws[1]).all() and (draws[1] == draws[2]).all()
+    assert (draws[2] != draws[3]).all() and (draws[3] == draws[5]).all() and (draws[5] != draws[6]).all()
+    noise.sample()
+    noise.reset()  # one step into the third hold: the next draw is new
+    assert (noise.sample() != draws[6]).all()
 
 
-class _Cut(Exception):
-    pass
+def test_noise_hold_below_one_step_is_refused():
+    with pytest.raises(ValidationError, match="noise_hold"):
+        SACConfig(noise="held", noise_hold=0)
 
 
-def _cfg() -> AdaptConfig:
+def _cfg(noise: str) -> AdaptConfig:
     return AdaptConfig(
         env="PointRooms",
         novelty="Mirror",
@@ -61,23 +68,15 @@ def _cfg() -> AdaptConfig:
         eval_episodes=3,
         threshold=1.0,
         stop_at_convergence=False,
-        agent_params={"noise": "pink", "net_arch": [32, 32], "buffer_size": 5000, "batch_size": 32},
+        agent_params={"noise": noise, "net_arch": [32, 32], "buffer_size": 5000, "batch_size": 32},
     )
 
 
-def test_a_pink_noise_run_cut_after_a_checkpoint_resumes_exactly(tmp_path, monkeypatch):
-    run_adaptation(_cfg(), tmp_path / "a", progress=False)
-    saved = harness._Adaptation._checkpoint
-
-    def cut_after_the_first(self, agent):
-        saved(self, agent)
-        raise _Cut
-
-    monkeypatch.setattr(harness._Adaptation, "_checkpoint", cut_after_the_first)
-    with pytest.raises(_Cut):
-        run_adaptation(_cfg(), tmp_path / "b", progress=False)
-    monkeypatch.setattr(harness._Adaptation, "_checkpoint", saved)
-    run_adaptation(_cfg(), tmp_path / "b", progress=False)
-    assert _rows(tmp_path / "a") == _rows(tmp_path / "b")
+@pytest.mark.parametrize("noise", ["pink", "held"])
+def test_a_colored_noise_run_cut_after_a_checkpoint_resumes_exactly(tmp_path, monkeypatch, noise):
+    run_adaptation(_cfg(noise), tmp_path / "a", progress=False)
+    cut_after_first_checkpoint(_cfg(noise), tmp_path / "b", monkeypatch)
+    run_adaptation(_cfg(noise), tmp_path / "b", progress=False)
+    assert rows(tmp_path / "a") == rows(tmp_path / "b")
     a, b = (np.load(tmp_path / r / "checkpoints" / "latest" / "replay_buffer.npz") for r in "ab")
     np.testing.assert_array_equal(a["actions"], b["actions"])  # the same noise, step for step

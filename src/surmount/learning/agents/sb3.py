@@ -27,7 +27,7 @@ from surmount.experiments.checkpoint import load_buffer, load_rng, save_buffer, 
 from surmount.learning.agents.base import AdaptationAgent, AdaptContext, StepCallback, register_agent
 
 ALGORITHMS = ("sac", "crossq")
-NOISES = ("white", "pink")
+NOISES = ("white", "pink", "held")
 DEVICES = ("cpu", "cuda")
 
 
@@ -76,7 +76,13 @@ class SACConfig:
     Eberhard et al., ICLR 2023). Pink noise drifts slowly, so an output held away from the mean
     for many steps (Driving's ``pass_offset`` around a parked car) is explored. Only the
     rollouts change: the updates, the entropy term and the deployed (deterministic) policy are
-    SAC's. SAC only (CrossQ's actor has no such hook here)."""
+    SAC's. ``held``: each standard normal draw is held for ``noise_hold`` steps (piecewise
+    constant, white from one hold to the next; a new hold at every episode's start): the
+    temporally extended exploration of an action repeat, on a time scale of its own, where pink
+    noise's drift spans the whole episode. SAC only (CrossQ's actor has no such hook here)."""
+    noise_hold: int = 10
+    """With ``noise = "held"``: the steps each draw is held (10: a skill's option, one second of
+    Driving's control)."""
     start: str = "first"
     """Where a training episode starts: ``first``, the plan's first step with the failed
     operator's name; ``failure``, the first such step where I of the impasse holds (the failure's
@@ -94,6 +100,8 @@ class SACConfig:
             raise UnknownNameError("noise", self.noise, NOISES)
         if self.noise != "white" and self.algorithm != "sac":
             raise ValidationError(f"noise={self.noise} takes algorithm=sac, got {self.algorithm}")
+        if self.noise_hold < 1:
+            raise ValidationError(f"noise_hold must be a whole number of steps >= 1, got {self.noise_hold}")
         if self.device not in DEVICES:
             from surmount.errors import UnknownNameError
 
@@ -123,6 +131,25 @@ def start_where(start: str, context: AdaptContext):
 
 Wrap = Callable[[Any, "SB3Agent"], Any]
 """Stacks a wrapper on the training env: ``wrap(env, agent) -> env``."""
+
+
+class HeldNoise:
+    """``noise = "held"``: standard normal draws of ``dim`` components, each held for ``hold``
+    steps; ``reset`` (an episode's start) begins a new hold. The interface of pink-noise-rl's
+    ``ColoredNoiseProcess`` that the sampler uses: ``rng``, ``reset()``, ``sample()``."""
+
+    def __init__(self, dim: int, hold: int, rng: np.random.Generator):
+        self.dim, self.hold, self.rng = dim, hold, rng
+        self.reset()
+
+    def reset(self) -> None:
+        self.left = 0
+
+    def sample(self) -> np.ndarray:
+        if self.left == 0:
+            self.draw, self.left = self.rng.standard_normal(self.dim), self.hold
+        self.left -= 1
+        return self.draw
 
 
 @dataclass(frozen=True)
@@ -180,7 +207,7 @@ class SB3Agent(AdaptationAgent):
         self.core: OperatorEnv | None = None
         self.wrappers: list[Any] = []
         self.noise: Any = None
-        """``noise = "pink"``: the colored-noise process of the training actions."""
+        """``noise = "pink"`` or ``"held"``: the noise process of the training actions."""
 
     # ------------------------------------------------------------------ setup
 
@@ -282,17 +309,22 @@ class SB3Agent(AdaptationAgent):
         self._colored_noise()
 
     def _colored_noise(self) -> None:
-        """``noise = "pink"``: the model samples its training actions with pink noise (see
-        :attr:`SACConfig.noise`); its generator is seeded by the run's seed and checkpointed."""
+        """``noise = "pink"`` or ``"held"``: the model samples its training actions with that
+        noise (see :attr:`SACConfig.noise`); its generator is seeded by the run's seed and
+        checkpointed."""
         if self.config.noise == "white":
             self.noise = None
             return
         import torch as th
-        from pink import ColoredNoiseProcess
 
         model, dim = self.model, int(np.prod(self.model.action_space.shape))
         rng = np.random.default_rng(self.context.seed)
-        self.noise = ColoredNoiseProcess(beta=1.0, size=(dim, self.config.max_episode_steps), rng=rng)
+        if self.config.noise == "held":
+            self.noise = HeldNoise(dim, self.config.noise_hold, rng)
+        else:
+            from pink import ColoredNoiseProcess
+
+            self.noise = ColoredNoiseProcess(beta=1.0, size=(dim, self.config.max_episode_steps), rng=rng)
         seen = {"episode": -1}
         sample, noise, pink = model._sample_action, self.noise, self.pink_components()
 

@@ -369,7 +369,7 @@ LOCALITIES = ("label", "local", "global")
 CONTROLS = ("residual", "sac")
 CONTROL_OPERATORS = ("family", "failed")
 CONTROL_INITIATIONS = ("everywhere", "failure")
-CONTROL_NOISES = ("white", "pink", "pink_control_only")
+CONTROL_NOISES = ("white", "pink", "pink_control_only", "held")
 CONTROL_CORRECTIONS = ("auto", "action", "parameters")
 
 
@@ -429,7 +429,8 @@ class HierarchyConfig(SkillConfig):
     """The global residual's exploration noise: ``white`` (SAC's, the first version), ``pink``
     (slowly drifting, on every output: its ``noise``) or ``pink_control_only`` (pink on the
     control-only parameters of the parameter control, Driving's ``pass_offset``, white on the
-    others: its ``pink_on``). With ``control=sac`` it has no effect."""
+    others: its ``pink_on``) or ``held`` (each draw held for 10 steps, on every output).
+    With ``control=sac`` it has no effect."""
     control_tune: tuple[str, ...] = ()
     """With the parameter control: the names of the parameters it sets (its ``tune``); empty:
     every numeric one, Driving's ``pass_offset`` included. The first version set Driving's five
@@ -526,7 +527,7 @@ class HierarchyAgent(AdaptationAgent):
                     correction=_correction(c.control_correction, context.family),
                     gamma=c.control_gamma,
                     tune=tuple(c.control_tune),
-                    noise="white" if c.control_noise == "white" else "pink",
+                    noise="pink" if c.control_noise.startswith("pink") else c.control_noise,
                     pink_on="control_only" if c.control_noise == "pink_control_only" else "all",
                 )
                 self.inner = ResidualAgent(residual, context)
