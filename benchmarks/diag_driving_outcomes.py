@@ -4,6 +4,8 @@
     python benchmarks/diag_driving_outcomes.py oracle-parts --novelty TireRain [--episodes 20]
     python benchmarks/diag_driving_outcomes.py offsets --novelty TireRain [--episodes 20] [--noise pink]
     python benchmarks/diag_driving_outcomes.py setpoints --novelty TireRain [--episodes 20]
+    python benchmarks/diag_driving_outcomes.py explore --novelty Obstacle+Mist [--episodes 20] \
+        [--noise white pink held] [--sigma 0.22] [--at pass_offset=1 cruise_mps=6 ...]
 
 ``run``: the run's evaluation (its config, its eval seeds, with the fallback as configured) with
 its learned executor (``RUN_DIR/executor``: a run directory under ``runs/``, since ``results/``
@@ -28,6 +30,15 @@ instead of white, so that it drifts slowly, as a fixed correction does, instead 
 ``ResidualConfig.correction = "parameters"`` explores it: the turn controller's five numeric
 settings are set every step to the default plus ``r`` (on ``turn_mps`` only) and white noise (σ
 before tanh, on all five), each in units of its range; r = −0.4 is a turn speed of 4 m/s.
+
+``explore``: what the parameter control's first exploration finds, per kind of exploration
+noise (``SACConfig.noise``): every operator's controller gets, every step, its settings as the
+control's untrained policy sets them (the mean at the centre, the defaults or ``--at``, plus the
+noise of its initial σ before tanh, through the control's own ``ParameterMap``: the five speeds
+and gains and ``pass_offset``), with the noise process restarted at each operator as a training
+episode does. Prints the tasks that succeeded and each operator's outcomes: how often the
+exploration alone succeeds where the pre-novelty controller fails (a sparse reward's first
+successes), and how much of the success at a good centre the noise spoils.
 """
 
 from __future__ import annotations
@@ -274,6 +285,81 @@ def _offsets(novelty: str, episodes: int, noise: str = "white") -> None:
     world.close()
 
 
+def _explore(novelty: str, episodes: int, noises: list[str], sigma: float, at: dict[str, float]) -> None:
+    import numpy as np
+
+    from surmount.agent import EventLog, PlanningAgent
+    from surmount.envs.driving.executors import MAX_STEPS, PRE_NOVELTY, PathPolicy
+    from surmount.envs.family import family
+    from surmount.executors.base import Executor, ExecutorLibrary
+    from surmount.learning.agents.residual import ParameterMap
+    from surmount.learning.agents.sb3 import HeldNoise
+    from surmount.novelties import apply_novelties
+    from surmount.planning import make_planner
+
+    fam = family("Driving")
+    tune = ParameterMap(fam.parametrised["goforward"], {}, 2.0)
+    if set(at) - set(tune.names):
+        print(f"error: --at: unknown {sorted(set(at) - set(tune.names))}; accepted: {', '.join(tune.names)}")
+        raise SystemExit(2)
+    tune = ParameterMap(fam.parametrised["goforward"], at, 2.0)
+    print(f"{novelty}: sigma {sigma} on {', '.join(tune.names)}; centre {at or 'the defaults'}", flush=True)
+
+    class Explored(PathPolicy):
+        def __init__(self, process):
+            super().__init__(PRE_NOVELTY)
+            self.process = process
+
+        def reset(self, world, operator):
+            self.process.reset()  # a training episode is one operator's execution
+            super().reset(world, operator)
+
+        def act(self, world):
+            self.settings = replace(self.nominal, **tune(np.tanh(sigma * self.process.sample())))
+            return super().act(world)
+
+    class White:
+        def __init__(self, rng):
+            self.rng = rng
+
+        def reset(self):
+            pass
+
+        def sample(self):
+            return self.rng.standard_normal(tune.dim)
+
+    def process(kind: str, rng):
+        if kind == "held":
+            return HeldNoise(tune.dim, 10, rng)
+        if kind == "pink":
+            from pink import ColoredNoiseProcess
+
+            return ColoredNoiseProcess(beta=1.0, size=(tune.dim, 500), rng=rng)
+        return White(rng)
+
+    world = fam.world()
+    apply_novelties(world, novelty, seed=0)
+    for kind in noises:
+        rng = np.random.default_rng(0)
+        library = ExecutorLibrary(
+            [
+                Executor(f"{op}/explored", op, Explored(process(kind, rng)), max_steps=MAX_STEPS[op])
+                for op in ("goforward", "turnleft", "turnright")
+            ]
+        )
+        log = Path(tempfile.mkdtemp()) / "events.jsonl"
+        agent = PlanningAgent(world, library, make_planner(), events=EventLog(log))
+        ok = sum(agent.run_episode(i, seed=100_000 + i).success for i in range(episodes))
+        agent.events.close()
+        outcomes: collections.Counter = collections.Counter()
+        for line in log.read_text().splitlines():
+            e = json.loads(line)
+            if e["event"] == "executor":
+                outcomes[f"{e['operator'].split()[0].strip('(')} {e['status']}"] += 1
+        print(f"{kind}: tasks {ok}/{episodes}, operators {dict(sorted(outcomes.items()))}", flush=True)
+    world.close()
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="what", required=True)
@@ -291,6 +377,14 @@ def main(argv: list[str] | None = None) -> int:
     sp = sub.add_parser("setpoints")
     sp.add_argument("--novelty", default="TireRain")
     sp.add_argument("--episodes", type=int, default=20)
+    ex = sub.add_parser("explore")
+    ex.add_argument("--novelty", default="Obstacle+Mist")
+    ex.add_argument("--episodes", type=int, default=20)
+    ex.add_argument(
+        "--noise", nargs="+", choices=("white", "pink", "held"), default=["white", "pink", "held"]
+    )
+    ex.add_argument("--sigma", type=float, default=0.22, help="σ before tanh (the control's initial)")
+    ex.add_argument("--at", nargs="*", default=[], metavar="NAME=VALUE", help="the centre over the defaults")
     args = p.parse_args(argv)
     if args.what == "run":
         if not (args.run_dir / "config.yaml").exists():
@@ -303,6 +397,13 @@ def main(argv: list[str] | None = None) -> int:
             )
             return 2
         _run(args.run_dir, args.episodes, not args.no_executor)
+    elif args.what == "explore":
+        try:
+            at = {k: float(v) for k, v in (a.split("=", 1) for a in args.at)}
+        except ValueError:
+            print(f"error: --at takes NAME=NUMBER pairs, got {' '.join(args.at)}", file=sys.stderr)
+            return 2
+        _explore(args.novelty, args.episodes, args.noise, args.sigma, at)
     elif args.what == "setpoints":
         _setpoints(args.novelty, args.episodes)
     elif args.what == "offsets":

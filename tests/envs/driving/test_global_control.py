@@ -164,6 +164,7 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         control_correction="parameters",
         control_gamma=0.999,
         control_tune=("turn_mps", "pass_offset"),
+        control_noise="held",
     )  # each maps to its residual setting
     assert HierarchyAgent(switches, ctx).inner.config == replace(
         ResidualConfig(),
@@ -178,7 +179,11 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         correction="parameters",
         gamma=0.999,
         tune=("turn_mps", "pass_offset"),
+        noise="held",
     )
+    for noise, pink_on in (("pink", "all"), ("pink_control_only", "control_only")):
+        c = HierarchyAgent(HierarchyConfig(control_noise=noise), ctx).inner.config
+        assert (c.noise, c.pink_on) == ("pink", pink_on)
     assert HierarchyAgent(HierarchyConfig(), replace(ctx, novelty_label="Obstacle")).locality == "local"
     from surmount.learning.agents.skill import _correction
     from tests.families.pointrooms import register
