@@ -285,6 +285,11 @@ def _offsets(novelty: str, episodes: int, noise: str = "white") -> None:
     world.close()
 
 
+NOISES = ("white", "pink", "held", "held_control_only", "held_half")
+"""``explore``'s noise kinds: the control's (``SACConfig.noise``), and held draws on
+``pass_offset`` alone (white on the speeds) or in half the episodes (white in the others)."""
+
+
 def _explore(novelty: str, episodes: int, noises: list[str], sigma: float, at: dict[str, float]) -> None:
     import numpy as np
 
@@ -328,9 +333,38 @@ def _explore(novelty: str, episodes: int, noises: list[str], sigma: float, at: d
         def sample(self):
             return self.rng.standard_normal(tune.dim)
 
+    class HeldOnSome:
+        """Held draws on ``which`` components, white on the others."""
+
+        def __init__(self, rng, which):
+            self.held, self.white, self.which = HeldNoise(tune.dim, 10, rng), White(rng), which
+
+        def reset(self):
+            self.held.reset()
+
+        def sample(self):
+            return np.where(self.which, self.held.sample(), self.white.sample())
+
+    class HeldOrWhite:
+        """Each episode held or white, at even odds."""
+
+        def __init__(self, rng):
+            self.rng, self.held, self.white = rng, HeldNoise(tune.dim, 10, rng), White(rng)
+
+        def reset(self):
+            self.held.reset()
+            self.now = self.held if self.rng.random() < 0.5 else self.white
+
+        def sample(self):
+            return self.now.sample()
+
     def process(kind: str, rng):
         if kind == "held":
             return HeldNoise(tune.dim, 10, rng)
+        if kind == "held_control_only":
+            return HeldOnSome(rng, np.array([n == "pass_offset" for n in tune.names]))
+        if kind == "held_half":
+            return HeldOrWhite(rng)
         if kind == "pink":
             from pink import ColoredNoiseProcess
 
@@ -380,9 +414,7 @@ def main(argv: list[str] | None = None) -> int:
     ex = sub.add_parser("explore")
     ex.add_argument("--novelty", default="Obstacle+Mist")
     ex.add_argument("--episodes", type=int, default=20)
-    ex.add_argument(
-        "--noise", nargs="+", choices=("white", "pink", "held"), default=["white", "pink", "held"]
-    )
+    ex.add_argument("--noise", nargs="+", choices=NOISES, default=list(NOISES[:3]))
     ex.add_argument("--sigma", type=float, default=0.22, help="σ before tanh (the control's initial)")
     ex.add_argument("--at", nargs="*", default=[], metavar="NAME=VALUE", help="the centre over the defaults")
     args = p.parse_args(argv)

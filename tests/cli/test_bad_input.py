@@ -160,6 +160,11 @@ def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
         (["--agent", "hierarchy", "--set", "control_operators=all"], "unknown control_operators 'all'"),
         (["--agent", "hierarchy", "--set", "control_mix=worst"], "unknown control_mix 'worst'"),
         (["--agent", "hierarchy", "--set", "control_noise=red"], "unknown control_noise 'red'"),
+        (
+            ["--agent", "hierarchy", "--set", "locality=global", "control_noise=held_control_only"],
+            "control_noise=held_control_only takes the parameter control",  # PickPlace's: action
+        ),
+        (["--agent", "sac", "--set", "noise=held", "noise_hold=0"], "noise_hold must be a whole number"),
         (["--agent", "hierarchy", "--set", "control_smoothing=1.5"], "control_smoothing in [0, 1)"),
         (["--agent", "hierarchy", "--set", "control_stack=0"], "control_stack must be >= 1, got 0"),
         (["--agent", "residual", "--set", "obs_stack=0"], "obs_stack must be >= 1, got 0"),

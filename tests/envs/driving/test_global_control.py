@@ -86,24 +86,25 @@ def test_a_places_mix_starts_episodes_at_the_impasses_ground_operator(clean_worl
     assert agent._mix().state_dict() == state
 
 
-def test_pink_noise_on_the_control_only_parameters_alone(clean_world, tmp_path):
-    """``pink_on="control_only"``: pass_offset explores with pink noise, the speeds and gains
-    with white; the run learns and its checkpoint has the noise's generator."""
+@pytest.mark.parametrize("noise", ["pink", "held"])
+def test_colored_noise_on_the_control_only_parameters_alone(clean_world, tmp_path, noise):
+    """``noise_on="control_only"``: pass_offset explores with pink (or held) noise, the speeds
+    and gains with white; the run learns and its checkpoint has the noise's generator."""
     agent = _agent(
         clean_world,
         tmp_path,
         operators="family",
         correction="parameters",
-        noise="pink",
-        pink_on="control_only",
+        noise=noise,
+        noise_on="control_only",
     )
     names = agent.parameter_map().names
-    assert agent.pink_components().tolist() == [n == "pass_offset" for n in names]
+    assert agent.colored_components().tolist() == [n == "pass_offset" for n in names]
     agent.learn(40)
     agent.save(tmp_path / "ckpt")
     assert (tmp_path / "ckpt" / "noise.json").exists()
-    with pytest.raises(ValidationError, match="pink_on=control_only takes noise=pink"):
-        ResidualConfig(pink_on="control_only", correction="parameters")
+    with pytest.raises(ValidationError, match="noise_on=control_only takes noise=pink or held"):
+        ResidualConfig(noise_on="control_only", correction="parameters")
 
 
 def test_an_episode_ends_as_a_failure_when_the_base_gives_up(clean_world, tmp_path):
@@ -181,9 +182,13 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         tune=("turn_mps", "pass_offset"),
         noise="held",
     )
-    for noise, pink_on in (("pink", "all"), ("pink_control_only", "control_only")):
-        c = HierarchyAgent(HierarchyConfig(control_noise=noise), ctx).inner.config
-        assert (c.noise, c.pink_on) == ("pink", pink_on)
+    for control_noise, noise, noise_on in (
+        ("pink", "pink", "all"),
+        ("pink_control_only", "pink", "control_only"),
+        ("held_control_only", "held", "control_only"),
+    ):
+        c = HierarchyAgent(HierarchyConfig(control_noise=control_noise), ctx).inner.config
+        assert (c.noise, c.noise_on) == (noise, noise_on)
     assert HierarchyAgent(HierarchyConfig(), replace(ctx, novelty_label="Obstacle")).locality == "local"
     from surmount.learning.agents.skill import _correction
     from tests.families.pointrooms import register

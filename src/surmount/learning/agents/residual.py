@@ -72,7 +72,7 @@ from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent
 SHAPINGS = ("none", "plan")
 CORRECTIONS = ("action", "parameters")
 OPERATOR_SCOPES = ("failed", "family")
-PINK_ON = ("all", "control_only")
+NOISE_ON = ("all", "control_only")
 
 
 @dataclass(frozen=True)
@@ -124,11 +124,11 @@ class ResidualConfig(SACConfig):
     correction: str = "action"
     """``action``: the policy corrects the base's action (the first version); ``parameters``: it
     sets the base executor's parameters every step (see the module docstring)."""
-    pink_on: str = "all"
-    """With ``noise = "pink"``: ``all`` (every output explores with pink noise) or
+    noise_on: str = "all"
+    """With ``noise = "pink"`` or ``"held"``: ``all`` (every output explores with that noise) or
     ``control_only`` (with ``correction = "parameters"``: the executor's control-only
-    parameters, Driving's ``pass_offset``, explore with pink noise, and the others with SAC's
-    white noise)."""
+    parameters, Driving's ``pass_offset``, explore with it, and the others with SAC's white
+    noise)."""
     tune: tuple[str, ...] = ()
     """With ``correction = "parameters"``: the names of the parameters the policy sets; empty:
     every numeric one active at the base, its control-only ones included (Driving's
@@ -161,11 +161,11 @@ class ResidualConfig(SACConfig):
             raise UnknownNameError("mix", self.mix, MIX_DRAWS)
         if self.correction not in CORRECTIONS:
             raise UnknownNameError("correction", self.correction, CORRECTIONS)
-        if self.pink_on not in PINK_ON:
-            raise UnknownNameError("pink_on", self.pink_on, PINK_ON)
-        if self.pink_on != "all" and (self.noise != "pink" or self.correction != "parameters"):
+        if self.noise_on not in NOISE_ON:
+            raise UnknownNameError("noise_on", self.noise_on, NOISE_ON)
+        if self.noise_on != "all" and (self.noise == "white" or self.correction != "parameters"):
             raise ValidationError(
-                f"pink_on={self.pink_on} takes noise=pink and correction=parameters, got "
+                f"noise_on={self.noise_on} takes noise=pink or held and correction=parameters, got "
                 f"noise={self.noise} and correction={self.correction}"
             )
         if self.operators == "family" and self.shaping != "none":
@@ -572,12 +572,12 @@ class ResidualAgent(SB3Agent):
             )
         return spec
 
-    def pink_components(self) -> np.ndarray:
-        """``pink_on = "control_only"``: the tuned parameters that are control-only (see
-        :attr:`ResidualConfig.pink_on`)."""
+    def colored_components(self) -> np.ndarray:
+        """``noise_on = "control_only"``: the tuned parameters that are control-only (see
+        :attr:`ResidualConfig.noise_on`)."""
         tune = self.parameter_map()
-        if self.config.pink_on == "all" or tune is None:
-            return super().pink_components()
+        if self.config.noise_on == "all" or tune is None:
+            return super().colored_components()
         only = {
             p.name for p in self.context.family.parametrised[self.context.operator.name].control_parameters
         }

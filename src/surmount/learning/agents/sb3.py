@@ -326,7 +326,7 @@ class SB3Agent(AdaptationAgent):
 
             self.noise = ColoredNoiseProcess(beta=1.0, size=(dim, self.config.max_episode_steps), rng=rng)
         seen = {"episode": -1}
-        sample, noise, pink = model._sample_action, self.noise, self.pink_components()
+        sample, noise, colored = model._sample_action, self.noise, self.colored_components()
 
         def sample_action(learning_starts, action_noise=None, n_envs=1):
             if model.num_timesteps < learning_starts or n_envs != 1:
@@ -338,8 +338,8 @@ class SB3Agent(AdaptationAgent):
             with th.no_grad():
                 mean, log_std, _ = model.actor.get_action_dist_params(obs)
                 draw = noise.sample()
-                if not pink.all():  # the other components explore with white noise
-                    draw = np.where(pink, draw, rng.standard_normal(dim))
+                if not colored.all():  # the other components explore with white noise
+                    draw = np.where(colored, draw, rng.standard_normal(dim))
                 eps = th.as_tensor(draw, dtype=mean.dtype).reshape(mean.shape)
                 scaled = th.tanh(mean + log_std.exp() * eps).cpu().numpy()
             return model.policy.unscale_action(scaled), scaled
@@ -350,9 +350,9 @@ class SB3Agent(AdaptationAgent):
         model._sample_action = sample_action
         self._noise_new_episode = new_episode
 
-    def pink_components(self) -> np.ndarray:
-        """With ``noise = "pink"``: which components of the action explore with pink noise (the
-        others with white); all of them here."""
+    def colored_components(self) -> np.ndarray:
+        """With ``noise = "pink"`` or ``"held"``: which components of the action explore with that
+        noise (the others with white); all of them here."""
         return np.ones(int(np.prod(self.model.action_space.shape)), dtype=bool)
 
     def warm_start(self, executor) -> None:

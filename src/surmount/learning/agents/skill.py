@@ -369,7 +369,7 @@ LOCALITIES = ("label", "local", "global")
 CONTROLS = ("residual", "sac")
 CONTROL_OPERATORS = ("family", "failed")
 CONTROL_INITIATIONS = ("everywhere", "failure")
-CONTROL_NOISES = ("white", "pink", "pink_control_only", "held")
+CONTROL_NOISES = ("white", "pink", "pink_control_only", "held", "held_control_only")
 CONTROL_CORRECTIONS = ("auto", "action", "parameters")
 
 
@@ -429,7 +429,8 @@ class HierarchyConfig(SkillConfig):
     """The global residual's exploration noise: ``white`` (SAC's, the first version), ``pink``
     (slowly drifting, on every output: its ``noise``) or ``pink_control_only`` (pink on the
     control-only parameters of the parameter control, Driving's ``pass_offset``, white on the
-    others: its ``pink_on``) or ``held`` (each draw held for 10 steps, on every output).
+    others: its ``noise_on``), ``held`` (each draw held for 10 steps, on every output) or
+    ``held_control_only`` (held on the control-only parameters, white on the others).
     With ``control=sac`` it has no effect."""
     control_tune: tuple[str, ...] = ()
     """With the parameter control: the names of the parameters it sets (its ``tune``); empty:
@@ -527,8 +528,8 @@ class HierarchyAgent(AdaptationAgent):
                     correction=_correction(c.control_correction, context.family),
                     gamma=c.control_gamma,
                     tune=tuple(c.control_tune),
-                    noise="pink" if c.control_noise.startswith("pink") else c.control_noise,
-                    pink_on="control_only" if c.control_noise == "pink_control_only" else "all",
+                    noise=c.control_noise.removesuffix("_control_only"),
+                    noise_on="control_only" if c.control_noise.endswith("_control_only") else "all",
                 )
                 self.inner = ResidualAgent(residual, context)
             else:
@@ -550,13 +551,13 @@ class HierarchyAgent(AdaptationAgent):
                 check_tune(family, tuple(config.control_tune))
         if (
             _locality(config, novelty, family) == "global"
-            and config.control_noise == "pink_control_only"
+            and config.control_noise.endswith("_control_only")
             and (
                 config.control != "residual" or _correction(config.control_correction, family) != "parameters"
             )
         ):
             raise ValidationError(
-                "control_noise=pink_control_only takes the parameter control (control=residual, "
+                f"control_noise={config.control_noise} takes the parameter control (control=residual, "
                 f"control_correction=parameters or auto on a family that retunes); family {family.name} "
                 "with these settings has none"
             )
