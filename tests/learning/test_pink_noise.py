@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from surmount.errors import ValidationError
+from surmount.errors import ConfigError, ValidationError
 from surmount.experiments.harness import AdaptConfig, run_adaptation
 from surmount.learning.agents.sb3 import HeldNoise, SACAgent, SACConfig
 from tests.families.pointrooms import adapt_context, register
@@ -80,3 +80,12 @@ def test_a_colored_noise_run_cut_after_a_checkpoint_resumes_exactly(tmp_path, mo
     assert rows(tmp_path / "a") == rows(tmp_path / "b")
     a, b = (np.load(tmp_path / r / "checkpoints" / "latest" / "replay_buffer.npz") for r in "ab")
     np.testing.assert_array_equal(a["actions"], b["actions"])  # the same noise, step for step
+
+
+def test_an_executor_saved_while_noise_on_was_pink_on_reads_back():
+    from surmount.learning.agents.residual import saved_config
+
+    old = {"noise": "pink", "correction": "parameters", "pink_on": "control_only"}
+    assert saved_config(old).noise_on == "control_only"
+    with pytest.raises(ConfigError, match="unknown key .pink_of."):
+        saved_config({"pink_of": "all"})

@@ -219,6 +219,17 @@ class ParameterMap:
         return dict(zip(self.names, map(float, x), strict=True))
 
 
+def saved_config(data: dict[str, Any]) -> ResidualConfig:
+    """The :class:`ResidualConfig` of a saved executor's ``meta.json``; an executor saved while
+    ``noise_on`` was named ``pink_on`` reads back too."""
+    from surmount.config import from_dict
+
+    data = dict(data)
+    if "pink_on" in data:
+        data["noise_on"] = data.pop("pink_on")
+    return from_dict(ResidualConfig, data)
+
+
 def parameter_map(
     family: Any,
     operators: tuple[str, ...],
@@ -733,12 +744,11 @@ class ResidualAgent(SB3Agent):
     def load_executor(cls, path: Path, task, family, name: str | None = None):
         from stable_baselines3.sac.policies import SACPolicy
 
-        from surmount.config import from_dict
         from surmount.executors.store import initiation_from_literals
 
         meta = json.loads((Path(path) / "executor.json").read_text())
         op = task.ground_operator(*meta["operator"].strip("()").split())
-        c = from_dict(ResidualConfig, meta["config"])
+        c = saved_config(meta["config"])
         policy_cls: Any = SACPolicy
         if c.algorithm == "crossq":
             from sb3_contrib.crossq.policies import CrossQPolicy
