@@ -174,13 +174,24 @@ SETPOINT_OFFSETS = ((0.0, 0.0), (0.0, 0.22), (0.0, 0.10), (-0.4, 0.0), (-0.4, 0.
 continuous parameter); r = −0.4 takes the turn speed from 8 to 4 m/s, the oracle's."""
 
 
+def _tasks(world, library, episodes: int) -> tuple[int, list[dict]]:
+    """The planning agent with ``library`` on the evaluation tasks (seeds 100 000 + i): (tasks
+    that succeeded, the events of its log)."""
+    from surmount.agent import EventLog, PlanningAgent
+    from surmount.planning import make_planner
+
+    log = Path(tempfile.mkdtemp()) / "events.jsonl"
+    agent = PlanningAgent(world, library, make_planner(), events=EventLog(log))
+    ok = sum(agent.run_episode(i, seed=100_000 + i).success for i in range(episodes))
+    agent.events.close()
+    return ok, [json.loads(line) for line in log.read_text().splitlines()]
+
+
 def _corrected_turns(world, make_turn, episodes: int) -> tuple[int, dict[str, int]]:
     """The agent on ``episodes`` tasks with the pre-novelty goforward and ``make_turn()`` as the
     policy of both turns: (tasks that succeeded, the turn executors' outcomes)."""
-    from surmount.agent import EventLog, PlanningAgent
     from surmount.envs.driving.executors import PRE_NOVELTY, PathPolicy
     from surmount.executors.base import Executor, ExecutorLibrary
-    from surmount.planning import make_planner
 
     library = ExecutorLibrary(
         [
@@ -189,13 +200,9 @@ def _corrected_turns(world, make_turn, episodes: int) -> tuple[int, dict[str, in
             Executor("turnright/c", "turnright", make_turn(), max_steps=150),
         ]
     )
-    log = Path(tempfile.mkdtemp()) / "events.jsonl"
-    agent = PlanningAgent(world, library, make_planner(), events=EventLog(log))
-    ok = sum(agent.run_episode(i, seed=100_000 + i).success for i in range(episodes))
-    agent.events.close()
+    ok, events = _tasks(world, library, episodes)
     turns: collections.Counter = collections.Counter()
-    for line in log.read_text().splitlines():
-        e = json.loads(line)
+    for e in events:
         if e["event"] == "executor" and e["executor"].startswith("turn"):
             turns[e["status"]] += 1
     return ok, dict(sorted(turns.items()))
@@ -293,14 +300,12 @@ NOISES = ("white", "pink", "held", "held_control_only", "held_half")
 def _explore(novelty: str, episodes: int, noises: list[str], sigma: float, at: dict[str, float]) -> None:
     import numpy as np
 
-    from surmount.agent import EventLog, PlanningAgent
     from surmount.envs.driving.executors import MAX_STEPS, PRE_NOVELTY, PathPolicy
     from surmount.envs.family import family
     from surmount.executors.base import Executor, ExecutorLibrary
     from surmount.learning.agents.residual import ParameterMap
     from surmount.learning.agents.sb3 import HeldNoise
     from surmount.novelties import apply_novelties
-    from surmount.planning import make_planner
 
     fam = family("Driving")
     tune = ParameterMap(fam.parametrised["goforward"], {}, 2.0)
@@ -381,13 +386,9 @@ def _explore(novelty: str, episodes: int, noises: list[str], sigma: float, at: d
                 for op in ("goforward", "turnleft", "turnright")
             ]
         )
-        log = Path(tempfile.mkdtemp()) / "events.jsonl"
-        agent = PlanningAgent(world, library, make_planner(), events=EventLog(log))
-        ok = sum(agent.run_episode(i, seed=100_000 + i).success for i in range(episodes))
-        agent.events.close()
+        ok, events = _tasks(world, library, episodes)
         outcomes: collections.Counter = collections.Counter()
-        for line in log.read_text().splitlines():
-            e = json.loads(line)
+        for e in events:
             if e["event"] == "executor":
                 outcomes[f"{e['operator'].split()[0].strip('(')} {e['status']}"] += 1
         print(f"{kind}: tasks {ok}/{episodes}, operators {dict(sorted(outcomes.items()))}", flush=True)
