@@ -310,7 +310,10 @@ def _explore(novelty: str, episodes: int, noises: list[str], sigma: float, at: d
     fam = family("Driving")
     tune = ParameterMap(fam.parametrised["goforward"], {}, 2.0)
     if set(at) - set(tune.names):
-        print(f"error: --at: unknown {sorted(set(at) - set(tune.names))}; accepted: {', '.join(tune.names)}")
+        print(
+            f"error: --at: unknown {sorted(set(at) - set(tune.names))}; accepted: {', '.join(tune.names)}",
+            file=sys.stderr,
+        )
         raise SystemExit(2)
     tune = ParameterMap(fam.parametrised["goforward"], at, 2.0)
     print(f"{novelty}: sigma {sigma} on {', '.join(tune.names)}; centre {at or 'the defaults'}", flush=True)
