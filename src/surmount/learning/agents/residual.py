@@ -125,7 +125,7 @@ class ResidualConfig(SACConfig):
     """``action``: the policy corrects the base's action (the first version); ``parameters``: it
     sets the base executor's parameters every step (see the module docstring)."""
     noise_on: str = "all"
-    """With ``noise = "pink"`` or ``"held"``: ``all`` (every output explores with that noise) or
+    """With ``noise = "pink"``, ``"held"`` or ``"bandit"``: ``all`` (every output explores with that noise) or
     ``control_only`` (with ``correction = "parameters"``: the executor's control-only
     parameters, Driving's ``pass_offset``, explore with it, and the others with SAC's white
     noise)."""

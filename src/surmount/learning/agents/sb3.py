@@ -27,7 +27,7 @@ from surmount.experiments.checkpoint import load_buffer, load_rng, save_buffer, 
 from surmount.learning.agents.base import AdaptationAgent, AdaptContext, StepCallback, register_agent
 
 ALGORITHMS = ("sac", "crossq")
-NOISES = ("white", "pink", "held")
+NOISES = ("white", "pink", "held", "bandit")
 DEVICES = ("cpu", "cuda")
 
 
@@ -79,7 +79,11 @@ class SACConfig:
     SAC's. ``held``: each standard normal draw is held for ``noise_hold`` steps (piecewise
     constant, white from one hold to the next; a new hold at every episode's start): the
     temporally extended exploration of an action repeat, on a time scale of its own, where pink
-    noise's drift spans the whole episode. SAC only (CrossQ's actor has no such hook here)."""
+    noise's drift spans the whole episode. ``bandit``: every training episode explores with white
+    or held noise, chosen by Thompson sampling on the success of the earlier training episodes
+    with each (:class:`BanditNoise`): the agent keeps the noise whose episodes reach the
+    operator's effects, without being told which repair the novelty needs. SAC only (CrossQ's
+    actor has no such hook here)."""
     noise_hold: int = 10
     """With ``noise = "held"``: the steps each draw is held (10: a skill's option, one second of
     Driving's control)."""
@@ -152,6 +156,53 @@ class HeldNoise:
         return self.draw
 
 
+class BanditNoise:
+    """``noise = "bandit"``: each episode explores with one of :attr:`ARMS`, white (a fresh
+    standard normal draw every step, SAC's own noise) or held (:class:`HeldNoise`), chosen at the
+    episode's start by Thompson sampling: a draw from Beta(1 + successes, 1 + failures) of the
+    earlier training episodes with each arm, the larger wins. Until either arm succeeds the choice
+    is a fair coin; once one succeeds more often it is chosen more often. :meth:`record` counts an
+    episode that ended (one cut by a slice's end is not counted)."""
+
+    ARMS = ("white", "held")
+
+    def __init__(self, dim: int, hold: int, rng: np.random.Generator):
+        self.dim, self.rng = dim, rng
+        self.held = HeldNoise(dim, hold, rng)
+        self.episodes = [0] * len(self.ARMS)
+        self.successes = [0] * len(self.ARMS)
+        self.arm: int | None = None
+        """The arm of the episode under way; None before the first or after it was recorded."""
+
+    def reset(self) -> None:
+        failures = np.subtract(self.episodes, self.successes)
+        self.arm = int(np.argmax(self.rng.beta(1 + np.asarray(self.successes), 1 + failures)))
+        self.held.reset()
+
+    def sample(self) -> np.ndarray:
+        if self.arm is not None and self.ARMS[self.arm] == "held":
+            return self.held.sample()
+        return self.rng.standard_normal(self.dim)
+
+    def record(self, success: bool) -> None:
+        if self.arm is None:  # an episode the noise did not act in (before learning_starts)
+            return
+        self.episodes[self.arm] += 1
+        self.successes[self.arm] += int(success)
+        self.arm = None
+
+    def counts(self) -> dict[str, dict[str, int]]:
+        """Training episodes and successes per arm (checkpointed; in the run's summary)."""
+        return {
+            arm: {"episodes": self.episodes[i], "successes": self.successes[i]}
+            for i, arm in enumerate(self.ARMS)
+        }
+
+    def load_counts(self, counts: dict[str, dict[str, int]]) -> None:
+        for i, arm in enumerate(self.ARMS):
+            self.episodes[i], self.successes[i] = counts[arm]["episodes"], counts[arm]["successes"]
+
+
 @dataclass(frozen=True)
 class Recipe:
     """What an SB3 agent is made of, besides SAC itself."""
@@ -207,7 +258,7 @@ class SB3Agent(AdaptationAgent):
         self.core: OperatorEnv | None = None
         self.wrappers: list[Any] = []
         self.noise: Any = None
-        """``noise = "pink"`` or ``"held"``: the noise process of the training actions."""
+        """``noise = "pink"``, ``"held"`` or ``"bandit"``: the noise process of the training actions."""
 
     # ------------------------------------------------------------------ setup
 
@@ -309,7 +360,7 @@ class SB3Agent(AdaptationAgent):
         self._colored_noise()
 
     def _colored_noise(self) -> None:
-        """``noise = "pink"`` or ``"held"``: the model samples its training actions with that
+        """``noise = "pink"``, ``"held"`` or ``"bandit"``: the model samples its training actions with that
         noise (see :attr:`SACConfig.noise`); its generator is seeded by the run's seed and
         checkpointed."""
         if self.config.noise == "white":
@@ -321,6 +372,8 @@ class SB3Agent(AdaptationAgent):
         rng = np.random.default_rng(self.context.seed)
         if self.config.noise == "held":
             self.noise = HeldNoise(dim, self.config.noise_hold, rng)
+        elif self.config.noise == "bandit":
+            self.noise = BanditNoise(dim, self.config.noise_hold, rng)
         else:
             from pink import ColoredNoiseProcess
 
@@ -351,7 +404,7 @@ class SB3Agent(AdaptationAgent):
         self._noise_new_episode = new_episode
 
     def colored_components(self) -> np.ndarray:
-        """With ``noise = "pink"`` or ``"held"``: which components of the action explore with that
+        """With ``noise = "pink"``, ``"held"`` or ``"bandit"``: which components of the action explore with that
         noise (the others with white); all of them here."""
         return np.ones(int(np.prod(self.model.action_space.shape)), dtype=bool)
 
@@ -380,18 +433,18 @@ class SB3Agent(AdaptationAgent):
     def learn(self, steps: int, callback: StepCallback | None = None) -> None:
         from stable_baselines3.common.callbacks import BaseCallback
 
-        outer = callback
+        outer, noise = callback, self.noise
 
         class _Step(BaseCallback):
             def _on_step(self) -> bool:
-                if outer is None:
-                    return True
                 infos = self.locals.get("infos") or [{}]
                 dones = self.locals.get("dones")
                 metrics = {}
                 if dones is not None and bool(dones[0]):
                     metrics["episode/success"] = float(infos[0].get("is_success", False))
-                return outer(int(self.model.num_timesteps), metrics)
+                    if isinstance(noise, BanditNoise):
+                        noise.record(bool(metrics["episode/success"]))
+                return True if outer is None else outer(int(self.model.num_timesteps), metrics)
 
         # Every slice starts a fresh episode, in an uninterrupted run as in a resumed one, so that
         # a resumed run continues exactly (the environment's state is not checkpointed).
@@ -513,6 +566,8 @@ class SB3Agent(AdaptationAgent):
             from surmount.io import atomic_write_json
 
             atomic_write_json(path / "noise.json", self.noise.rng.bit_generator.state)
+            if isinstance(self.noise, BanditNoise):
+                atomic_write_json(path / "bandit.json", self.noise.counts())
 
     def load(self, path: Path) -> None:
         cls = algorithm_class(self.config.algorithm)
@@ -530,6 +585,12 @@ class SB3Agent(AdaptationAgent):
             import json
 
             self.noise.rng.bit_generator.state = json.loads((path / "noise.json").read_text())
+            if isinstance(self.noise, BanditNoise):
+                self.noise.load_counts(json.loads((path / "bandit.json").read_text()))
+
+    def describe_run(self) -> dict[str, Any]:
+        """``noise = "bandit"``: the training episodes and successes of each noise."""
+        return {"noise_arms": self.noise.counts()} if isinstance(self.noise, BanditNoise) else {}
 
     def _load_kwargs(self) -> dict[str, Any]:
         return {"tensorboard_log": str(self.context.out / "tensorboard")}

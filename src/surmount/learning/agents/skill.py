@@ -369,7 +369,7 @@ LOCALITIES = ("label", "local", "global")
 CONTROLS = ("residual", "sac")
 CONTROL_OPERATORS = ("family", "failed")
 CONTROL_INITIATIONS = ("everywhere", "failure")
-CONTROL_NOISES = ("white", "pink", "pink_control_only", "held", "held_control_only")
+CONTROL_NOISES = ("white", "pink", "pink_control_only", "held", "held_control_only", "bandit")
 CONTROL_CORRECTIONS = ("auto", "action", "parameters")
 
 
@@ -430,7 +430,9 @@ class HierarchyConfig(SkillConfig):
     (slowly drifting, on every output: its ``noise``) or ``pink_control_only`` (pink on the
     control-only parameters of the parameter control, Driving's ``pass_offset``, white on the
     others: its ``noise_on``), ``held`` (each draw held for 10 steps, on every output) or
-    ``held_control_only`` (held on the control-only parameters, white on the others).
+    ``held_control_only`` (held on the control-only parameters, white on the others), or
+    ``bandit`` (white or held, chosen every episode by Thompson sampling on the success of the
+    training episodes with each: :class:`~surmount.learning.agents.sb3.BanditNoise`).
     With ``control=sac`` it has no effect."""
     control_tune: tuple[str, ...] = ()
     """With the parameter control: the names of the parameters it sets (its ``tune``); empty:
@@ -583,7 +585,8 @@ class HierarchyAgent(AdaptationAgent):
         correction = getattr(self.inner.config, "correction", None)
         if correction is not None:  # the global residual: what its policy outputs
             out["correction"] = correction
-        return out
+        inner = getattr(self.inner, "describe_run", None)
+        return {**out, **(inner() if inner is not None else {})}
 
     def save(self, path: Path) -> None:
         self.inner.save(path)
