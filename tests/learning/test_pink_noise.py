@@ -1,15 +1,18 @@
 """``SACConfig.noise``: the training actions explore with pink noise (pink-noise-rl's process),
-which drifts slowly, or with held draws (each held for ``noise_hold`` steps); a run cut after a
-checkpoint resumes to the same evaluations and the same stored actions."""
+which drifts slowly, with held draws (each held for ``noise_hold`` steps), or with white or held
+noise chosen every episode (``bandit``); a run cut after a checkpoint resumes to the same
+evaluations and the same stored actions."""
 
 from __future__ import annotations
+
+import json
 
 import numpy as np
 import pytest
 
 from surmount.errors import ConfigError, ValidationError
 from surmount.experiments.harness import AdaptConfig, run_adaptation
-from surmount.learning.agents.sb3 import HeldNoise, SACAgent, SACConfig
+from surmount.learning.agents.sb3 import BanditNoise, HeldNoise, SACAgent, SACConfig
 from tests.families.pointrooms import adapt_context, register
 from tests.resume import cut_after_first_checkpoint, rows
 
@@ -52,6 +55,45 @@ def test_held_noise_holds_each_draw_and_starts_a_new_hold_at_reset():
     assert (noise.sample() != draws[6]).all()
 
 
+def _held_share(noise: BanditNoise, episodes: int = 400) -> float:
+    chosen = []
+    for _ in range(episodes):
+        noise.reset()
+        chosen.append(noise.ARMS[noise.arm])
+        noise.arm = None  # not recorded: the counts stay as they are
+    return chosen.count("held") / episodes
+
+
+def test_the_bandit_tosses_a_coin_until_one_noise_succeeds_more_often():
+    noise = BanditNoise(2, 3, np.random.default_rng(0))
+    assert 0.4 < _held_share(noise) < 0.6  # no episode yet, or none succeeded
+    noise.load_counts({"white": {"episodes": 20, "successes": 0}, "held": {"episodes": 20, "successes": 0}})
+    assert 0.4 < _held_share(noise) < 0.6
+    noise.load_counts({"white": {"episodes": 20, "successes": 1}, "held": {"episodes": 20, "successes": 8}})
+    assert _held_share(noise) > 0.95
+    noise.load_counts({"white": {"episodes": 30, "successes": 20}, "held": {"episodes": 10, "successes": 2}})
+    assert _held_share(noise) < 0.05
+
+
+def test_the_bandit_counts_each_finished_episode_once_under_its_own_noise():
+    noise = BanditNoise(2, 3, np.random.default_rng(1))
+    noise.record(True)  # no episode under way (before learning_starts): not counted
+    assert noise.counts() == {arm: {"episodes": 0, "successes": 0} for arm in noise.ARMS}
+    arms = []
+    while len(set(arms)) < 2:
+        noise.reset()
+        draws = np.array([noise.sample() for _ in range(3)])
+        arm = noise.ARMS[noise.arm]
+        arms.append(arm)
+        # held: one draw for the whole hold; white: a new draw every step
+        assert (draws[0] == draws[2]).all() if arm == "held" else (draws[0] != draws[1]).all()
+        noise.record(arm == "held")
+        noise.record(True)  # a second report of the same episode is not counted
+    counts = noise.counts()
+    assert counts["held"]["episodes"] + counts["white"]["episodes"] == len(arms)
+    assert counts["held"]["successes"] == counts["held"]["episodes"] and counts["white"]["successes"] == 0
+
+
 def test_noise_hold_below_one_step_is_refused():
     with pytest.raises(ValidationError, match="noise_hold"):
         SACConfig(noise="held", noise_hold=0)
@@ -72,14 +114,18 @@ def _cfg(noise: str) -> AdaptConfig:
     )
 
 
-@pytest.mark.parametrize("noise", ["pink", "held"])
+@pytest.mark.parametrize("noise", ["pink", "held", "bandit"])
 def test_a_colored_noise_run_cut_after_a_checkpoint_resumes_exactly(tmp_path, monkeypatch, noise):
     run_adaptation(_cfg(noise), tmp_path / "a", progress=False)
     cut_after_first_checkpoint(_cfg(noise), tmp_path / "b", monkeypatch)
-    run_adaptation(_cfg(noise), tmp_path / "b", progress=False)
+    summary = run_adaptation(_cfg(noise), tmp_path / "b", progress=False)
     assert rows(tmp_path / "a") == rows(tmp_path / "b")
     a, b = (np.load(tmp_path / r / "checkpoints" / "latest" / "replay_buffer.npz") for r in "ab")
     np.testing.assert_array_equal(a["actions"], b["actions"])  # the same noise, step for step
+    if noise == "bandit":  # the counts resume too, and go into the summary
+        arms = json.loads((tmp_path / "a" / "summary.json").read_text())["noise_arms"]
+        assert summary["noise_arms"] == arms
+        assert sum(arm["episodes"] for arm in arms.values()) > 0
 
 
 def test_an_executor_saved_while_noise_on_was_pink_on_reads_back():

@@ -186,6 +186,7 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         ("pink", "pink", "all"),
         ("pink_control_only", "pink", "control_only"),
         ("held_control_only", "held", "control_only"),
+        ("bandit", "bandit", "all"),
     ):
         c = HierarchyAgent(HierarchyConfig(control_noise=control_noise), ctx).inner.config
         assert (c.noise, c.noise_on) == (noise, noise_on)
