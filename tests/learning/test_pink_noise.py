@@ -6,13 +6,15 @@ evaluations and the same stored actions."""
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
-from surmount.errors import ConfigError, ValidationError
+from surmount.errors import ConfigError, UnknownNameError, ValidationError
 from surmount.experiments.harness import AdaptConfig, run_adaptation
 from surmount.learning.agents.sb3 import BanditNoise, HeldNoise, SACAgent, SACConfig
+from surmount.symbolic import Conjunction
 from tests.families.pointrooms import adapt_context, register
 from tests.resume import cut_after_first_checkpoint, rows
 
@@ -94,9 +96,34 @@ def test_the_bandit_counts_each_finished_episode_once_under_its_own_noise():
     assert counts["held"]["successes"] == counts["held"]["episodes"] and counts["white"]["successes"] == 0
 
 
+def test_bandit_counts_impasse_counts_the_episodes_that_start_at_the_impasses_place_alone(tmp_path):
+    counted = {}
+    for where in ("everywhere", "nowhere"):
+        ctx = adapt_context("Mirror", tmp_path / where)
+        atom = next(iter(ctx.failure_state.atoms))
+        place = Conjunction() if where == "everywhere" else Conjunction(frozenset({atom}), frozenset({atom}))
+        ctx = replace(ctx, family=replace(ctx.family, initiation=lambda state, place=place: place))
+        config = SACConfig(
+            noise="bandit",
+            bandit_counts="impasse",
+            learning_starts=0,
+            net_arch=(16,),
+            buffer_size=1000,
+            max_episode_steps=30,
+        )
+        agent = SACAgent(config, ctx)
+        agent.setup()
+        agent.learn(200)
+        counted[where] = sum(arm["episodes"] for arm in agent.noise.counts().values())
+        agent.close()
+    assert counted["nowhere"] == 0 < counted["everywhere"], counted
+
+
 def test_noise_hold_below_one_step_is_refused():
     with pytest.raises(ValidationError, match="noise_hold"):
         SACConfig(noise="held", noise_hold=0)
+    with pytest.raises(UnknownNameError, match="bandit_counts"):
+        SACConfig(noise="bandit", bandit_counts="some")
 
 
 def _cfg(noise: str) -> AdaptConfig:

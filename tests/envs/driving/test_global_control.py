@@ -187,9 +187,11 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         ("pink_control_only", "pink", "control_only"),
         ("held_control_only", "held", "control_only"),
         ("bandit", "bandit", "all"),
+        ("bandit_impasse", "bandit", "all"),
     ):
         c = HierarchyAgent(HierarchyConfig(control_noise=control_noise), ctx).inner.config
         assert (c.noise, c.noise_on) == (noise, noise_on)
+        assert c.bandit_counts == ("impasse" if control_noise == "bandit_impasse" else "all")
     assert HierarchyAgent(HierarchyConfig(), replace(ctx, novelty_label="Obstacle")).locality == "local"
     from surmount.learning.agents.skill import _correction
     from tests.families.pointrooms import register

@@ -28,6 +28,7 @@ from surmount.learning.agents.base import AdaptationAgent, AdaptContext, StepCal
 
 ALGORITHMS = ("sac", "crossq")
 NOISES = ("white", "pink", "held", "bandit")
+BANDIT_COUNTS = ("all", "impasse")
 DEVICES = ("cpu", "cuda")
 
 
@@ -85,8 +86,16 @@ class SACConfig:
     operator's effects, without being told which repair the novelty needs. SAC only (CrossQ's
     actor has no such hook here)."""
     noise_hold: int = 10
-    """With ``noise = "held"``: the steps each draw is held (10: a skill's option, one second of
-    Driving's control)."""
+    """With ``noise = "held"`` or ``"bandit"``: the steps each draw is held (10: a skill's option,
+    one second of Driving's control)."""
+    bandit_counts: str = "all"
+    """With ``noise = "bandit"``: the training episodes whose success it counts: ``all`` (the
+    first version) or ``impasse``, those that start where I of the impasse holds (the failure's
+    place and heading, ``family.initiation`` of the failure state; on Driving the parked car's
+    road), whichever executor's I the agent learns under. Under Obstacle+Mist 6 of 40 episodes
+    drive that road, and on the others white noise fails less than held, so ``all`` prefers white
+    noise where the one road that matters needs held. The others still explore with the chosen
+    noise; they are not counted."""
     start: str = "first"
     """Where a training episode starts: ``first``, the plan's first step with the failed
     operator's name; ``failure``, the first such step where I of the impasse holds (the failure's
@@ -104,6 +113,10 @@ class SACConfig:
             raise UnknownNameError("noise", self.noise, NOISES)
         if self.noise != "white" and self.algorithm != "sac":
             raise ValidationError(f"noise={self.noise} takes algorithm=sac, got {self.algorithm}")
+        if self.bandit_counts not in BANDIT_COUNTS:
+            from surmount.errors import UnknownNameError
+
+            raise UnknownNameError("bandit_counts", self.bandit_counts, BANDIT_COUNTS)
         if self.noise_hold < 1:
             raise ValidationError(f"noise_hold must be a whole number of steps >= 1, got {self.noise_hold}")
         if self.device not in DEVICES:
@@ -162,7 +175,9 @@ class BanditNoise:
     episode's start by Thompson sampling: a draw from Beta(1 + successes, 1 + failures) of the
     earlier training episodes with each arm, the larger wins. Until either arm succeeds the choice
     is a fair coin; once one succeeds more often it is chosen more often. :meth:`record` counts an
-    episode that ended (one cut by a slice's end is not counted)."""
+    episode that ended (one cut by a slice's end is not counted), unless :attr:`counted` was set
+    False after its :meth:`reset` (``bandit_counts = "impasse"``: one that did not start at the
+    impasse's place)."""
 
     ARMS = ("white", "held")
 
@@ -173,10 +188,13 @@ class BanditNoise:
         self.successes = [0] * len(self.ARMS)
         self.arm: int | None = None
         """The arm of the episode under way; None before the first or after it was recorded."""
+        self.counted = True
+        """Whether :meth:`record` counts the episode under way."""
 
     def reset(self) -> None:
         failures = np.subtract(self.episodes, self.successes)
         self.arm = int(np.argmax(self.rng.beta(1 + np.asarray(self.successes), 1 + failures)))
+        self.counted = True
         self.held.reset()
 
     def sample(self) -> np.ndarray:
@@ -187,8 +205,9 @@ class BanditNoise:
     def record(self, success: bool) -> None:
         if self.arm is None:  # an episode the noise did not act in (before learning_starts)
             return
-        self.episodes[self.arm] += 1
-        self.successes[self.arm] += int(success)
+        if self.counted:
+            self.episodes[self.arm] += 1
+            self.successes[self.arm] += int(success)
         self.arm = None
 
     def counts(self) -> dict[str, dict[str, int]]:
@@ -380,6 +399,9 @@ class SB3Agent(AdaptationAgent):
             self.noise = ColoredNoiseProcess(beta=1.0, size=(dim, self.config.max_episode_steps), rng=rng)
         seen = {"episode": -1}
         sample, noise, colored = model._sample_action, self.noise, self.colored_components()
+        place = None
+        if self.config.noise == "bandit" and self.config.bandit_counts == "impasse":
+            place = self.context.family.initiation(self.context.failure_state)
 
         def sample_action(learning_starts, action_noise=None, n_envs=1):
             if model.num_timesteps < learning_starts or n_envs != 1:
@@ -387,6 +409,8 @@ class SB3Agent(AdaptationAgent):
             if model._episode_num != seen["episode"]:  # a new episode: a new signal
                 seen["episode"] = model._episode_num
                 noise.reset()
+                if place is not None:  # bandit_counts = "impasse": counted at the impasse's place
+                    noise.counted = place.holds(self.core.world.detect())
             obs, _ = model.policy.obs_to_tensor(model._last_obs)
             with th.no_grad():
                 mean, log_std, _ = model.actor.get_action_dist_params(obs)

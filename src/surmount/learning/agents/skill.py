@@ -369,7 +369,15 @@ LOCALITIES = ("label", "local", "global")
 CONTROLS = ("residual", "sac")
 CONTROL_OPERATORS = ("family", "failed")
 CONTROL_INITIATIONS = ("everywhere", "failure")
-CONTROL_NOISES = ("white", "pink", "pink_control_only", "held", "held_control_only", "bandit")
+CONTROL_NOISES = (
+    "white",
+    "pink",
+    "pink_control_only",
+    "held",
+    "held_control_only",
+    "bandit",
+    "bandit_impasse",
+)
 CONTROL_CORRECTIONS = ("auto", "action", "parameters")
 
 
@@ -432,8 +440,9 @@ class HierarchyConfig(SkillConfig):
     others: its ``noise_on``), ``held`` (each draw held for 10 steps, on every output) or
     ``held_control_only`` (held on the control-only parameters, white on the others), or
     ``bandit`` (white or held, chosen every episode by Thompson sampling on the success of the
-    training episodes with each: :class:`~surmount.learning.agents.sb3.BanditNoise`).
-    With ``control=sac`` it has no effect."""
+    training episodes with each: :class:`~surmount.learning.agents.sb3.BanditNoise`), or
+    ``bandit_impasse`` (the same, counting only the episodes that start at the impasse's place:
+    its ``bandit_counts = "impasse"``). With ``control=sac`` it has no effect."""
     control_tune: tuple[str, ...] = ()
     """With the parameter control: the names of the parameters it sets (its ``tune``); empty:
     every numeric one, Driving's ``pass_offset`` included. The first version set Driving's five
@@ -530,8 +539,9 @@ class HierarchyAgent(AdaptationAgent):
                     correction=_correction(c.control_correction, context.family),
                     gamma=c.control_gamma,
                     tune=tuple(c.control_tune),
-                    noise=c.control_noise.removesuffix("_control_only"),
+                    noise=c.control_noise.removesuffix("_control_only").removesuffix("_impasse"),
                     noise_on="control_only" if c.control_noise.endswith("_control_only") else "all",
+                    bandit_counts="impasse" if c.control_noise == "bandit_impasse" else "all",
                 )
                 self.inner = ResidualAgent(residual, context)
             else:
