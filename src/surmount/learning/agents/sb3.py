@@ -92,10 +92,12 @@ class SACConfig:
     """With ``noise = "bandit"``: the training episodes whose success it counts: ``all`` (the
     first version) or ``impasse``, those that start where I of the impasse holds (the failure's
     place and heading, ``family.initiation`` of the failure state; on Driving the parked car's
-    road), whichever executor's I the agent learns under. Under Obstacle+Mist 6 of 40 episodes
-    drive that road, and on the others white noise fails less than held, so ``all`` prefers white
-    noise where the one road that matters needs held. The others still explore with the chosen
-    noise; they are not counted."""
+    road and heading), also where the learned executor's own I is everywhere. Under
+    Obstacle+Mist about one episode in eight drives that road, and on the others white noise
+    fails less often than held, so ``all`` prefers white noise where the one road that matters
+    needs held. The others still explore with the noise drawn for them; they are not counted.
+    Measured (BENCHMARKS.md, "Choosing white or held noise"): few episodes start there and
+    almost none succeed before the pass is learnt, so the choice stays a coin."""
     start: str = "first"
     """Where a training episode starts: ``first``, the plan's first step with the failed
     operator's name; ``failure``, the first such step where I of the impasse holds (the failure's
