@@ -191,13 +191,109 @@ def test_the_hierarchy_dispatches_on_the_given_class(tmp_path, novelty, locality
     assert (forced.locality, forced.inner.name) == ("global", "sac")
 
 
+@pytest.mark.parametrize(
+    ("novelty", "locality", "learner"),
+    [("Gate", "local", "skill"), ("Mirror", "global", "residual"), ("Gate+Mirror", "escalate", "skill")],
+)
+def test_locality_parts_gives_a_composite_with_a_local_part_a_skill_first(tmp_path, novelty, locality, learner):
+    agent = HierarchyAgent(HierarchyConfig(**SMALL, locality="parts"), _context(tmp_path, novelty=novelty))
+    assert (agent.locality, agent.inner.name) == (locality, learner)
+
+
+def test_escalate_hands_the_run_to_a_control_after_an_evaluation_below_the_threshold(tmp_path):
+    ctx = _context(tmp_path, novelty="Gate+Mirror")
+    agent = HierarchyAgent(HierarchyConfig(**SMALL, locality="escalate", escalate_after=300), ctx)
+    agent.setup()
+    agent.learn(50)  # one PPO rollout: 32 choices, at most 160 steps
+    assert agent.steps < 300
+    agent.evaluated(0.0, False)  # too early: fewer than escalate_after skill steps
+    agent.learn(200)
+    assert agent.inner.name == "skill" and agent.steps >= 300
+    agent.evaluated(1.0, True)  # met: the skill stays
+    agent.learn(10)
+    assert agent.inner.name == "skill"
+    agent.evaluated(0.0, False)
+    # the executor the evaluation measured stays until the next slice
+    assert agent.executor("move/h").kind == "skill" and agent.inner.name == "skill"
+    skill_steps = agent.steps
+    seen: list[int] = []
+    agent.learn(80, lambda n, metrics: seen.append(n) or True)
+    assert agent.inner.name == "residual" and agent.skill_steps == skill_steps
+    assert agent.steps == skill_steps + agent.inner.steps >= skill_steps + 80
+    assert seen[0] == skill_steps + 1 and seen[-1] == agent.steps  # the harness counts on
+    assert agent.executor("move/h").kind == "control"
+    run = agent.describe_run()
+    assert (run["locality"], run["learner"], run["escalated_after"]) == ("global", "residual", skill_steps)
+    agent.evaluated(0.0, False)  # once escalated, it stays the control
+    agent.learn(10)
+    assert agent.inner.name == "residual"
+    agent.close()
+
+
+def _hierarchy_run(**params):
+    from surmount.experiments.harness import AdaptConfig
+
+    return AdaptConfig(
+        env="PointRooms",
+        novelty="Gate+Mirror",
+        agent="hierarchy",
+        max_steps=300,
+        eval_every=100,
+        eval_episodes=2,
+        threshold=0.9,
+        stop_at_convergence=False,
+        agent_params={**SMALL, "locality": "parts", "escalate_after": 100, **params},
+    )
+
+
+@pytest.fixture
+def pointrooms_with_options(monkeypatch):
+    """PointRooms as the harness builds it, with the test's skill options."""
+    import importlib
+
+    families = importlib.import_module("surmount.envs.family")  # the package exports family()
+    built = family("PointRooms")
+    monkeypatch.setitem(families._BUILT, "pointrooms", replace(built, skill_options=_options))
+
+
+def test_an_escalated_run_through_the_harness_resumes_exactly(tmp_path, monkeypatch, pointrooms_with_options):
+    """Cut after the first checkpoint (the escalation asked, not done) and after the second (done)."""
+    from surmount.experiments import harness
+    from surmount.experiments.harness import run_adaptation
+    from tests.resume import rows
+
+    summary = run_adaptation(_hierarchy_run(), tmp_path / "a", progress=False)
+    assert (summary["locality"], summary["learner"]) == ("global", "residual")
+    assert summary["escalated_after"] >= 100
+    assert [int(r["steps"]) for r in rows(tmp_path / "a")][-1] >= 300
+    saved = harness._Adaptation._checkpoint
+    for n in (1, 2):
+        calls = []
+
+        def cut(self, agent, n=n, calls=calls):
+            saved(self, agent)
+            calls.append(agent.steps)
+            if len(calls) == n:
+                raise KeyboardInterrupt
+
+        monkeypatch.setattr(harness._Adaptation, "_checkpoint", cut)
+        with pytest.raises(KeyboardInterrupt):
+            run_adaptation(_hierarchy_run(), tmp_path / str(n), progress=False)
+        monkeypatch.setattr(harness._Adaptation, "_checkpoint", saved)
+        again = run_adaptation(_hierarchy_run(), tmp_path / str(n), progress=False)
+        assert rows(tmp_path / "a") == rows(tmp_path / str(n)), n
+        assert again["escalated_after"] == summary["escalated_after"]
+
+
 def test_the_hierarchy_needs_a_label_or_a_forced_class(tmp_path):
     ctx = _context(tmp_path)
     ctx.novelty_label = None
     with pytest.raises(ValidationError, match="locality=label needs the novelty's label"):
         HierarchyAgent(HierarchyConfig(**SMALL), ctx)
-    with pytest.raises(UnknownNameError, match="unknown locality 'somewhere'. Known: global, label, local"):
+    with pytest.raises(UnknownNameError, match="unknown locality 'somewhere'. Known: escalate, global, label"):
         HierarchyConfig(locality="somewhere")
+    with pytest.raises(ValidationError, match="escalate_after must be >= 1"):
+        HierarchyConfig(locality="escalate", escalate_after=0)
 
 
 def test_the_hierarchy_through_the_harness_writes_its_class(tmp_path):

@@ -295,6 +295,7 @@ class _Adaptation:
         self.events.emit("evaluation", **ev.row())
         self.run.log_tensorboard(ev)
         progress.evaluated(ev.success_rate)
+        agent.evaluated(ev.success_rate, ev.success_rate >= self.cfg.threshold)
 
     def _scores(self, agent: Any) -> Any:
         if agent.steps == 0:

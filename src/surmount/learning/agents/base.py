@@ -95,6 +95,11 @@ class AdaptationAgent(ABC):
     def warm_start(self, executor) -> None:  # noqa: B027 - optional hook
         """Start from ``executor``'s policy (transfer); agents that cannot simply ignore it."""
 
+    def evaluated(self, success_rate: float, met: bool) -> None:  # noqa: B027 - optional hook
+        """Told after every evaluation of the full task: its success rate and whether it met the
+        run's threshold. An agent that changes learner on its executor's evaluation (the
+        hierarchy's ``locality=escalate``) reads it; the others ignore it."""
+
     @abstractmethod
     def save_executor(self, path: Path) -> None:
         """Save the final executor (its policy and a JSON sidecar); ``load_executor`` reads it."""

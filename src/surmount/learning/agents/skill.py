@@ -365,7 +365,7 @@ class SkillAgent(AdaptationAgent):
 
 # ---------------------------------------------------------------------------- the hierarchy
 
-LOCALITIES = ("label", "local", "global")
+LOCALITIES = ("label", "local", "global", "escalate", "parts")
 CONTROLS = ("residual", "sac")
 CONTROL_OPERATORS = ("family", "failed")
 CONTROL_INITIATIONS = ("everywhere", "failure")
@@ -386,7 +386,15 @@ class HierarchyConfig(SkillConfig):
     """The skill's settings (the local branch) and how the class is chosen."""
 
     locality: str = "label"
-    """``label``: the novelty's given class (the paper's); ``local`` / ``global``: forced."""
+    """``label``: the novelty's given class (the paper's); ``local`` / ``global``: forced;
+    ``escalate``: a skill first, and a control once an evaluation after ``escalate_after`` skill
+    steps misses the run's threshold (the class found by trying, without the label); ``parts``:
+    each part of the label, a single novelty by its class, several of them with a local part
+    ``escalate`` (the local part may be all that breaks the plan: under Obstacle+Mist the skill
+    alone converges), several global ones ``global``."""
+    escalate_after: int = 1000
+    """With ``escalate``: the skill steps before an evaluation below the threshold hands the run
+    to a control (on Driving the skill of Obstacle met 0.9 at its first evaluation, 1.2k steps)."""
     control: str = "residual"
     """The global branch: ``residual`` (SAC on the pre-novelty executor) or ``sac`` (from scratch)."""
     control_operators: str = "family"
@@ -453,6 +461,8 @@ class HierarchyConfig(SkillConfig):
         super().__post_init__()
         if self.locality not in LOCALITIES:
             raise UnknownNameError("locality", self.locality, LOCALITIES)
+        if self.escalate_after < 1:
+            raise ValidationError(f"escalate_after must be >= 1 skill steps, got {self.escalate_after}")
         if self.control not in CONTROLS:
             raise UnknownNameError("control", self.control, CONTROLS)
         if self.control_operators not in CONTROL_OPERATORS:
@@ -478,15 +488,18 @@ class HierarchyConfig(SkillConfig):
             )
 
 
-def given_locality(label: str | None, family: Any) -> str:
-    """The class the novelty's label gives (§7.4): local iff one novelty, labelled local."""
+def given_locality(label: str | None, family: Any, setting: str = "label") -> str:
+    """The class the novelty's label gives (§7.4): local iff one novelty, labelled local. With
+    ``setting="parts"``, several novelties with a local one among them give ``escalate``."""
     from surmount.novelties import parse_novelty_spec
 
     if not label:
         raise ValidationError(
-            "locality=label needs the novelty's label; this run has none (set locality=local or global)"
+            f"locality={setting} needs the novelty's label; this run has none (set locality=local, global or escalate)"
         )
     classes = parse_novelty_spec(label, family.name)
+    if setting == "parts" and len(classes) > 1 and any(c.local for c in classes):
+        return "escalate"
     return "local" if len(classes) == 1 and classes[0].local else "global"
 
 
@@ -500,14 +513,24 @@ def _correction(setting: str, family: Any) -> str:
 
 
 def _locality(config: HierarchyConfig, label: str | None, family: Any) -> str:
-    return given_locality(label, family) if config.locality == "label" else config.locality
+    """``local``, ``global`` or ``escalate`` (a skill first, then a control)."""
+    if config.locality in ("label", "parts"):
+        return given_locality(label, family, config.locality)
+    return config.locality
 
 
 @register_agent(
     "hierarchy", "nested hierarchy: a new skill for a local novelty, a new control for a global one (§IV-A)"
 )
 class HierarchyAgent(AdaptationAgent):
-    """See the module docstring; everything but the choice is the chosen learner's."""
+    """See the module docstring; everything but the choice is the chosen learner's.
+
+    With ``locality=escalate`` (or ``parts`` on a composite label with a local part) the skill
+    learns first; once the harness tells of an evaluation below its threshold after
+    ``escalate_after`` skill steps, the next slice drops the skill and trains a control (the
+    global branch) for the rest of the run. :attr:`steps` counts both: the skill's steps, then the
+    control's. The switch waits for the next :meth:`learn`, so that a run whose last evaluation
+    missed keeps, as its executor, the skill that evaluation measured."""
 
     name = "hierarchy"
     Config = HierarchyConfig
@@ -515,58 +538,65 @@ class HierarchyAgent(AdaptationAgent):
 
     def __init__(self, config: HierarchyConfig, context: AdaptContext):
         super().__init__(config, context)
-        c = config
-        self.locality = _locality(c, context.novelty_label, context.family)
-        self.inner: AdaptationAgent
-        if self.locality == "local":
-            skill = SkillConfig(**{f.name: getattr(c, f.name) for f in fields(SkillConfig)})
-            self.inner = SkillAgent(skill, context)
-        else:
-            if c.control_initiation == "everywhere":
-                context = replace(context, initiation=None)
-            if c.control == "residual":
-                from surmount.learning.agents.residual import ResidualAgent, ResidualConfig
+        self.locality = _locality(config, context.novelty_label, context.family)
+        self.skill_steps: int | None = None
+        """The skill's steps when the run escalated to a control (None: it did not)."""
+        self._escalate = False
+        """An evaluation asked to escalate; the next slice does."""
+        self._source: Any = None
+        self.inner: AdaptationAgent = self._control() if self.locality == "global" else self._skill()
 
-                residual = ResidualConfig(
-                    operators=c.control_operators,
-                    end_on_give_up=c.control_give_up,
-                    mix=c.control_mix,
-                    progress_reward=c.control_progress,
-                    obs_smoothing=c.control_smoothing,
-                    observe_base=c.control_observe_base,
-                    obs_stack=c.control_stack,
-                    initial_log_std=c.control_log_std,
-                    correction=_correction(c.control_correction, context.family),
-                    gamma=c.control_gamma,
-                    tune=tuple(c.control_tune),
-                    noise=c.control_noise.removesuffix("_control_only").removesuffix("_impasse"),
-                    noise_on="control_only" if c.control_noise.endswith("_control_only") else "all",
-                    bandit_counts="impasse" if c.control_noise == "bandit_impasse" else "all",
-                )
-                self.inner = ResidualAgent(residual, context)
-            else:
-                from surmount.learning.agents.sb3 import SACAgent, SACConfig
+    def _skill(self) -> AdaptationAgent:
+        c = self.config
+        return SkillAgent(
+            SkillConfig(**{f.name: getattr(c, f.name) for f in fields(SkillConfig)}), self.context
+        )
 
-                sac = SACConfig(learning_starts=1000, buffer_size=200_000, net_arch=(256, 256))
-                self.inner = SACAgent(sac, context)
+    def _control(self) -> AdaptationAgent:
+        c, context = self.config, self.context
+        if c.control_initiation == "everywhere":
+            context = replace(context, initiation=None)
+        if c.control == "sac":
+            from surmount.learning.agents.sb3 import SACAgent, SACConfig
+
+            sac = SACConfig(learning_starts=1000, buffer_size=200_000, net_arch=(256, 256))
+            return SACAgent(sac, context)
+        from surmount.learning.agents.residual import ResidualAgent, ResidualConfig
+
+        residual = ResidualConfig(
+            operators=c.control_operators,
+            end_on_give_up=c.control_give_up,
+            mix=c.control_mix,
+            progress_reward=c.control_progress,
+            obs_smoothing=c.control_smoothing,
+            observe_base=c.control_observe_base,
+            obs_stack=c.control_stack,
+            initial_log_std=c.control_log_std,
+            correction=_correction(c.control_correction, context.family),
+            gamma=c.control_gamma,
+            tune=tuple(c.control_tune),
+            noise=c.control_noise.removesuffix("_control_only").removesuffix("_impasse"),
+            noise_on="control_only" if c.control_noise.endswith("_control_only") else "all",
+            bandit_counts="impasse" if c.control_noise == "bandit_impasse" else "all",
+        )
+        return ResidualAgent(residual, context)
 
     @classmethod
     def check(cls, config: Any, family: Any, novelty: str) -> None:
-        if _locality(config, novelty, family) == "local":
+        locality = _locality(config, novelty, family)
+        if locality in ("local", "escalate"):
             SkillAgent.check(config, family, novelty)
-        elif config.control == "residual" and config.control_correction != "action":
+        if locality == "local":
+            return
+        if config.control == "residual" and config.control_correction != "action":
             from surmount.learning.agents.residual import check_tune, require_retune
 
             if config.control_correction == "parameters":
                 require_retune(family)
             if _correction(config.control_correction, family) == "parameters":
                 check_tune(family, tuple(config.control_tune))
-        if (
-            _locality(config, novelty, family) == "global"
-            and config.control_noise.endswith("_control_only")
-            and (
-                config.control != "residual" or _correction(config.control_correction, family) != "parameters"
-            )
+        if config.control_noise.endswith("_control_only") and (
+            config.control != "residual" or _correction(config.control_correction, family) != "parameters"
         ):
             raise ValidationError(
                 f"control_noise={config.control_noise} takes the parameter control (control=residual, "
@@ -577,21 +607,49 @@ class HierarchyAgent(AdaptationAgent):
     def setup(self) -> None:
         self.inner.setup()
 
+    def evaluated(self, success_rate: float, met: bool) -> None:
+        skill = self.locality == "escalate" and self.skill_steps is None
+        if skill and not met and self.inner.steps >= self.config.escalate_after:
+            self._escalate = True
+
+    def _to_control(self) -> None:
+        """Drop the skill; a control (set up, warm-started as the skill was) learns from here."""
+        self.skill_steps, self._escalate = self.inner.steps, False
+        self.inner.close()
+        self.inner = self._control()
+        self.inner.setup()
+        if self._source is not None:
+            self.inner.warm_start(self._source)
+
     def learn(self, steps: int, callback: StepCallback | None = None) -> None:
-        self.inner.learn(steps, callback)
+        if self._escalate:
+            self._to_control()
+        if self.skill_steps is None or callback is None:
+            self.inner.learn(steps, callback)
+            return
+        before, outer = self.skill_steps, callback
+        self.inner.learn(steps, lambda n, metrics: outer(before + n, metrics))
 
     @property
     def steps(self) -> int:
-        return self.inner.steps
+        return self.inner.steps + (self.skill_steps or 0)
 
     def executor(self, name: str):
         return self.inner.executor(name)
 
     def warm_start(self, executor) -> None:
+        self._source = executor
         self.inner.warm_start(executor)
 
     def describe_run(self) -> dict[str, Any]:
-        out = {"locality": self.locality, "learner": self.inner.name}
+        """The class the run ended with (``locality``: ``local``, the skill, or ``global``, a
+        control), and with ``escalate`` the skill steps it escalated after."""
+        locality = self.locality
+        if locality == "escalate":
+            locality = "local" if self.skill_steps is None else "global"
+        out: dict[str, Any] = {"locality": locality, "learner": self.inner.name}
+        if self.locality == "escalate":
+            out["escalated_after"] = self.skill_steps
         correction = getattr(self.inner.config, "correction", None)
         if correction is not None:  # the global residual: what its policy outputs
             out["correction"] = correction
@@ -600,9 +658,15 @@ class HierarchyAgent(AdaptationAgent):
 
     def save(self, path: Path) -> None:
         self.inner.save(path)
-        atomic_write_json(path / "hierarchy.json", self.describe_run())
+        state = {"skill_steps": self.skill_steps, "escalate": self._escalate}
+        atomic_write_json(path / "hierarchy.json", {**self.describe_run(), **state})
 
     def load(self, path: Path) -> None:
+        state = json.loads((path / "hierarchy.json").read_text())
+        if state.get("skill_steps") is not None and self.skill_steps is None:
+            self._to_control()  # the checkpoint is the control's
+            self.skill_steps = int(state["skill_steps"])
+        self._escalate = bool(state.get("escalate", False))
         self.inner.load(path)
 
     def save_executor(self, path: Path) -> None:
