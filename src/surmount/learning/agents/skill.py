@@ -26,6 +26,14 @@ executor. The control executor is the residual SAC on the operator's pre-novelty
 one" gives when the pre-novelty executors are scripted; ``control=sac`` trains plain SAC from
 scratch instead. ``locality=local|global`` overrides the label; the ``unified`` agent finds the
 class by itself.
+
+**Escalation** (``locality=escalate``, or ``parts`` for a label of several novelties with a local
+one among them): a skill first, the cheaper repair; once an evaluation after ``escalate_after``
+skill steps misses the run's threshold, a control for the rest of the run. The original's rule
+calls every composite global, but a composite's global part need not break the plan: under
+Driving's Obstacle+Mist the skill over the lane options converges as it does under Obstacle (the
+skill does not read the sensor that Mist shortens), while the control, whose pass reads that
+sensor, seldom does.
 """
 
 from __future__ import annotations
@@ -392,9 +400,11 @@ class HierarchyConfig(SkillConfig):
     each part of the label, a single novelty by its class, several of them with a local part
     ``escalate`` (the local part may be all that breaks the plan: under Obstacle+Mist the skill
     alone converges), several global ones ``global``."""
-    escalate_after: int = 1000
+    escalate_after: int = 2000
     """With ``escalate``: the skill steps before an evaluation below the threshold hands the run
-    to a control (on Driving the skill of Obstacle met 0.9 at its first evaluation, 1.2k steps)."""
+    to a control. On Driving the skill of Obstacle+Mist met 0.9 at its first evaluation (1.2k
+    steps) in seeds 0-2, but in seed 3 that evaluation was still the pre-novelty agent's: 2000
+    gives the skill two evaluations."""
     control: str = "residual"
     """The global branch: ``residual`` (SAC on the pre-novelty executor) or ``sac`` (from scratch)."""
     control_operators: str = "family"
