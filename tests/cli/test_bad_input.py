@@ -155,6 +155,14 @@ def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
         (["--agent", "skill"], "family PickPlaceCan has no skill options"),
         (["--agent", "hierarchy"], "family PickPlaceCan has no skill options"),  # Door is local
         (["--agent", "hierarchy", "--set", "locality=nowhere"], "unknown locality 'nowhere'"),
+        (
+            ["--agent", "hierarchy", "--set", "escalate_after=0"],
+            "escalate_after must be >= 1 skill steps, got 0",
+        ),
+        (  # a skill first: the family needs skill options, whatever the control
+            ["--agent", "hierarchy", "--set", "locality=escalate"],
+            "family PickPlaceCan has no skill options",
+        ),
         (["--agent", "sac", "--set", "start=nowhere"], "unknown start 'nowhere'"),
         (["--agent", "sac", "--set", "device=gpu"], "unknown device 'gpu'"),
         (["--agent", "hierarchy", "--set", "control_operators=all"], "unknown control_operators 'all'"),

@@ -195,7 +195,9 @@ def test_the_hierarchy_dispatches_on_the_given_class(tmp_path, novelty, locality
     ("novelty", "locality", "learner"),
     [("Gate", "local", "skill"), ("Mirror", "global", "residual"), ("Gate+Mirror", "escalate", "skill")],
 )
-def test_locality_parts_gives_a_composite_with_a_local_part_a_skill_first(tmp_path, novelty, locality, learner):
+def test_locality_parts_gives_a_composite_with_a_local_part_a_skill_first(
+    tmp_path, novelty, locality, learner
+):
     agent = HierarchyAgent(HierarchyConfig(**SMALL, locality="parts"), _context(tmp_path, novelty=novelty))
     assert (agent.locality, agent.inner.name) == (locality, learner)
 
@@ -290,7 +292,9 @@ def test_the_hierarchy_needs_a_label_or_a_forced_class(tmp_path):
     ctx.novelty_label = None
     with pytest.raises(ValidationError, match="locality=label needs the novelty's label"):
         HierarchyAgent(HierarchyConfig(**SMALL), ctx)
-    with pytest.raises(UnknownNameError, match="unknown locality 'somewhere'. Known: escalate, global, label"):
+    with pytest.raises(
+        UnknownNameError, match="unknown locality 'somewhere'. Known: escalate, global, label"
+    ):
         HierarchyConfig(locality="somewhere")
     with pytest.raises(ValidationError, match="escalate_after must be >= 1"):
         HierarchyConfig(locality="escalate", escalate_after=0)

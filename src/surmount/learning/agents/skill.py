@@ -623,12 +623,13 @@ class HierarchyAgent(AdaptationAgent):
             self._escalate = True
 
     def _to_control(self) -> None:
-        """Drop the skill; a control (set up, warm-started as the skill was) learns from here."""
+        """Drop the skill; a control (set up, and warm-started from the run's prior executor
+        where that is a control) learns from here."""
         self.skill_steps, self._escalate = self.inner.steps, False
         self.inner.close()
         self.inner = self._control()
         self.inner.setup()
-        if self._source is not None:
+        if self._source is not None and self._source.kind != "skill":
             self.inner.warm_start(self._source)
 
     def learn(self, steps: int, callback: StepCallback | None = None) -> None:
