@@ -47,3 +47,26 @@ def test_a_failing_learned_executor_passes_only_with_the_scripted_fallback(polic
 def test_the_switch_is_a_protocol_field_with_the_faithful_default():
     assert AdaptConfig().evaluation_spec().fallback is True
     assert AdaptConfig(eval_fallback=False).evaluation_spec().fallback is False
+
+
+def test_an_evaluation_tells_where_its_failed_episodes_failed():
+    """The share of failed episodes whose last failure was where the evaluated executor applies:
+    1 when the learned move fails (with the fallback, the scripted move fails after it, at the
+    same place), 0 when a learned pick works and the scripted move fails later, elsewhere."""
+
+    class Nowhere:  # an I that never holds
+        def holds(self, state) -> bool:
+            return False
+
+    spec = EvaluationSpec(WorldSpec("PointRooms", novelty="Gate"), episodes=4, eval_seed=0)
+    with Evaluator(spec) as evaluator:
+        here = evaluator.evaluate(Executor("move/learned", "move", GiveUp(), max_steps=20))
+        pick = evaluator.library().executors("pick")[0]
+        elsewhere = evaluator.evaluate(Executor("pick/learned", "pick", pick.policy, max_steps=30))
+        nowhere = Executor("move/nowhere", "move", GiveUp(), max_steps=20, initiation=Nowhere())
+        away = evaluator.evaluate(nowhere)
+    assert here.success_rate == elsewhere.success_rate == 0.0  # the Gate's doorway is locked
+    assert (here.failures_where_evaluated, elsewhere.failures_where_evaluated) == (1.0, 0.0)
+    assert away.failures_where_evaluated == 0.0
+    with Evaluator(EvaluationSpec(WorldSpec("PointRooms"), episodes=2, eval_seed=0)) as evaluator:
+        assert evaluator.evaluate(Executor("move/learned", "move", GiveUp())).failures_where_evaluated is None

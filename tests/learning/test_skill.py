@@ -232,6 +232,25 @@ def test_escalate_hands_the_run_to_a_control_after_an_evaluation_below_the_thres
     agent.close()
 
 
+def test_escalate_on_where_escalates_once_most_failures_are_elsewhere(tmp_path):
+    ctx = _context(tmp_path, novelty="Gate+Mirror")
+    config = HierarchyConfig(**SMALL, locality="escalate", escalate_on="where", escalate_after=10_000)
+    agent = HierarchyAgent(config, ctx)
+    agent.setup()
+    agent.evaluated(0.0, False, 0.0)  # the pre-novelty agent's evaluation (no skill step yet)
+    agent.learn(50)
+    agent.evaluated(0.0, False, 0.5)  # half failed where the skill applies: it goes on learning
+    agent.learn(50)
+    assert agent.inner.name == "skill"
+    agent.evaluated(0.0, False, 0.2)  # most failed elsewhere, long before escalate_after
+    agent.learn(50)
+    assert agent.inner.name == "residual"
+    assert agent.describe_run()["skill_failures_where"] == [0.5, 0.2]
+    agent.close()
+    with pytest.raises(UnknownNameError, match="unknown escalate_on 'there'"):
+        HierarchyConfig(escalate_on="there")
+
+
 def _hierarchy_run(**params):
     from surmount.experiments.harness import AdaptConfig
 

@@ -51,6 +51,9 @@ class EpisodeOutcome:
     operator_success: bool
     """The evaluated operator succeeded when last tried (the task's success when none is named)."""
     steps: int
+    failed_where_evaluated: bool = False
+    """The episode failed, and its last failure was where the executor under evaluation applies
+    (its operator, its I holding before the step), not elsewhere in the task."""
 
 
 @dataclass(frozen=True)
@@ -62,17 +65,23 @@ class Scores:
     mean_reward: float
     """Mean return under the family's sparse reward."""
     mean_episode_length: float
+    failures_where_evaluated: float | None = None
+    """Of the failed episodes, the share whose last failure was where the evaluated executor
+    applies (None: none failed; 0 for the pre-novelty agent). Not in ``results.csv``: the
+    hierarchy's ``escalate_on=where`` reads it."""
 
     @classmethod
     def of(cls, outcomes: Sequence[EpisodeOutcome], rewards: Rewards) -> Scores:
         """The scores of ``outcomes`` (in episode order), rounded as written to ``results.csv``."""
         n = len(outcomes)
         returns = [rewards.success * o.success + rewards.step * (o.steps - o.success) for o in outcomes]
+        failed = [o for o in outcomes if not o.success]
         return cls(
             round(sum(o.success for o in outcomes) / n, 4),
             round(sum(o.operator_success for o in outcomes) / n, 4),
             round(sum(returns) / n, 2),
             round(sum(o.steps for o in outcomes) / n, 1),
+            round(sum(o.failed_where_evaluated for o in failed) / len(failed), 4) if failed else None,
         )
 
 
@@ -181,13 +190,15 @@ class Evaluator:
         """
         agent = self._agent(self.library(*([executor] if executor is not None else [])))
         operator = executor.operator if executor is not None else operator
-        outcomes = [self._episode(agent, i, operator) for i in range(self.spec.episodes)]
+        outcomes = [self._episode(agent, i, operator, executor) for i in range(self.spec.episodes)]
         return Scores.of(outcomes, self._family.rewards)
 
     def episode(self, index: int, executor: Executor | None = None) -> EpisodeOutcome:
         """Episode ``index`` alone (seed ``eval_seed + index``), as :meth:`evaluate` runs it."""
         agent = self._agent(self.library(*([executor] if executor is not None else [])))
-        return self._episode(agent, index, executor.operator if executor is not None else None)
+        if executor is None:
+            return self._episode(agent, index, None)
+        return self._episode(agent, index, executor.operator, executor)
 
     def close(self) -> None:
         self.world.close()
@@ -204,7 +215,15 @@ class Evaluator:
             self.world, library, self.planner, novelty_patterns=patterns, events=EventLog(None)
         )
 
-    def _episode(self, agent: PlanningAgent, index: int, operator: str | None) -> EpisodeOutcome:
+    def _episode(
+        self, agent: PlanningAgent, index: int, operator: str | None, evaluated: Executor | None = None
+    ) -> EpisodeOutcome:
         r = agent.run_episode(index, seed=self.spec.eval_seed + index)
         op_ok = r.operator_success(operator) if operator else r.success
-        return EpisodeOutcome(bool(r.success), bool(op_ok), r.steps)
+        failures = [x for x in r.executed if not x.succeeded]
+        where = False
+        if not r.success and evaluated is not None and failures:
+            last = failures[-1]  # with fallback, a scripted executor may fail after the learned one
+            name = last.operator.strip("(").split()[0]
+            where = name in evaluated.operators and evaluated.applicable(last.state_before)
+        return EpisodeOutcome(bool(r.success), bool(op_ok), r.steps, where)

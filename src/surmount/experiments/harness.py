@@ -289,13 +289,16 @@ class _Adaptation:
         return _LentWorld(self.evaluator.world)
 
     def _evaluate(self, agent: Any, progress: Progress) -> None:
-        ev = Evaluation.at(agent.steps, self._scores(agent), self._wall_s())
+        scores = self._scores(agent)
+        ev = Evaluation.at(agent.steps, scores, self._wall_s())
         self.evaluations.append(ev)
         self.run.write_results(self.evaluations)
         self.events.emit("evaluation", **ev.row())
         self.run.log_tensorboard(ev)
         progress.evaluated(ev.success_rate)
-        agent.evaluated(ev.success_rate, ev.success_rate >= self.cfg.threshold)
+        agent.evaluated(
+            ev.success_rate, ev.success_rate >= self.cfg.threshold, scores.failures_where_evaluated
+        )
 
     def _scores(self, agent: Any) -> Any:
         if agent.steps == 0:

@@ -95,10 +95,14 @@ class AdaptationAgent(ABC):
     def warm_start(self, executor) -> None:  # noqa: B027 - optional hook
         """Start from ``executor``'s policy (transfer); agents that cannot simply ignore it."""
 
-    def evaluated(self, success_rate: float, met: bool) -> None:  # noqa: B027 - optional hook
-        """Told after every evaluation of the full task: its success rate and whether it met the
-        run's threshold. An agent that changes learner on its executor's evaluation (the
-        hierarchy's ``locality=escalate``) reads it; the others ignore it."""
+    def evaluated(  # noqa: B027 - optional hook
+        self, success_rate: float, met: bool, failures_where: float | None = None
+    ) -> None:
+        """Told after every evaluation of the full task: its success rate, whether it met the
+        run's threshold, and of its failed episodes the share whose last failure was where this
+        agent's executor applies (its operator, its I; None: none failed). An agent that
+        changes learner on its executor's evaluation (the hierarchy's ``locality=escalate``) reads
+        it; the others ignore it."""
 
     @abstractmethod
     def save_executor(self, path: Path) -> None:

@@ -387,6 +387,7 @@ CONTROL_NOISES = (
     "bandit_impasse",
 )
 CONTROL_CORRECTIONS = ("auto", "action", "parameters")
+ESCALATE_ON = ("steps", "where")
 
 
 @dataclass(frozen=True)
@@ -405,6 +406,12 @@ class HierarchyConfig(SkillConfig):
     to a control. On Driving the skill of Obstacle+Mist met 0.9 at its first evaluation (1.2k
     steps) in seeds 0-2, but in seed 3 that evaluation was still the pre-novelty agent's: 2000
     gives the skill two evaluations."""
+    escalate_on: str = "steps"
+    """With ``escalate``: ``steps``, a missed evaluation escalates once the skill has had
+    ``escalate_after`` steps; ``where``, it escalates as soon as fewer than half of its failed
+    episodes failed where the skill applies (the failed operator, its I): the others failed
+    elsewhere in the task, which the skill's options do not reach; ``escalate_after`` is then
+    the skill's cap."""
     control: str = "residual"
     """The global branch: ``residual`` (SAC on the pre-novelty executor) or ``sac`` (from scratch)."""
     control_operators: str = "family"
@@ -473,6 +480,8 @@ class HierarchyConfig(SkillConfig):
             raise UnknownNameError("locality", self.locality, LOCALITIES)
         if self.escalate_after < 1:
             raise ValidationError(f"escalate_after must be >= 1 skill steps, got {self.escalate_after}")
+        if self.escalate_on not in ESCALATE_ON:
+            raise UnknownNameError("escalate_on", self.escalate_on, ESCALATE_ON)
         if self.control not in CONTROLS:
             raise UnknownNameError("control", self.control, CONTROLS)
         if self.control_operators not in CONTROL_OPERATORS:
@@ -554,6 +563,8 @@ class HierarchyAgent(AdaptationAgent):
         self._escalate = False
         """An evaluation asked to escalate; the next slice does."""
         self._source: Any = None
+        self.failures_where: list[float | None] = []
+        """Per evaluation of the skill: the share of its failed episodes that failed where it applies."""
         self.inner: AdaptationAgent = self._control() if self.locality == "global" else self._skill()
 
     def _skill(self) -> AdaptationAgent:
@@ -617,9 +628,15 @@ class HierarchyAgent(AdaptationAgent):
     def setup(self) -> None:
         self.inner.setup()
 
-    def evaluated(self, success_rate: float, met: bool) -> None:
-        skill = self.locality == "escalate" and self.skill_steps is None
-        if skill and not met and self.inner.steps >= self.config.escalate_after:
+    def evaluated(self, success_rate: float, met: bool, failures_where: float | None = None) -> None:
+        if self.locality != "escalate" or self.skill_steps is not None or self.inner.steps == 0:
+            return
+        self.failures_where.append(failures_where)
+        if met:
+            return
+        c = self.config
+        elsewhere = c.escalate_on == "where" and failures_where is not None and failures_where < 0.5
+        if elsewhere or self.inner.steps >= c.escalate_after:
             self._escalate = True
 
     def _to_control(self) -> None:
@@ -661,6 +678,7 @@ class HierarchyAgent(AdaptationAgent):
         out: dict[str, Any] = {"locality": locality, "learner": self.inner.name}
         if self.locality == "escalate":
             out["escalated_after"] = self.skill_steps
+            out["skill_failures_where"] = self.failures_where
         correction = getattr(self.inner.config, "correction", None)
         if correction is not None:  # the global residual: what its policy outputs
             out["correction"] = correction
@@ -669,7 +687,7 @@ class HierarchyAgent(AdaptationAgent):
 
     def save(self, path: Path) -> None:
         self.inner.save(path)
-        state = {"skill_steps": self.skill_steps, "escalate": self._escalate}
+        state = {"skill_steps": self.skill_steps, "escalate": self._escalate}  # + describe_run's
         atomic_write_json(path / "hierarchy.json", {**self.describe_run(), **state})
 
     def load(self, path: Path) -> None:
@@ -678,6 +696,7 @@ class HierarchyAgent(AdaptationAgent):
             self._to_control()  # the checkpoint is the control's
             self.skill_steps = int(state["skill_steps"])
         self._escalate = bool(state.get("escalate", False))
+        self.failures_where = list(state.get("skill_failures_where") or [])
         self.inner.load(path)
 
     def save_executor(self, path: Path) -> None:
