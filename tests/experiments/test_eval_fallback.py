@@ -50,9 +50,9 @@ def test_the_switch_is_a_protocol_field_with_the_faithful_default():
 
 
 def test_an_evaluation_tells_where_its_failed_episodes_failed():
-    """The share of failed episodes whose last failure was where the evaluated executor applies:
-    1 when the learned move fails (with the fallback, the scripted move fails after it, at the
-    same place), 0 when a learned pick works and the scripted move fails later, elsewhere."""
+    """The share of failed episodes whose first failure was where the evaluated executor applies:
+    1 when the learned move fails (the scripted fallback fails after it), 0 when a learned pick
+    works and the scripted move fails later, elsewhere."""
 
     class Nowhere:  # an I that never holds
         def holds(self, state) -> bool:

@@ -52,7 +52,7 @@ class EpisodeOutcome:
     """The evaluated operator succeeded when last tried (the task's success when none is named)."""
     steps: int
     failed_where_evaluated: bool = False
-    """The episode failed, and its last failure was where the executor under evaluation applies
+    """The episode failed, and its first failure was where the executor under evaluation applies
     (its operator, its I holding before the step), not elsewhere in the task."""
 
 
@@ -66,7 +66,7 @@ class Scores:
     """Mean return under the family's sparse reward."""
     mean_episode_length: float
     failures_where_evaluated: float | None = None
-    """Of the failed episodes, the share whose last failure was where the evaluated executor
+    """Of the failed episodes, the share whose first failure was where the evaluated executor
     applies (None: none failed; 0 for the pre-novelty agent). Not in ``results.csv``: the
     hierarchy's ``escalate_on=where`` reads it."""
 
@@ -223,7 +223,9 @@ class Evaluator:
         failures = [x for x in r.executed if not x.succeeded]
         where = False
         if not r.success and evaluated is not None and failures:
-            last = failures[-1]  # with fallback, a scripted executor may fail after the learned one
-            name = last.operator.strip("(").split()[0]
-            where = name in evaluated.operators and evaluated.applicable(last.state_before)
+            # the first failure is where the task broke; a fallback or a replanned step that
+            # fails after it starts from where the first one left the car
+            first = failures[0]
+            name = first.operator.strip("(").split()[0]
+            where = name in evaluated.operators and evaluated.applicable(first.state_before)
         return EpisodeOutcome(bool(r.success), bool(op_ok), r.steps, where)

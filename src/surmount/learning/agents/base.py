@@ -99,7 +99,7 @@ class AdaptationAgent(ABC):
         self, success_rate: float, met: bool, failures_where: float | None = None
     ) -> None:
         """Told after every evaluation of the full task: its success rate, whether it met the
-        run's threshold, and of its failed episodes the share whose last failure was where this
+        run's threshold, and of its failed episodes the share whose first failure was where this
         agent's executor applies (its operator, its I; None: none failed). An agent that
         changes learner on its executor's evaluation (the hierarchy's ``locality=escalate``) reads
         it; the others ignore it."""
