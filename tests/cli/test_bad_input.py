@@ -159,6 +159,7 @@ def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
             ["--agent", "hierarchy", "--set", "escalate_after=0"],
             "escalate_after must be >= 1 skill steps, got 0",
         ),
+        (["--agent", "hierarchy", "--set", "escalate_on=there"], "unknown escalate_on 'there'"),
         (  # a skill first: the family needs skill options, whatever the control
             ["--agent", "hierarchy", "--set", "locality=escalate"],
             "family PickPlaceCan has no skill options",
