@@ -98,6 +98,14 @@ class SACConfig:
     needs held. The others still explore with the noise drawn for them; they are not counted.
     Measured (BENCHMARKS.md, "Choosing white or held noise"): few episodes start there and
     almost none succeed before the pass is learnt, so the choice stays a coin."""
+    rollback: float = 0.0
+    """How far an evaluation's success may fall below the best evaluation's before the next
+    slice restores the learner that the best evaluation measured (its actor, critics, entropy
+    coefficient and optimisers; the replay buffer, the step count and the generators go on):
+    training then starts again from the best policy with the data gathered since. 0: never (the
+    default, SAC's). An off-policy learner's success can swing by half between two evaluations
+    (Driving's control: 0.60, 0.00, 0.15, 1.00); a fall of ``rollback`` or more is taken as a
+    lost policy rather than the noise of the evaluation."""
     start: str = "first"
     """Where a training episode starts: ``first``, the plan's first step with the failed
     operator's name; ``failure``, the first such step where I of the impasse holds (the failure's
@@ -131,6 +139,10 @@ class SACConfig:
             raise ValidationError(f"net_arch must be positive layer sizes, got {self.net_arch}")
         if not 0.0 < self.gamma <= 1.0:
             raise ValidationError(f"gamma must be in (0, 1], got {self.gamma}")
+        if not 0.0 <= self.rollback <= 1.0:
+            raise ValidationError(
+                f"rollback must be a fall in success rate in [0, 1] (0: never), got {self.rollback}"
+            )
 
 
 STARTS = ("first", "failure")
@@ -280,6 +292,13 @@ class SB3Agent(AdaptationAgent):
         self.wrappers: list[Any] = []
         self.noise: Any = None
         """``noise = "pink"``, ``"held"`` or ``"bandit"``: the noise process of the training actions."""
+        self.best: Any = None
+        """``rollback > 0``: the best evaluation so far, ``{"success_rate", "steps"}``, and its learner (``_best_state``)."""
+        self._best_state: dict[str, Any] | None = None
+        self._rollback = False
+        """An evaluation fell by ``rollback`` below the best; the next slice restores it."""
+        self.rollbacks: list[int] = []
+        """The steps at which a slice restored the best evaluation's learner."""
 
     # ------------------------------------------------------------------ setup
 
@@ -456,9 +475,54 @@ class SB3Agent(AdaptationAgent):
     def steps(self) -> int:
         return int(self.model.num_timesteps) if self.model is not None else 0
 
+    def evaluated(self, success_rate: float, met: bool, failures_where: float | None = None) -> None:
+        """``rollback > 0``: keep the learner of the best evaluation; after a fall of
+        ``rollback`` below it, the next slice restores that learner (see :attr:`SACConfig.rollback`)."""
+        if self.config.rollback <= 0.0 or self.steps == 0:  # steps 0: the pre-novelty agent's
+            return
+        if self.best is None or success_rate > self.best["success_rate"]:
+            self.best = {"success_rate": success_rate, "steps": self.steps}
+            self._best_state, self._rollback = self._learner_state(), False
+        elif self.best["success_rate"] - success_rate >= self.config.rollback - 1e-9:
+            self._rollback = True
+
+    def _optimizers(self) -> dict[str, Any]:
+        m = self.model
+        found = {
+            "actor": getattr(getattr(m, "actor", None), "optimizer", None),
+            "critic": getattr(getattr(m, "critic", None), "optimizer", None),
+            "ent_coef": getattr(m, "ent_coef_optimizer", None),
+        }
+        return {k: v for k, v in found.items() if v is not None}
+
+    def _learner_state(self) -> dict[str, Any]:
+        """A copy of what training changes besides the data: the networks, the optimisers and
+        SAC's learned entropy coefficient."""
+        import copy
+
+        state: dict[str, Any] = {"policy": self.model.policy.state_dict()}
+        state.update({f"optimizer/{k}": o.state_dict() for k, o in self._optimizers().items()})
+        if getattr(self.model, "log_ent_coef", None) is not None:
+            state["log_ent_coef"] = self.model.log_ent_coef.detach()
+        return copy.deepcopy(state)
+
+    def _restore(self, state: dict[str, Any]) -> None:
+        import torch
+
+        self.model.policy.load_state_dict(state["policy"])
+        for k, o in self._optimizers().items():
+            o.load_state_dict(state[f"optimizer/{k}"])
+        if "log_ent_coef" in state:
+            with torch.no_grad():  # in place: the entropy optimiser holds this tensor
+                self.model.log_ent_coef.copy_(state["log_ent_coef"])
+
     def learn(self, steps: int, callback: StepCallback | None = None) -> None:
         from stable_baselines3.common.callbacks import BaseCallback
 
+        if self._rollback and self._best_state is not None:
+            self._restore(self._best_state)
+            self.rollbacks.append(self.steps)
+            self._rollback = False
         outer, noise = callback, self.noise
 
         class _Step(BaseCallback):
@@ -594,6 +658,8 @@ class SB3Agent(AdaptationAgent):
             atomic_write_json(path / "noise.json", self.noise.rng.bit_generator.state)
             if isinstance(self.noise, BanditNoise):
                 atomic_write_json(path / "bandit.json", self.noise.counts())
+        if self.config.rollback > 0.0:
+            self._save_rollback(path)
 
     def load(self, path: Path) -> None:
         cls = algorithm_class(self.config.algorithm)
@@ -613,10 +679,39 @@ class SB3Agent(AdaptationAgent):
             self.noise.rng.bit_generator.state = json.loads((path / "noise.json").read_text())
             if isinstance(self.noise, BanditNoise):
                 self.noise.load_counts(json.loads((path / "bandit.json").read_text()))
+        if self.config.rollback > 0.0:
+            self._load_rollback(path)
+
+    def _save_rollback(self, path: Path) -> None:
+        import torch
+
+        from surmount.io import atomic_write_json
+
+        if self._best_state is not None:
+            torch.save(self._best_state, path / "best_learner.pt")
+        state = {"best": self.best, "pending": self._rollback, "rollbacks": self.rollbacks}
+        atomic_write_json(path / "rollback.json", state)
+
+    def _load_rollback(self, path: Path) -> None:
+        import json
+
+        import torch
+
+        state = json.loads((path / "rollback.json").read_text())
+        self.best, self._rollback = state["best"], bool(state["pending"])
+        self.rollbacks = [int(n) for n in state["rollbacks"]]
+        best = path / "best_learner.pt"
+        self._best_state = torch.load(best, weights_only=False) if best.exists() else None
 
     def describe_run(self) -> dict[str, Any]:
-        """``noise = "bandit"``: the training episodes and successes of each noise."""
-        return {"noise_arms": self.noise.counts()} if isinstance(self.noise, BanditNoise) else {}
+        """``noise = "bandit"``: the training episodes and successes of each noise;
+        ``rollback > 0``: the best evaluation and the steps at which training went back to it."""
+        out: dict[str, Any] = {}
+        if isinstance(self.noise, BanditNoise):
+            out["noise_arms"] = self.noise.counts()
+        if self.config.rollback > 0.0:
+            out["rollback"] = {"best": self.best, "rolled_back_at": self.rollbacks}
+        return out
 
     def _load_kwargs(self) -> dict[str, Any]:
         return {"tensorboard_log": str(self.context.out / "tensorboard")}

@@ -474,6 +474,11 @@ class HierarchyConfig(SkillConfig):
     speeds and gains alone (``[cruise_mps, approach_mps, approach_m, turn_mps, speed_gain]``).
     With ``control=sac`` or the action control it has no effect."""
 
+    control_rollback: float = 0.0
+    """The global control's ``rollback`` (:attr:`~surmount.learning.agents.sb3.SACConfig.rollback`):
+    after an evaluation that falls this far below the control's best, its next slice starts
+    again from the learner of that best evaluation. 0: never (the default)."""
+
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.locality not in LOCALITIES:
@@ -498,6 +503,10 @@ class HierarchyConfig(SkillConfig):
             raise ValidationError(f"control_gamma must be in (0, 1], got {self.control_gamma}")
         if self.control_noise not in CONTROL_NOISES:
             raise UnknownNameError("control_noise", self.control_noise, CONTROL_NOISES)
+        if not 0.0 <= self.control_rollback <= 1.0:
+            raise ValidationError(
+                f"control_rollback must be a fall in success rate in [0, 1] (0: never), got {self.control_rollback}"
+            )
         if self.control_stack < 1:
             raise ValidationError(f"control_stack must be >= 1, got {self.control_stack}")
         if self.control_progress < 0 or not 0.0 <= self.control_smoothing < 1.0:
@@ -580,7 +589,9 @@ class HierarchyAgent(AdaptationAgent):
         if c.control == "sac":
             from surmount.learning.agents.sb3 import SACAgent, SACConfig
 
-            sac = SACConfig(learning_starts=1000, buffer_size=200_000, net_arch=(256, 256))
+            sac = SACConfig(
+                learning_starts=1000, buffer_size=200_000, net_arch=(256, 256), rollback=c.control_rollback
+            )
             return SACAgent(sac, context)
         from surmount.learning.agents.residual import ResidualAgent, ResidualConfig
 
@@ -599,6 +610,7 @@ class HierarchyAgent(AdaptationAgent):
             noise=c.control_noise.removesuffix("_control_only").removesuffix("_impasse"),
             noise_on="control_only" if c.control_noise.endswith("_control_only") else "all",
             bandit_counts="impasse" if c.control_noise == "bandit_impasse" else "all",
+            rollback=c.control_rollback,
         )
         return ResidualAgent(residual, context)
 
@@ -629,6 +641,7 @@ class HierarchyAgent(AdaptationAgent):
         self.inner.setup()
 
     def evaluated(self, success_rate: float, met: bool, failures_where: float | None = None) -> None:
+        self.inner.evaluated(success_rate, met, failures_where)  # the control's rollback
         if self.locality != "escalate" or self.skill_steps is not None or self.inner.steps == 0:
             return
         self.failures_where.append(failures_where)
