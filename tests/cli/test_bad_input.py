@@ -160,6 +160,10 @@ def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
             "escalate_after must be >= 1 skill steps, got 0",
         ),
         (["--agent", "hierarchy", "--set", "escalate_on=there"], "unknown escalate_on 'there'"),
+        (
+            ["--agent", "hierarchy", "--set", "control_rollback=2"],
+            "control_rollback must be a fall in success rate in [0, 1]",
+        ),
         (  # a skill first: the family needs skill options, whatever the control
             ["--agent", "hierarchy", "--set", "locality=escalate"],
             "family PickPlaceCan has no skill options",
