@@ -17,4 +17,5 @@ eval_every: 1000
 eval_episodes: 20
 threshold: 0.9
 agent_params:
+  locality: label  # the paper's rule, the default when these ran (now parts)
   control_correction: action

@@ -185,7 +185,7 @@ def test_the_hierarchy_dispatches_on_the_given_class(tmp_path, novelty, locality
     """Local (one novelty, labelled local): a new skill; global, or several novelties (the
     original's len(novelty_list) > 1): a new control executor."""
     ctx = _context(tmp_path, novelty=novelty)
-    agent = HierarchyAgent(HierarchyConfig(**SMALL), ctx)
+    agent = HierarchyAgent(HierarchyConfig(**SMALL, locality="label"), ctx)
     assert (agent.locality, agent.inner.name) == (locality, learner)
     forced = HierarchyAgent(HierarchyConfig(**SMALL, locality="global", control="sac"), ctx)
     assert (forced.locality, forced.inner.name) == ("global", "sac")
@@ -198,13 +198,20 @@ def test_the_hierarchy_dispatches_on_the_given_class(tmp_path, novelty, locality
 def test_locality_parts_gives_a_composite_with_a_local_part_a_skill_first(
     tmp_path, novelty, locality, learner
 ):
-    agent = HierarchyAgent(HierarchyConfig(**SMALL, locality="parts"), _context(tmp_path, novelty=novelty))
+    agent = HierarchyAgent(HierarchyConfig(**SMALL), _context(tmp_path, novelty=novelty))  # the default
     assert (agent.locality, agent.inner.name) == (locality, learner)
+
+
+def test_locality_parts_gives_a_composite_a_control_on_a_family_without_skill_options(tmp_path):
+    ctx = adapt_context("Gate+Mirror", tmp_path)
+    assert ctx.family.skill_options is None
+    assert HierarchyAgent(HierarchyConfig(**SMALL), ctx).locality == "global"  # as under label
 
 
 def test_escalate_hands_the_run_to_a_control_after_an_evaluation_below_the_threshold(tmp_path):
     ctx = _context(tmp_path, novelty="Gate+Mirror")
-    agent = HierarchyAgent(HierarchyConfig(**SMALL, locality="escalate", escalate_after=300), ctx)
+    config = HierarchyConfig(**SMALL, locality="escalate", escalate_on="steps", escalate_after=300)
+    agent = HierarchyAgent(config, ctx)
     agent.setup()
     agent.learn(50)  # one PPO rollout: 32 choices, at most 160 steps
     assert agent.steps < 300
@@ -263,7 +270,7 @@ def _hierarchy_run(**params):
         eval_episodes=2,
         threshold=0.9,
         stop_at_convergence=False,
-        agent_params={**SMALL, "locality": "parts", "escalate_after": 100, **params},
+        agent_params={**SMALL, "locality": "parts", "escalate_on": "steps", "escalate_after": 100, **params},
     )
 
 
@@ -309,8 +316,9 @@ def test_an_escalated_run_through_the_harness_resumes_exactly(tmp_path, monkeypa
 def test_the_hierarchy_needs_a_label_or_a_forced_class(tmp_path):
     ctx = _context(tmp_path)
     ctx.novelty_label = None
-    with pytest.raises(ValidationError, match="locality=label needs the novelty's label"):
-        HierarchyAgent(HierarchyConfig(**SMALL), ctx)
+    for locality in ("label", "parts"):
+        with pytest.raises(ValidationError, match=f"locality={locality} needs the novelty's label"):
+            HierarchyAgent(HierarchyConfig(**SMALL, locality=locality), ctx)
     with pytest.raises(
         UnknownNameError, match="unknown locality 'somewhere'. Known: escalate, global, label"
     ):

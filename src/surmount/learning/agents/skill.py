@@ -19,9 +19,10 @@ is 20 480 control steps a rollout, ``ent_coef=0``); the defaults here update eve
 ``n_steps=2048 ent_coef=0`` for the original's settings.
 
 **The hierarchy** (``hierarchy``): the paper's dispatch by the novelty's *given* class (§7.4, quirk
-4 fixed): a local novelty (a single novelty labelled local) gets a new skill, a global one (one
-labelled global, or several together: the original's ``len(novelty_list) > 1``) a new control
-executor. The control executor is the residual SAC on the operator's pre-novelty executor
+4 fixed; ``locality=label``, the faithful setting): a local novelty (a single novelty labelled
+local) gets a new skill, a global one (one labelled global, or several together: the original's
+``len(novelty_list) > 1``) a new control executor. The default, ``locality=parts``, dispatches a
+single novelty the same way and gives a composite with a local part a skill first (below). The control executor is the residual SAC on the operator's pre-novelty executor
 (:mod:`.residual`): it starts as that executor, which is what "warm-started from the closest
 one" gives when the pre-novelty executors are scripted; ``control=sac`` trains plain SAC from
 scratch instead. ``locality=local|global`` overrides the label; the ``unified`` agent finds the
@@ -33,7 +34,10 @@ skill steps misses the run's threshold, a control for the rest of the run. The o
 calls every composite global, but a composite's global part need not break the plan: under
 Driving's Obstacle+Mist the skill over the lane options converges as it does under Obstacle (the
 skill does not read the sensor that Mist shortens), while the control, whose pass reads that
-sensor, seldom does.
+sensor, seldom does. By default (``escalate_on=where``) the skill escalates as soon as most of
+an evaluation's failures began elsewhere than where it applies, and at ``escalate_after`` (5 000)
+skill steps at the latest: on Driving's composites this converged in 8 of 12 runs against 4 of
+12 under ``label`` (BENCHMARKS.md, "A skill first for a composite novelty").
 """
 
 from __future__ import annotations
@@ -394,19 +398,20 @@ ESCALATE_ON = ("steps", "where")
 class HierarchyConfig(SkillConfig):
     """The skill's settings (the local branch) and how the class is chosen."""
 
-    locality: str = "label"
+    locality: str = "parts"
     """``label``: the novelty's given class (the paper's); ``local`` / ``global``: forced;
     ``escalate``: a skill first, and a control once an evaluation after ``escalate_after`` skill
     steps misses the run's threshold (the class found by trying, without the label); ``parts``:
     each part of the label, a single novelty by its class, several of them with a local part
     ``escalate`` (the local part may be all that breaks the plan: under Obstacle+Mist the skill
-    alone converges), several global ones ``global``."""
-    escalate_after: int = 2000
-    """With ``escalate``: the skill steps before an evaluation below the threshold hands the run
-    to a control. On Driving the skill of Obstacle+Mist met 0.9 at its first evaluation (1.2k
-    steps) in seeds 0-2, but in seed 3 that evaluation was still the pre-novelty agent's: 2000
-    gives the skill two evaluations."""
-    escalate_on: str = "steps"
+    alone converges), several global ones ``global``; on a family without skill options a
+    composite is ``global``, as under ``label``. ``parts`` is the default; the paper's rule is ``label``."""
+    escalate_after: int = 5000
+    """With ``escalate`` and ``escalate_on=steps``: the skill steps before an evaluation below
+    the threshold hands the run to a control (measured with 2000: two evaluations; on Driving
+    the skill of Obstacle+Mist met 0.9 at its first evaluation in four seeds, but needed 3.6k and
+    4.2k steps in the other two). With ``escalate_on=where``: the skill's cap."""
+    escalate_on: str = "where"
     """With ``escalate``: ``steps``, a missed evaluation escalates once the skill has had
     ``escalate_after`` steps; ``where``, it escalates as soon as fewer than half of its failed
     episodes failed where the skill applies (the failed operator, its I): the others failed
@@ -518,7 +523,8 @@ class HierarchyConfig(SkillConfig):
 
 def given_locality(label: str | None, family: Any, setting: str = "label") -> str:
     """The class the novelty's label gives (§7.4): local iff one novelty, labelled local. With
-    ``setting="parts"``, several novelties with a local one among them give ``escalate``."""
+    ``setting="parts"``, several novelties with a local one among them give ``escalate`` (on a
+    family with skill options)."""
     from surmount.novelties import parse_novelty_spec
 
     if not label:
@@ -526,7 +532,8 @@ def given_locality(label: str | None, family: Any, setting: str = "label") -> st
             f"locality={setting} needs the novelty's label; this run has none (set locality=local, global or escalate)"
         )
     classes = parse_novelty_spec(label, family.name)
-    if setting == "parts" and len(classes) > 1 and any(c.local for c in classes):
+    composite_with_local = len(classes) > 1 and any(c.local for c in classes)
+    if setting == "parts" and composite_with_local and family.skill_options is not None:
         return "escalate"
     return "local" if len(classes) == 1 and classes[0].local else "global"
 
