@@ -54,6 +54,9 @@ def test_a_fall_below_the_best_restores_its_learner_at_the_next_slice(tmp_path):
     assert _same(_weights(agent), best) and torch.equal(agent.model.log_ent_coef.detach(), best_ent)
     assert agent.rollbacks == [at] and agent.model.replay_buffer.pos == at  # the data goes on
     agent.learn(60)
+    agent.evaluated(0.6, False)  # as good as the best: the later learner is the best now
+    assert agent.best == {"success_rate": 0.6, "steps": agent.steps} and not agent._rollback
+    agent.learn(60)
     agent.evaluated(0.9, False)  # a new best
     assert agent.best == {"success_rate": 0.9, "steps": agent.steps}
     assert agent.describe_run()["rollback"] == {"best": agent.best, "rolled_back_at": [at]}

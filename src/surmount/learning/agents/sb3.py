@@ -100,7 +100,7 @@ class SACConfig:
     almost none succeed before the pass is learnt, so the choice stays a coin."""
     rollback: float = 0.0
     """How far an evaluation's success may fall below the best evaluation's before the next
-    slice restores the learner that the best evaluation measured (its actor, critics, entropy
+    slice restores the learner that the best evaluation (of equal ones, the latest) measured (its actor, critics, entropy
     coefficient and optimisers; the replay buffer, the step count and the generators go on):
     training then starts again from the best policy with the data gathered since. 0: never (the
     default, SAC's). An off-policy learner's success can swing by half between two evaluations
@@ -476,11 +476,12 @@ class SB3Agent(AdaptationAgent):
         return int(self.model.num_timesteps) if self.model is not None else 0
 
     def evaluated(self, success_rate: float, met: bool, failures_where: float | None = None) -> None:
-        """``rollback > 0``: keep the learner of the best evaluation; after a fall of
-        ``rollback`` below it, the next slice restores that learner (see :attr:`SACConfig.rollback`)."""
+        """``rollback > 0``: keep the learner of the best evaluation (of equal ones the latest,
+        which has learnt the most); after a fall of ``rollback`` below it, the next slice restores
+        that learner (see :attr:`SACConfig.rollback`)."""
         if self.config.rollback <= 0.0 or self.steps == 0:  # steps 0: the pre-novelty agent's
             return
-        if self.best is None or success_rate > self.best["success_rate"]:
+        if self.best is None or success_rate >= self.best["success_rate"]:  # a tie: the later learner
             self.best = {"success_rate": success_rate, "steps": self.steps}
             self._best_state, self._rollback = self._learner_state(), False
         elif self.best["success_rate"] - success_rate >= self.config.rollback - 1e-9:
