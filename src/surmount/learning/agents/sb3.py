@@ -100,9 +100,10 @@ class SACConfig:
     almost none succeed before the pass is learnt, so the choice stays a coin."""
     rollback: float = 0.0
     """How far an evaluation's success may fall below the best evaluation's before the next
-    slice restores the learner that the best evaluation (of equal ones, the latest) measured (its actor, critics, entropy
-    coefficient and optimisers; the replay buffer, the step count and the generators go on):
-    training then starts again from the best policy with the data gathered since. 0: never (the
+    slice restores the learner that the best evaluation (of equal ones, the latest) measured:
+    its actor, critics, entropy coefficient and optimisers; the replay buffer, the step count
+    and the generators go on. Training then starts again from the best policy with the data
+    gathered since. 0: never (the
     default, SAC's). An off-policy learner's success can swing by half between two evaluations
     (Driving's control: 0.60, 0.00, 0.15, 1.00); a fall of ``rollback`` or more is taken as a
     lost policy rather than the noise of the evaluation."""
