@@ -114,7 +114,7 @@ def _cfg() -> AdaptConfig:
         novelty="Mirror",
         agent="residual",
         seed=1,
-        max_steps=300,
+        max_steps=200,
         eval_every=100,
         eval_episodes=3,
         threshold=1.0,
