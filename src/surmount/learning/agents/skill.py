@@ -36,8 +36,8 @@ Driving's Obstacle+Mist the skill over the lane options converges as it does und
 skill does not read the sensor that Mist shortens), while the control, whose pass reads that
 sensor, seldom does. By default (``escalate_on=where``) the skill escalates as soon as most of
 an evaluation's failures began elsewhere than where it applies, and at ``escalate_after`` (5 000)
-skill steps at the latest: on Driving's composites this converged in 8 of 12 runs against 4 of
-12 under ``label`` (BENCHMARKS.md, "A skill first for a composite novelty").
+skill steps at the latest: on Driving's composites this converged in 8 of 14 runs against 4 of
+14 under ``label`` (BENCHMARKS.md, "A skill first for a composite novelty").
 """
 
 from __future__ import annotations
