@@ -703,7 +703,7 @@ class SB3Agent(AdaptationAgent):
         self.best, self._rollback = state["best"], bool(state["pending"])
         self.rollbacks = [int(n) for n in state["rollbacks"]]
         best = path / "best_learner.pt"
-        self._best_state = torch.load(best, weights_only=False) if best.exists() else None
+        self._best_state = torch.load(best, weights_only=True) if best.exists() else None
 
     def describe_run(self) -> dict[str, Any]:
         """``noise = "bandit"``: the training episodes and successes of each noise;

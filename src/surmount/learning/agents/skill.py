@@ -25,8 +25,8 @@ local) gets a new skill, a global one (one labelled global, or several together:
 single novelty the same way and gives a composite with a local part a skill first (below). The
 control executor is the residual SAC on the operator's pre-novelty executor (:mod:`.residual`):
 it starts as that executor, which is what "warm-started from the closest one" gives when the
-pre-novelty executors are scripted; ``control=sac`` trains plain SAC from scratch instead. ``locality=local|global`` overrides the label; the ``unified`` agent finds the
-class by itself.
+pre-novelty executors are scripted; ``control=sac`` trains plain SAC from scratch instead.
+``locality=local|global`` overrides the label; the ``unified`` agent finds the class by itself.
 
 **Escalation** (``locality=escalate``, or ``parts`` for a label of several novelties with a local
 one among them): a skill first, the cheaper repair; once an evaluation after ``escalate_after``
