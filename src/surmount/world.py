@@ -8,6 +8,7 @@ family (Pick&Place, driving, ...) provides one.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
@@ -84,6 +85,26 @@ class RestorableWorld(World, Protocol):
 
     def restore_state(self, snapshot: Any) -> None:
         """Continue from ``snapshot`` (step counter included)."""
+
+
+class StepCap:
+    """A world whose episode ends once ``left()`` steps are taken in it (or at its own horizon):
+    an agent's hard cap on its training steps, spread over its episodes (issue 32). Every other
+    attribute, set or read, is the wrapped world's."""
+
+    def __init__(self, world: World, left: Callable[[], int]):
+        object.__setattr__(self, "_world", world)
+        object.__setattr__(self, "_left", left)
+
+    @property
+    def time_up(self) -> bool:
+        return self._world.time_up or self._world.steps >= self._left()
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._world, name)
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        setattr(self._world, name, value)
 
 
 class StepBudget:

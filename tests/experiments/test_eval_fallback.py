@@ -44,9 +44,9 @@ def test_a_failing_learned_executor_passes_only_with_the_scripted_fallback(polic
     assert rates == {True: 1.0, False: 0.0}
 
 
-def test_the_switch_is_a_protocol_field_with_the_faithful_default():
-    assert AdaptConfig().evaluation_spec().fallback is True
-    assert AdaptConfig(eval_fallback=False).evaluation_spec().fallback is False
+def test_the_switch_is_a_protocol_field_the_learned_executor_alone_by_default():
+    assert AdaptConfig().evaluation_spec().fallback is False
+    assert AdaptConfig(eval_fallback=True).evaluation_spec().fallback is True
 
 
 def test_an_evaluation_tells_where_its_failed_episodes_failed():
@@ -68,5 +68,6 @@ def test_an_evaluation_tells_where_its_failed_episodes_failed():
     assert here.success_rate == elsewhere.success_rate == 0.0  # the Gate's doorway is locked
     assert (here.failures_where_evaluated, elsewhere.failures_where_evaluated) == (1.0, 0.0)
     assert away.failures_where_evaluated == 0.0
-    with Evaluator(EvaluationSpec(WorldSpec("PointRooms"), episodes=2, eval_seed=0)) as evaluator:
+    no_failure = EvaluationSpec(WorldSpec("PointRooms"), episodes=2, eval_seed=0, fallback=True)
+    with Evaluator(no_failure) as evaluator:  # the scripted move after it: every episode passes
         assert evaluator.evaluate(Executor("move/learned", "move", GiveUp())).failures_where_evaluated is None

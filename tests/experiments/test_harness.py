@@ -13,6 +13,7 @@ import pytest
 
 from surmount.errors import ConfigError, ValidationError
 from surmount.experiments.harness import AdaptConfig, run_adaptation
+from surmount.seeds import training_seed
 
 TINY = {
     "learning_starts": 40,
@@ -343,11 +344,23 @@ def test_progress_is_written_every_n_steps_of_a_training_slice(tmp_path):
     first = json.loads((tmp_path / "progress.json").read_text())
     assert first["steps"] == 100 and first["max_steps"] == 1000 and first["last_success"] is None
     progress.evaluated(0.25)
-    callback = progress.callback()  # the next slice counts from zero again
+    callback = progress.callback(100)  # the next slice counts from where the last one ended
     for step in range(101, 201):
         callback(step, {})
     second = json.loads((tmp_path / "progress.json").read_text())
     assert second["steps"] == 200 and second["last_success"] == 0.25
+    progress.close()
+
+
+def test_progress_follows_steps_when_the_agent_reports_once_an_episode(tmp_path):
+    """The unified agent calls back once an episode, a few hundred steps apart: the bar moves."""
+    from surmount.experiments.progress import Progress
+
+    progress = Progress(tmp_path / "progress.json", 3000, "test", every_steps=500, bar=False)
+    callback = progress.callback(0)
+    for step in (230, 470, 720):
+        callback(step, {})
+    assert json.loads((tmp_path / "progress.json").read_text())["steps"] == 720
     progress.close()
 
 
@@ -416,9 +429,8 @@ def test_meet_novelty_runs_more_episodes_until_one_ends_in_an_impasse(monkeypatc
     monkeypatch.setattr(PlanningAgent, "run_episode", run_episode)
     with Evaluator(AdaptConfig(env="PointRooms", novelty="Gate", seed=3).evaluation_spec()) as ev:
         impasse = harness.meet_novelty(ev, EventLog(None), "Gate", 3)
-    stride = harness.MEET_SEED_STRIDE
     if passing < harness.MEET_ATTEMPTS:
         assert impasse is not None and impasse.operator.name == "move"
-        assert seeds == [3 + stride * k for k in range(passing + 1)]
+        assert seeds == [training_seed(3, "meet", k) for k in range(passing + 1)]
     else:
         assert impasse is None and len(seeds) == harness.MEET_ATTEMPTS

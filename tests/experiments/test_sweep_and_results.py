@@ -132,7 +132,48 @@ def test_table_from_run_directories(tmp_path):
     text = table(fixture_runs(tmp_path / "sweep"))
     assert "| agent | Elevated | Door |" in text
     # Door: hygoal converges at 1000 and 2000 steps (mean 1.5k) beats sac (3000, cap 3000): bold
-    assert "**1.5 ± 6.4** (n=2)" in text
+    assert "**1.50 ± 6.35** (n=2)" in text
+    # sac Elevated never converged (cap 3 000): a lower bound, never bold
+    assert "| sac | > 3 (n=1) | > 3 (n=2) |" in text
+
+
+def test_a_cell_partly_converged_is_a_lower_bound_and_a_pooled_cell_is_refused(tmp_path):
+    import yaml
+
+    from surmount.errors import ValidationError
+
+    root = fixture_runs(tmp_path / "sweep")
+    run = next(p for p in root.iterdir() if p.name.startswith("sac__Door"))
+    summary = json.loads((run / "summary.json").read_text())
+    (run / "summary.json").write_text(json.dumps({**summary, "T_adapt": 500, "converged": True}))
+    text = table(root)
+    t_rows = text.split("**T_adapt")[1].split("**Peak")[0]
+    assert "| sac | > 3 (n=1) | ≥ 1.75 ± 15.88 (1/2 converged) (n=2) |" in t_rows  # 0.5k and the cap
+    assert "**1.50 ± 6.35** (n=2)" in t_rows  # hygoal's: every run converged, the best that did
+    cfg = yaml.safe_load((run / "config.yaml").read_text())
+    (run / "config.yaml").write_text(yaml.safe_dump({**cfg, "eval_episodes": 5}))
+    with pytest.raises(ValidationError, match="pools runs of different eval_episodes"):
+        table(root)
+    assert "(mixed: eval_episodes)" in table(root, allow_mixed=True)
+
+
+def test_the_report_page_is_generated_and_checked(tmp_path):
+    from surmount.experiments import report
+
+    fixture_runs(tmp_path / "runs")
+    config = tmp_path / "report.yaml"
+    config.write_text(
+        "title: Results\nsections:\n- title: Door\n  runs: [runs]\n  command: surmount sweep x.yaml\n"
+    )
+    page = tmp_path / "BENCHMARKS.md"
+    assert report.check(config, page, tmp_path) is not None  # no page yet
+    report.write(config, page, tmp_path)
+    text = page.read_text()
+    assert "## Door" in text and "surmount sweep x.yaml" in text and "**1.50 ± 6.35** (n=2)" in text
+    assert str(tmp_path) not in text  # directories as the report names them
+    assert report.check(config, page, tmp_path) is None
+    page.write_text(text.replace("1.50 ± 6.35", "1.20 ± 6.35"))  # a number typed by hand
+    assert "differs" in report.check(config, page, tmp_path)
     assert "| sac | **0.00 ± 0.00** (n=1) | 0.77 ± 0.95 (n=2) |" in text
     assert "| hygoal | – | **0.93 ± 0.32** (n=2) |" in text
     # peak: sac Door seeds reach 0.85 and 0.7 (mean 0.775); hygoal 0.9 and 0.95

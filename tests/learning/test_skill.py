@@ -213,11 +213,11 @@ def test_escalate_hands_the_run_to_a_control_after_an_evaluation_below_the_thres
     config = HierarchyConfig(**SMALL, locality="escalate", escalate_on="steps", escalate_after=300)
     agent = HierarchyAgent(config, ctx)
     agent.setup()
-    agent.learn(50)  # one PPO rollout: 32 choices, at most 160 steps
-    assert agent.steps < 300
+    agent.learn(50)  # a slice takes its steps exactly (the option under way is cut at its end)
+    assert agent.steps == 50
     agent.evaluated(0.0, False)  # too early: fewer than escalate_after skill steps
-    agent.learn(200)
-    assert agent.inner.name == "skill" and agent.steps >= 300
+    agent.learn(250)
+    assert agent.inner.name == "skill" and agent.steps == 300
     agent.evaluated(1.0, True)  # met: the skill stays
     agent.learn(10)
     assert agent.inner.name == "skill"

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from surmount.cli.family_options import add_family_options, world_overrides
@@ -69,11 +70,17 @@ def add_adapt_parser(sub) -> None:
     )
     _add_protocol_args(p, transfer_help="warm start from the closest --prior executor of the same operator")
     p.add_argument(
+        "--eval-fallback",
+        dest="eval_fallback",
+        action="store_true",
+        help="after the learned executor fails in an evaluation, try its operator's scripted one (the "
+        "paper's agent library; sweep key eval_fallback: true). Default: the learned executor alone",
+    )
+    p.add_argument(
         "--no-eval-fallback",
         dest="eval_fallback",
         action="store_false",
-        help="evaluate the learned executor alone for its operator: no scripted executor is tried after it "
-        "fails (sweep key eval_fallback: false)",
+        help=argparse.SUPPRESS,  # the default since issue 32; kept so that old commands still run
     )
     p.add_argument(
         "--agent-config",
@@ -225,13 +232,18 @@ DIRS_HELP = (
 def add_table_parser(sub) -> None:
     p = sub.add_parser("table", help="print Table I (Markdown) from run directories")
     p.add_argument("dir", nargs="+", help=DIRS_HELP)
+    p.add_argument(
+        "--allow-mixed",
+        action="store_true",
+        help="mark, instead of refusing, a cell that pools runs of different protocol settings",
+    )
     p.set_defaults(func=table)
 
 
 def table(args: argparse.Namespace) -> int:
     from surmount.experiments.results import table as make_table
 
-    print(make_table(args.dir))
+    print(make_table(args.dir, allow_mixed=args.allow_mixed))
     return 0
 
 
@@ -318,4 +330,31 @@ def sequence(args: argparse.Namespace) -> int:
     for r in rows:
         print(f"{r['novelty']:<10} {r['phase']:<15} {r['evaluated_on']:<12} {float(r['success_rate']):.2f}")
     print(f"written to {args.out}/sequence.csv")
+    return 0
+
+
+def add_report_parser(sub) -> None:
+    p = sub.add_parser(
+        "report",
+        help="write the results page (BENCHMARKS.md) from committed run directories",
+        description="Every table of the page is `surmount table` of the run directories that "
+        "benchmarks/report.yaml names; --check fails (exit 1) when the committed page differs.",
+    )
+    p.add_argument("--config", default="benchmarks/report.yaml", help="the page's sections (YAML)")
+    p.add_argument("--out", default="BENCHMARKS.md", help="the page (default BENCHMARKS.md)")
+    p.add_argument("--check", action="store_true", help="compare instead of writing; exit 1 when it differs")
+    p.set_defaults(func=report)
+
+
+def report(args: argparse.Namespace) -> int:
+    from surmount.experiments import report as page
+
+    if args.check:
+        problem = page.check(args.config, args.out)
+        if problem is not None:
+            print(problem, file=sys.stderr)
+            return 1
+        print(f"{args.out} is up to date")
+        return 0
+    print(f"wrote {page.write(args.config, args.out)}")
     return 0

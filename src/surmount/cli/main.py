@@ -26,6 +26,7 @@ COMMANDS = {
     "agents": "surmount.cli.experiments:add_agents_parser",
     "sequence": "surmount.cli.experiments:add_sequence_parser",
     "learn-operators": "surmount.cli.learn_operators:add_parser",
+    "report": "surmount.cli.experiments:add_report_parser",
 }
 
 

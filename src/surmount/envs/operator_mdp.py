@@ -27,6 +27,7 @@ import numpy as np
 from gymnasium import spaces
 
 from surmount.errors import ValidationError
+from surmount.seeds import training_seed_from
 from surmount.symbolic.structs import Atom, Conjunction, GroundOperator
 from surmount.world import RestorableWorld
 
@@ -275,7 +276,7 @@ class OperatorEnv(gym.Env):
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
-        world_seed = int(self.np_random.integers(2**31 - 1))
+        world_seed = training_seed_from(self.np_random)  # never an evaluation scene
         if self.start == "impasse":
             self.world.restore_state(self.impasse.snapshot)
             self._set_operator(self.impasse.operator)

@@ -145,7 +145,7 @@ class EvaluationSpec:
     """The novelty names the agent is told (Q7 of §12: a supplied label)."""
     prior_executors: tuple[str, ...] = ()
     """Saved executors (``executor/`` folders) in the library besides the family's scripted ones."""
-    fallback: bool = True
+    fallback: bool = False
     """The evaluated executor's operator keeps its other executors, tried after it (see
     :attr:`~surmount.experiments.protocol.ProtocolConfig.eval_fallback`)."""
 

@@ -32,6 +32,7 @@ from surmount.experiments.library import agent_class, load_executor
 from surmount.experiments.progress import Progress
 from surmount.experiments.protocol import ProtocolConfig
 from surmount.experiments.rundir import RunDir, run_metadata, status
+from surmount.seeds import training_seed
 
 __all__ = [
     "CSV_COLUMNS",
@@ -50,8 +51,6 @@ __all__ = [
 PROGRESS_EVERY_STEPS = 500
 MEET_ATTEMPTS = 10
 """Episodes of the pre-novelty agent that :func:`meet_novelty` runs, at most, to meet an impasse."""
-MEET_SEED_STRIDE = 7919
-"""Seed step between those episodes (a prime, away from the evaluation seeds' consecutive block)."""
 STALL_SLICES = 3
 """Learning slices in a row without an environment step after which a run stops (an agent that
 cannot start its episodes would otherwise be evaluated forever)."""
@@ -147,7 +146,8 @@ def meet_novelty(
 
     An impasse that the restricted re-plan got around needs no new executor (§5.3). Where a
     novelty breaks only some tasks (a short drive on ice may pass), up to ``MEET_ATTEMPTS``
-    episodes are run, the first with seed ``seed``, until one ends in an impasse.
+    episodes are run until one ends in an impasse; episode ``k`` is seeded from the ``meet``
+    training stream of run seed ``seed`` (:mod:`surmount.seeds`: never an evaluation scene).
     """
     patterns = evaluator.spec.novelty_patterns
     agent = PlanningAgent(
@@ -161,7 +161,7 @@ def meet_novelty(
     )
     events.emit("meet_novelty", novelty=novelty)
     for attempt in range(MEET_ATTEMPTS):
-        result = agent.run_episode(-1, seed=seed + MEET_SEED_STRIDE * attempt)
+        result = agent.run_episode(-1, seed=training_seed(seed, "meet", attempt))
         if result.impasses and not result.success:
             return result.impasses[0]
     return None
@@ -217,7 +217,7 @@ class _Adaptation:
             stalled = 0
             while not cfg.done(agent.steps, self.evaluations):
                 before = agent.steps
-                agent.learn(cfg.next_slice(agent.steps), progress.callback())
+                agent.learn(cfg.next_slice(agent.steps), progress.callback(agent.steps))
                 stalled = stalled + 1 if agent.steps == before else 0
                 if stalled >= STALL_SLICES:
                     raise RuntimeError(

@@ -20,8 +20,7 @@ BAR_EVERY_STEPS = 50
 class Progress:
     """Reports training progress; see the module docstring.
 
-    ``every_steps`` (a multiple of :data:`BAR_EVERY_STEPS`) is how often ``progress.json`` is
-    rewritten, counted within each training slice.
+    ``every_steps`` is how often (training steps) ``progress.json`` is rewritten.
     """
 
     def __init__(
@@ -49,18 +48,21 @@ class Progress:
         if self._bar is not None:
             self._bar.set_postfix_str(f"eval success={self._last():.2f}")
 
-    def callback(self) -> Callable[[int, dict[str, float]], bool]:
-        """A step callback for one training slice (the agents' ``StepCallback``); never stops."""
+    def callback(self, start_steps: int = 0) -> Callable[[int, dict[str, float]], bool]:
+        """A step callback for one training slice from ``start_steps`` (the agents'
+        ``StepCallback``); never stops. It reads the steps it is given, so an agent that calls it
+        once an episode (the unified agent) moves the bar as one that calls it every step."""
         t0 = time.perf_counter()
-        count = 0
+        shown = written = start_steps
 
         def on_step(steps: int, metrics: dict[str, float]) -> bool:
-            nonlocal count
-            count += 1
-            if count % BAR_EVERY_STEPS == 0:
-                sps = count / max(time.perf_counter() - t0, 1e-9)
+            nonlocal shown, written
+            if steps - shown >= BAR_EVERY_STEPS:
+                shown = steps
+                sps = (steps - start_steps) / max(time.perf_counter() - t0, 1e-9)
                 self._update(steps, sps)
-                if count % self.every_steps == 0:
+                if steps - written >= self.every_steps:
+                    written = steps
                     self._write(steps, sps)
             return True
 

@@ -7,7 +7,7 @@ import json
 import math
 from collections import defaultdict
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from surmount.errors import UnknownNameError, ValidationError
@@ -25,10 +25,20 @@ class Run:
     threshold: float
     env: str | None = None
     """The environment family (None: the adaptation default)."""
+    protocol: dict = field(default_factory=dict)
+    """The settings a table must not pool across (:data:`PROTOCOL_KEYS`, from ``config.yaml``)."""
+    commit: str | None = None
+    """The commit the run started on (``meta.json``; None where it has none)."""
 
     @property
     def finished(self) -> bool:
         return self.summary is not None
+
+    @property
+    def converged(self) -> bool:
+        if self.summary is not None:
+            return bool(self.summary.get("converged", self.t_adapt < self.max_steps))
+        return any(v >= self.threshold for _, v in self.curve)
 
     @property
     def t_adapt(self) -> int:
@@ -43,6 +53,33 @@ class Run:
             return float(self.summary["success_post"])
         first = next((v for s, v in self.curve if v >= self.threshold), None)
         return first if first is not None else (self.curve[-1][1] if self.curve else 0.0)
+
+
+PROTOCOL_KEYS = (
+    "env",
+    "max_steps",
+    "eval_every",
+    "eval_episodes",
+    "threshold",
+    "eval_seed",
+    "eval_fallback",
+    "world",
+)
+"""A run's settings that one table cell may not mix (issue 32): runs of different caps, evaluation
+sizes, thresholds, evaluation seeds, fallback settings, families or world options measure different
+things. ``eval_fallback`` missing from an old ``config.yaml`` is the default of its time, true."""
+OLD_DEFAULTS = {
+    "eval_fallback": True,
+    "eval_seed": 100_000,
+    "eval_every": 20_000,
+    "eval_episodes": 20,
+    "world": {},
+}
+
+
+def protocol_of(cfg: dict) -> dict:
+    """The :data:`PROTOCOL_KEYS` of a saved ``config.yaml``."""
+    return {k: cfg.get(k, OLD_DEFAULTS.get(k)) for k in PROTOCOL_KEYS}
 
 
 def labelled_root(spec: str | Path) -> tuple[Path, str | None]:
@@ -80,6 +117,7 @@ def load_runs(root: str | Path | list) -> list[Run]:
         with open(d / "results.csv") as f:
             curve = [(int(r["steps"]), float(r["success_rate"])) for r in csv.DictReader(f)]
         summary = json.loads((d / "summary.json").read_text()) if (d / "summary.json").exists() else None
+        meta = json.loads((d / "meta.json").read_text()) if (d / "meta.json").exists() else {}
         runs.append(
             Run(
                 d,
@@ -91,6 +129,8 @@ def load_runs(root: str | Path | list) -> list[Run]:
                 int(cfg["max_steps"]),
                 float(cfg.get("threshold", 0.8)),
                 cfg.get("env"),
+                protocol_of(cfg),
+                meta.get("git_commit"),
             )
         )
     if not runs:
@@ -136,23 +176,49 @@ def _order(runs: list[Run]) -> list[str]:
     return sorted(novelties, key=lambda n: (order.index(n) if n in order else len(order), n))
 
 
-def table(root) -> str:
+def _mixed(group: list[Run]) -> list[str]:
+    """The protocol settings in which the runs of one cell differ."""
+    return [
+        k for k in PROTOCOL_KEYS if len({json.dumps(r.protocol.get(k), sort_keys=True) for r in group}) > 1
+    ]
+
+
+def table(root, allow_mixed: bool = False) -> str:
     """Table I: success rate and T_adapt (×10³ steps), then each run's peak evaluated success; mean
-    ± 95% CI over seeds, best in bold."""
+    ± 95% CI over seeds and n in every cell.
+
+    A cell never pools runs of different protocol settings (:data:`PROTOCOL_KEYS`): that is a
+    :class:`ValidationError` naming the cell and the setting, unless ``allow_mixed``, which marks
+    such a cell ``(mixed: KEY)``. A T_adapt cell whose runs did not all converge is a lower bound:
+    ``> cap`` when none did, else ``≥ mean (k/n converged)`` with the others counted at their cap;
+    only cells whose runs all converged compete for bold.
+    """
     runs = load_runs(root)
     groups: dict[tuple[str, str], list[Run]] = defaultdict(list)
     for r in runs:
         groups[(r.agent, r.novelty)].append(r)
+    mixed = {k: _mixed(g) for k, g in groups.items()}
+    for (agent, novelty), keys in mixed.items():
+        if keys and not allow_mixed:
+            values = sorted(
+                {json.dumps(r.protocol.get(keys[0]), sort_keys=True) for r in groups[(agent, novelty)]}
+            )
+            raise ValidationError(
+                f"the cell {agent} × {novelty} pools runs of different {keys[0]} ({', '.join(values)}); "
+                "give the variants separate directories (DIR=LABEL) or pass --allow-mixed to mark the cell"
+            )
     agents = sorted({r.agent for r in runs})
     novelties = _order(runs)
+    big = max(r.max_steps for r in runs) >= 100_000
     lines = []
-    for title, metric, best_is_max, fmt in (
-        ("Success rate (post-training)", lambda r: r.success_post, True, "{:.2f} ± {:.2f}"),
+    for title, metric, best_is_max, fmt, is_t in (
+        ("Success rate (post-training)", lambda r: r.success_post, True, "{:.2f} ± {:.2f}", False),
         (
             "T_adapt (×10³ env steps)",
             lambda r: r.t_adapt / 1000.0,
             False,
-            "{:.1f} ± {:.1f}" if max(r.max_steps for r in runs) < 100_000 else "{:.0f} ± {:.0f}",
+            "{:.0f} ± {:.0f}" if big else "{:.2f} ± {:.2f}",
+            True,
         ),
         # Not in the paper's table: SAC's evaluations swing from one interval to the next, and
         # under a reduced cap the best evaluation says what a run reached at all.
@@ -161,15 +227,17 @@ def table(root) -> str:
             lambda r: max((v for _, v in r.curve), default=0.0),
             True,
             "{:.2f} ± {:.2f}",
+            False,
         ),
     ):
         stats = {k: mean_ci([metric(r) for r in v]) for k, v in groups.items()}
+        complete = {k: (not is_t) or all(r.converged for r in v) for k, v in groups.items()}
         lines.append(f"**{title}**\n")
         lines.append("| agent | " + " | ".join(novelties) + " |")
         lines.append("|---|" + "---|" * len(novelties))
         best = {}
         for n in novelties:
-            vals = [stats[(a, n)][0] for a in agents if (a, n) in stats]
+            vals = [stats[(a, n)][0] for a in agents if (a, n) in stats and complete[(a, n)]]
             if vals:
                 best[n] = max(vals) if best_is_max else min(vals)
         for a in agents:
@@ -180,19 +248,47 @@ def table(root) -> str:
                     continue
                 m, ci = stats[(a, n)]
                 g = groups[(a, n)]
-                cell = fmt.format(m, ci)
-                if len(agents) > 1 and abs(m - best[n]) < 1e-12:
-                    cell = f"**{cell}**"
+                k = sum(r.converged for r in g)
+                if is_t and k == 0:
+                    caps = sorted({r.max_steps for r in g})
+                    cell = "> " + "/".join(f"{c / 1000:g}" for c in caps)
+                elif is_t and k < len(g):
+                    cell = "≥ " + fmt.format(m, ci) + f" ({k}/{len(g)} converged)"
+                else:
+                    cell = fmt.format(m, ci)
+                    if len(agents) > 1 and complete[(a, n)] and n in best and abs(m - best[n]) < 1e-12:
+                        cell = f"**{cell}**"
                 unfinished = sum(not r.finished for r in g)
                 cell += f" (n={len(g)}" + (f", {unfinished} unfinished" if unfinished else "") + ")"
+                if mixed[(a, n)]:
+                    cell += f" (mixed: {', '.join(mixed[(a, n)])})"
                 cells.append(cell)
             lines.append(f"| {a} | " + " | ".join(cells) + " |")
         lines.append("")
-    caps = sorted({r.max_steps for r in runs})
-    lines.append(
-        f"Caps: {', '.join(str(c) for c in caps)} steps; a run that does not converge counts as T_adapt = cap. Mean ± 95% CI (Student t) over seeds."
-    )
+    lines.append(_protocol_line(runs))
     return "\n".join(lines)
+
+
+def _protocol_line(runs: list[Run]) -> str:
+    """The settings of the table's runs, said once under it."""
+
+    def values(key: str) -> str:
+        return ", ".join(sorted({json.dumps(r.protocol.get(key), sort_keys=True) for r in runs}))
+
+    fallback = {r.protocol.get("eval_fallback") for r in runs}
+    alone = (
+        "learned executor alone"
+        if fallback == {False}
+        else ("scripted fallback after the learned executor" if fallback == {True} else "fallback mixed")
+    )
+    commits = sorted({r.commit[:7] if r.commit else "no meta.json" for r in runs})
+    return (
+        f"Cap {values('max_steps')} steps, {values('eval_episodes')} evaluation episodes every "
+        f"{values('eval_every')} steps, threshold {values('threshold')}, {alone}. "
+        "T_adapt: training steps at the first evaluation reaching the threshold (a run that does not "
+        "converge counts at its cap, and its cell is a lower bound). Mean ± 95% CI (Student t) over "
+        f"seeds. Commits: {', '.join(commits)}."
+    )
 
 
 def plot(root, out: str | Path) -> Path:

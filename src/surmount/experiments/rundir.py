@@ -93,6 +93,9 @@ class RunDir:
             resolved = getattr(config, "agent_config", None)
             if callable(resolved):  # every setting, defaults included: a default may change later
                 meta["agent_config"] = to_dict(resolved())
+            fields = getattr(config, "protocol_fields", None)
+            if callable(fields):  # the protocol, defaults included (eval_fallback's changed once)
+                meta["protocol"] = {**fields(), "env": getattr(config, "env", None)}
             atomic_write_json(self.path / "meta.json", meta)
         return None
 

@@ -139,6 +139,8 @@ class OptionEnv(gym.Env):
         self.observation_space = core.observation_space
         self.control_steps = 0
         """Control steps taken so far, over every episode (T_adapt counts these)."""
+        self.limit: int | None = None
+        """:attr:`control_steps` never passes it: an option is cut short there (a slice's end)."""
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         _, info = self.core.reset(seed=seed)
@@ -152,6 +154,8 @@ class OptionEnv(gym.Env):
     def step(self, action):
         option = self.options[int(action)]
         budget = min(self.option_steps, self.max_steps - self._t)
+        if self.limit is not None:
+            budget = min(budget, max(self.limit - self.control_steps, 0))
         result = option.execute(self.world, self._op, self._beta, max_steps=budget)
         self._t += result.steps
         self.control_steps += result.steps
@@ -163,7 +167,8 @@ class OptionEnv(gym.Env):
         elif failed:  # failing never pays: the rest of the episode's step rewards
             reward += self.r_step * (self.max_steps - self._t)
         terminated = success or failed
-        truncated = not terminated and (self._t >= self.max_steps or self.world.time_up)
+        capped = self.limit is not None and self.control_steps >= self.limit
+        truncated = not terminated and (self._t >= self.max_steps or self.world.time_up or capped)
         info = {"is_success": success, "control_steps": result.steps, "option": option.name}
         return self.core.observation(), float(reward), terminated, truncated, info
 
@@ -253,8 +258,9 @@ class SkillAgent(AdaptationAgent):
         return self.env.control_steps
 
     def learn(self, steps: int, callback: StepCallback | None = None) -> None:
-        """Whole PPO rollouts (``n_steps`` choices each) until ``steps`` more control steps: a
-        slice may run past its end by up to one rollout."""
+        """PPO rollouts (``n_steps`` choices each) until ``steps`` more control steps, exactly: the
+        option under way at the slice's end is cut short there, and the unfinished rollout is
+        not trained on (SB3 stops collecting when the callback says so)."""
         from stable_baselines3.common.callbacks import BaseCallback
 
         agent, outer = self, callback
@@ -263,13 +269,12 @@ class SkillAgent(AdaptationAgent):
             stopped = False
 
             def _on_step(self) -> bool:
-                if outer is None:
-                    return True
                 dones, infos = self.locals.get("dones"), self.locals.get("infos") or [{}]
                 metrics = {}
                 if dones is not None and bool(dones[0]):
                     metrics["episode/success"] = float(infos[0].get("is_success", False))
-                go = outer(agent.steps, metrics)
+                go = outer(agent.steps, metrics) if outer is not None else True
+                go = go and agent.steps < target
                 self.stopped = self.stopped or not go
                 return go
 
@@ -277,6 +282,7 @@ class SkillAgent(AdaptationAgent):
         # environment's state is not checkpointed).
         self.model._last_obs = None
         step, target = _Step(), self.steps + steps
+        self.env.limit = target
         while self.steps < target and not step.stopped:
             self.model.learn(
                 total_timesteps=self.config.n_steps,

@@ -26,7 +26,11 @@
    residual executor after every slice; resolving here is **global** (a new control executor).
 
 Every environment step of every stage (plan prefixes, exploration, verification, search) counts
-in :attr:`steps`. The agent reads the detector's states and distances only; the novelty's label
+in :attr:`steps`, and a slice never takes more than it was given: the agent's world ends its episode
+when the slice's steps are spent (:class:`~surmount.world.StepCap`), mid-trial if it must. A search
+trial cut so is not told to the search (it is run again in the next slice), and a found repair whose
+verification was cut is verified again first in the next slice. Every episode is seeded from the
+run's training streams (:mod:`surmount.seeds`), never from the evaluation's. The agent reads the detector's states and distances only; the novelty's label
 only tags the executor it returns (§5.2). :meth:`describe_run` goes into the run's summary.
 """
 
@@ -52,7 +56,9 @@ from surmount.learning.discovery import (
     unspecialise,
 )
 from surmount.learning.skill_search import STARTUPS, SkillSearch, as_json, fitness
+from surmount.seeds import training_seed
 from surmount.symbolic.structs import GroundOperator, State
+from surmount.world import StepCap
 
 STAGES = ("replan", "discovery", "search", "residual")
 IDLE_EPISODES = 100
@@ -128,7 +134,9 @@ class UnifiedAgent(AdaptationAgent):
         from surmount.planning import make_planner
 
         ctx = self.context
-        self.world = ctx.make_world()
+        self._limit = 0
+        """Training steps this slice may reach (:meth:`learn`); the world's episodes end there."""
+        self.world = StepCap(ctx.make_world(), lambda: self._limit - self.steps)
         self.planner = make_planner()
         self.library = ctx.family.make_library()
         # No fixed task: the agent plans on the world's current one, which a family may draw
@@ -152,6 +160,10 @@ class UnifiedAgent(AdaptationAgent):
         """A plan of stage 1 that failed its verification at a parametrised step: its ``options``
         and the failed ``step``'s index (stage 2 then searches that step inside the plan)."""
         self.search: SkillSearch | None = None
+        self._retry: dict[str, Any] | None = None
+        """Parameters of a search trial the cap cut short (tried again first, not told)."""
+        self._pending: dict[str, Any] | None = None
+        """Parameters of a successful trial whose verification the cap cut short."""
         self.residual: ResidualAgent | None = None
         self.episodes = 0
         self._discovery_episodes = 0
@@ -193,6 +205,7 @@ class UnifiedAgent(AdaptationAgent):
             if self.resolved_by == "discovery" and self._can_search():
                 self._escalate("search", "repair not enough under evaluation")
         target = self.steps + steps
+        self._limit = target
         idle = 0
         while self.steps < target:
             before = self.steps
@@ -207,11 +220,11 @@ class UnifiedAgent(AdaptationAgent):
                 self._residual_slice(target - self.steps, callback)
                 return
 
-    def _start(self) -> GroundOperator | None:
+    def _start(self, stream: str) -> GroundOperator | None:
         """A fresh episode up to where the failed operator starts (the plan prefix, counted): the
         first step of the plan with the failed operator's name where I of the impasse holds (on
-        Driving the plan drives through other goforwards first)."""
-        self.world.reset(self.context.seed * 100_003 + self.episodes)
+        Driving the plan drives through other goforwards first). Seeded from training ``stream``."""
+        self.world.reset(training_seed(self.context.seed, stream, self.episodes))
         self.episodes += 1
         initiation = self.context.initiation
         where = None if initiation is None else initiation.holds
@@ -220,6 +233,10 @@ class UnifiedAgent(AdaptationAgent):
 
     def _charge(self, stage: str) -> None:
         self.stage_steps[stage] += self.world.steps
+
+    def _capped(self) -> bool:
+        """The slice's steps are spent (an episode just ended may have been cut short)."""
+        return self.steps >= self._limit
 
     def _escalate(self, stage: str, why: str) -> None:
         self.story.append({"stage": self.stage, "steps": self.stage_steps[self.stage], "outcome": why})
@@ -231,7 +248,7 @@ class UnifiedAgent(AdaptationAgent):
     # ------------------------------------------------------------------ stage 1: discovery
 
     def _discovery_episode(self, target: int) -> bool:
-        op = self._start()
+        op = self._start("discovery")
         if op is not None:
             self._explore(op, target)
         self._charge("discovery")
@@ -293,6 +310,8 @@ class UnifiedAgent(AdaptationAgent):
             return False
         skill = self._skill_executor("candidate", steps)
         ok = self._verify(lambda: skill, "discovery")
+        if not ok and self._capped():
+            return False  # cut short, not refuted: the next slice learns and verifies it again
         entry: dict[str, Any] = {"stage": "discovery", "candidate": [str(s) for s in steps], "verified": ok}
         if ok:
             self.story.append(entry)
@@ -346,7 +365,7 @@ class UnifiedAgent(AdaptationAgent):
     def _verify(self, make, stage: str) -> bool:
         self._last_result = None
         for _ in range(self.config.verify_episodes):
-            op = self._start()
+            op = self._start("verification")
             r = None if op is None else make().execute(self.world, op, self.world.expected_effects(op))
             self._last_result = r
             self._charge(stage)
@@ -373,31 +392,21 @@ class UnifiedAgent(AdaptationAgent):
     def _search_episode(self, target: int) -> bool:
         if self.search is None:
             self.search = self._new_search()
-        op = self._start()
-        step = op
-        if op is not None and self.partial is not None:
-            step = self._run_partial_prefix(op)
-        if step is None:
-            self._charge("search")
-            return False
-        params = self.search.ask()
-        x = self._parametrised_executor("candidate", params, step.name)
-        beta = self.world.expected_effects(step)
-        r = x.execute(self.world, step, beta)
-        self.search.tell(params, fitness(self.world, beta, r.succeeded))
-        self._charge("search")
-        if not r.succeeded:
-            if self.config.residual and len(self.search.history) >= self.config.search_trials:
-                self._start_residual()
+        params, self._pending = (self._pending, None) if self._pending is not None else (self._trial(), None)
+        if params is None:
             return False
         if self.partial is None:
-            if not self._verify(lambda: self._parametrised_executor("candidate", params), "search"):
-                return False
+            make = lambda: self._parametrised_executor("candidate", params)  # noqa: E731
+        else:
+            steps, i = self._partial_steps()
+            make = lambda: self._skill_executor("candidate", steps, (i, params))  # noqa: E731
+        if not self._verify(make, "search"):
+            if self._capped():
+                self._pending = params
+            return False
+        if self.partial is None:
             self._offer("search", {"type": "parameters", "params": as_json(params)})
             return True
-        steps, i = self._partial_steps()
-        if not self._verify(lambda: self._skill_executor("candidate", steps, (i, params)), "search"):
-            return False
         self._set_plan_after(steps)
         found = {
             "type": "skill",
@@ -406,6 +415,31 @@ class UnifiedAgent(AdaptationAgent):
         }
         self._offer("discovery+search", found)
         return True
+
+    def _trial(self) -> dict[str, Any] | None:
+        """One search trial (after stage 1's plan prefix, if any): its parameters if it succeeded."""
+        assert self.search is not None
+        op = self._start("search")
+        step = op
+        if op is not None and self.partial is not None:
+            step = self._run_partial_prefix(op)
+        if step is None:
+            self._charge("search")
+            return None
+        params, self._retry = (self._retry, None) if self._retry is not None else (self.search.ask(), None)
+        x = self._parametrised_executor("candidate", params, step.name)
+        beta = self.world.expected_effects(step)
+        r = x.execute(self.world, step, beta)
+        self._charge("search")
+        if not r.succeeded and self._capped():
+            self._retry = params  # cut short by the cap: no measurement of these parameters
+            return None
+        self.search.tell(params, fitness(self.world, beta, r.succeeded))
+        if not r.succeeded:
+            if self.config.residual and len(self.search.history) >= self.config.search_trials:
+                self._start_residual()
+            return None
+        return params
 
     # ------------------------------------------------------------------ stage 3: residual
 
@@ -557,6 +591,8 @@ class UnifiedAgent(AdaptationAgent):
             "story": self.story,
             "transitions": [t.to_json() for t in self.transitions],
             "search": [[p, v] for p, v in self.search.history] if self.search is not None else None,
+            "search_retry": self._retry,
+            "search_pending": self._pending,
             "residual_base": self.residual.base_params if self.residual is not None else None,
         }
         if self.residual is not None:
@@ -574,6 +610,7 @@ class UnifiedAgent(AdaptationAgent):
             s["story"],
         )
         self.partial = s.get("partial")
+        self._retry, self._pending = s.get("search_retry"), s.get("search_pending")
         self.transitions, self.explorer = [], CuriosityExplorer(self.context.seed)
         for d in s["transitions"]:
             self._record(Transition.from_json(d, self.context.task))
