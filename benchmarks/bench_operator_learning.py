@@ -4,11 +4,12 @@ Part 1 (issue 10, "What it must show"): for every AMLGym 1.0.13 domain that ship
 trajectories, the traces are turned into our JSON-lines format and learned with
 ``surmount.learning.strips_learner`` (the learner behind ``surmount learn-operators``), once with
 positive preconditions only and once with SAM's negative preconditions. We report AMLGym's
-syntactic precision / recall (our implementation, cross-checked against ``amlgym.metrics`` on the
-same file), next to what AMLGym's own learners (SAM, OffLAM) give on the same traces with its
-metrics; then we plan with the learned domain (Fast Downward lama-first) on AMLGym's solving
-problems and validate each plan by simulation in the true domain (ours), and report AMLGym's own
-``problem_solving`` for its SAM model on the same problems.
+syntactic precision / recall per component (positive and negative preconditions, add and delete
+effects) with one scorer, ``surmount.learning.evaluation.syntactic_scores`` (cross-checked against
+``amlgym.metrics`` on the same files), for ours and for the domain files AMLGym's own learners (SAM,
+OffLAM) learn from the same traces; then we plan with the learned domain (Fast Downward lama-first)
+on AMLGym's solving problems and validate each plan by simulation in the true domain (ours), and
+report AMLGym's own ``problem_solving`` for its SAM model on the same problems.
 
 Part 2 (Q14): numeric grid planning, a small numeric A* against pyperplan and Fast Downward on the
 STRIPS compilation, on a Pick&Place-shaped grid task at 20 and 200 cells.
@@ -36,7 +37,7 @@ from surmount.learning.evaluation import syntactic_scores, validate_in_true_doma
 from surmount.learning.strips_learner import learn_strips_operators
 from surmount.learning.traces import read_observations
 from surmount.planning import make_planner
-from surmount.symbolic import domain_to_pddl, parse_problem, read_domain
+from surmount.symbolic import domain_to_pddl, parse_domain, parse_problem, read_domain
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -114,6 +115,7 @@ def evaluate_domain(d: str, bench: Path, args, tmp: Path) -> dict:
     jsonl = tmp / f"{d}.jsonl"
     n = trajectories_to_jsonl(trajs, jsonl)
     row: dict = {"domain": d, "operators": len(ref.operators), "trajectories": len(trajs), "transitions": n}
+    row["ref_negative_preconditions"] = sum(len(op.precondition.negative) for op in ref.operators)
     t = time.perf_counter()
     obs = read_observations(jsonl, domain=ref)
     ours = ref.replace_operators(learn_strips_operators(obs, ref))
@@ -175,6 +177,27 @@ def amlgym_syntactic(learned: Path, ref: Path) -> dict:
     return {"precision": float(p["mean"]), "recall": float(r["mean"])}
 
 
+# SAM writes "parameters distinct" constraints, (not (= ?x ?y)); they are not predicate atoms, the
+# reference domains have none and our reader is equality-free, so they are left out of the score.
+EQUALITY = re.compile(r"\(\s*not\s*\(\s*=[^()]*\)\s*\)|\(\s*=[^()]*\)")
+COMPONENTS = ("precs_pos", "precs_neg", "eff_pos", "eff_neg")
+LEARNERS = (("ours_neg", "ours+neg"), ("SAM", "SAM"), ("ours", "ours"), ("OffLAM", "OffLAM"))
+
+
+def score_learned_pddl(text: str, ref_path: Path) -> dict:
+    """A learned domain file scored per component by the scorer we use for ours (``syntactic_scores``)."""
+    try:
+        learned = parse_domain(EQUALITY.sub("", text), source="learned")
+    except Exception as e:  # a file our reader rejects is reported, not guessed at
+        return {"score_error": f"{type(e).__name__}: {e}"[:200]}
+    s = syntactic_scores(learned, read_domain(ref_path))
+    return {
+        "precision": s.precision,
+        "recall": s.recall,
+        "equality_literals_dropped": len(EQUALITY.findall(text)),
+    }
+
+
 def amlgym_learner(
     name: str, ref: Path, trajs: list[Path], problems: list[Path], args, tmp: Path, d: str
 ) -> dict:
@@ -190,7 +213,8 @@ def amlgym_learner(
     out["learn_s"] = round(time.perf_counter() - t, 3)
     path = tmp / f"{d}_{name}.pddl"
     path.write_text(model)
-    out.update(amlgym_syntactic(path, ref))
+    out.update(score_learned_pddl(model, ref))
+    out["amlgym_metric"] = amlgym_syntactic(path, ref)
     if name in args.solve_with:
         from amlgym.metrics import problem_solving
 
@@ -322,12 +346,18 @@ def markdown(res: dict) -> str:
         f"Command: `{res['meta']['command'].strip()}` ({res['meta']['date']}; {res['meta']['cpu_s']:.0f} s of CPU,"
         f" {res['meta']['total_s']:.0f} s wall on a shared 2-core machine).",
         "Traces: AMLGym's `trajectories/learning` (10 per domain); metrics: AMLGym's syntactic precision / recall",
-        "(mean over the true operators of TP/(TP+FP) and TP/(TP+FN) over preconditions and effects).",
+        "(mean over the true operators of TP/(TP+FP) and TP/(TP+FN), per component and over all four together),",
+        "computed by one scorer (`surmount.learning.evaluation.syntactic_scores`) for every learner.",
         "*ours* = `surmount.learning.strips_learner` (positive preconditions; *+neg* adds SAM's negative",
-        "preconditions); SAM and OffLAM = AMLGym's own adapters on the same traces, scored by AMLGym.",
+        "preconditions); SAM and OffLAM = AMLGym's own adapters on the same traces, their learned PDDL files",
+        "scored by the same scorer (AMLGym's own metric on each file is in the JSON).",
         f"Plans: Fast Downward lama-first with the learned domain on the first {res['meta']['problems']} AMLGym",
         "`solving` problems, each plan validated by simulation in the true domain (ours);",
         "SAM solved = AMLGym's `problem_solving` ratio for its SAM model on the same problems.",
+        "",
+        *component_table(res),
+        "",
+        "## Per domain (overall precision / recall)",
         "",
         "| domain | ops | transitions | ours P | ours R | ours+neg P | ours+neg R | SAM P | SAM R | OffLAM P | OffLAM R | ours plans valid/solved/N | ours+neg valid/solved | SAM solved |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
@@ -336,8 +366,9 @@ def markdown(res: dict) -> str:
     def pr(x: dict | None, k: str) -> str:
         if not x or "error" in x:
             return "err" if x else "-"
-        v = x[k] if k in x else x.get(k)
-        return f"{v:.2f}"
+        if k not in x:
+            return "err"
+        return f"{x[k]['mean']:.2f}"
 
     for row in res["domains"]:
         o, on = row["ours"], row["ours_neg"]
@@ -359,7 +390,12 @@ def markdown(res: dict) -> str:
         f"| {m.get('SAM_p', float('nan')):.2f} | {m.get('SAM_r', float('nan')):.2f} | {m.get('OffLAM_p', float('nan')):.2f} "
         f"| {m.get('OffLAM_r', float('nan')):.2f} | {m['valid']}/{m['solved']}/{m['problems']} | {m['neg_valid']}/{m['neg_solved']} | |",
         "",
-        f"AMLGym's own metric on our learned files agrees with ours on {m['metric_agree']} of {len(res['domains'])} domains (to 0.01).",
+        f"AMLGym's own metric on our learned files agrees with our scorer on {m['metric_agree']} of {len(res['domains'])} domains (to 0.01)"
+        + "".join(
+            f"; on {name}'s files on {a['agree']} of {a['n']}"
+            for name, a in m.get("metric_agree_learners", {}).items()
+        )
+        + ".",
         "",
         "## Numeric grid planning (Q14)",
         "",
@@ -381,28 +417,43 @@ def markdown(res: dict) -> str:
 NOTES = """
 ## Reading the table
 
-* **Precision** is where the learners differ. AMLGym's SAM adapter also learns SAM's negative
-  preconditions (every lifted atom false before every application), which the IPC domains do not
-  have: that is most of its precision loss; our `+neg` column learns the same kind of set and lands
-  close to it. Without them (*ours*) the remaining false positives are preconditions the traces
-  cannot rule out (an atom that happened to hold every time). OffLAM (partial-observability
-  learner, run here on full traces) is the strongest baseline; `err` is OffLAM failing on
-  childsnack's constant `kitchen` (KeyError inside OffLAM).
-* **Recall** below 1 is an effect or precondition that the traces cannot show: an operator never
-  observed (matchingbw's `putdown_pos_neg`) scores as empty; rovers' `communicate_*` delete and
-  re-add `(available ?r)` and `(channel_free ?l)` in one step, which no state change reveals.
+* **Negative preconditions are the gap in the old headline.** The reference domains have none, so
+  pre− precision is 1 for a learner that learns none (*ours*, OffLAM) and near 0 for one that learns
+  SAM's (*ours+neg*, SAM). That one component takes *ours* from 0.90 to 0.63 overall, so "ours 0.90
+  against SAM 0.58" (AMLGym's metric, before this table) compared two model classes. Like for like,
+  *ours+neg* against SAM is 0.63 against 0.60 precision and 0.99 against 0.98 recall. Without negative
+  preconditions, *ours* against OffLAM is 0.90 against 0.90 precision and 0.99 against 1.00 recall.
+* **Where ours+neg and SAM differ** (rows 1, 2 and the difference row). pre−: some operators are
+  applied in the traces with one object in two parameters (grippers' `move r a a`, depots'
+  `drive`). Ours keeps those observations and so rules out the negated atom. SAM, which assumes
+  that each parameter is bound to a distinct object, keeps it. pre+: SAM is lower on tpp (0.43 against 0.92),
+  matchingbw and rovers. Effects: in tpp every `load` / `unload` binds two `level` parameters to one
+  object (also elevators' `board` / `leave`, nomystery's `drive`). Ours keeps every delete effect
+  consistent with such a step (del precision 0.50 on tpp, 0.84 on elevators, 0.89 on nomystery).
+  SAM gives tpp's `load` and `unload` no effects at all and every candidate atom, positive and
+  negated, as precondition (tpp add and del recall 0.50).
+* **Recall** below 1 is an effect or precondition that the traces cannot show. An operator never
+  observed (matchingbw's `putdown_pos_neg`) scores as empty for ours and SAM. OffLAM writes it with
+  every candidate atom as precondition and effect, which gives recall 1.00 and precision 0.53 on that
+  operator. Rovers' `communicate_*` delete and re-add `(available ?r)` and `(channel_free ?l)` in one
+  step, which no state change reveals; OffLAM has del recall 1 there.
+* OffLAM (partial-observability learner, run here on full traces) is the strongest baseline. `err`
+  is OffLAM failing on childsnack's constant `kitchen` (KeyError inside OffLAM), so its n is 20. The
+  sentence under the component table gives every learner on those 20 domains.
 * **Unsolved**: a safe model is also incomplete. In rovers the learned preconditions keep atoms that
   held in every trace but not in the test problems (`(visible ?y ?x)` next to `(visible ?x ?y)`,
   `(equipped_for_imaging ?r)` on `communicate_image_data`), so 2 of 3 problems have no plan in the
-  learned domain; no plan found with a learned domain failed in the true one.
-* **Plans**: our learned preconditions are a superset of what was observed (SAM's safety), so a
-  plan that the learned domain finds is executable in the true one when every operator it uses was
-  observed; `valid/solved/N` counts the first N AMLGym `solving` problems.
-* AMLGym's own metric code reads PDDL with regular expressions; it disagrees with ours on
-  childsnack only, where its reader takes `make_sandwich` (and `serve_sandwich`) for the
-  `..._no_gluten` operator whose name it prefixes, in the reference as in the learned file: our
-  files score 1.00 / 1.00 by the definition, and AMLGym's childsnack numbers for every learner
-  carry that parsing error.
+  learned domain. No plan found with a learned domain failed in the true one.
+* **Plans**: our learned preconditions are a superset of what was observed (SAM's safety), so a plan
+  that the learned domain finds is executable in the true one when every operator it uses was
+  observed. `valid/solved/N` counts the first N AMLGym `solving` problems.
+* **AMLGym's own metric** (`amlgym.metrics`, kept in the JSON as `amlgym_metric` and
+  `amlgym_metric_on_ours`) reads PDDL with regular expressions. It agrees with our scorer on all
+  of OffLAM's files and on ours except childsnack: there its reader takes `make_sandwich` (and
+  `serve_sandwich`) for the `..._no_gluten` operator whose name it prefixes, in the reference as in
+  the learned file. On SAM's files it also counts the inequalities as negative preconditions, which
+  gives SAM 0.58 by AMLGym's metric against 0.60 by ours; the three SAM files without inequalities
+  (depots, grippers, satellite) agree. Our files score 1.00 / 1.00 on childsnack by the definition.
 
 ## Q14: which planner on the numeric grid
 
@@ -424,11 +475,66 @@ and Fast Downward read.
 `amlgym==1.0.13` does not install cleanly next to our pins: its dependency `olam==1.0.3` pins
 `up-fast-downward==0.5.2` (we pin 1.0.0), and an unconstrained install upgrades numpy to 2.x. It was
 installed as: its other dependencies under a constraints file of the current `pip freeze`
-(`pip install -c constraints.txt tarski pddl-plus-parser==3.14.7 alive-progress clingo anytree
+(without its `-e` line for this project, which pip refuses as a constraint;
+`pip install -c constraints.txt tarski pddl-plus-parser==3.14.7 alive-progress clingo anytree
 scikit-learn seaborn n-sam==1.3.1 python-sat`), then `pip install --no-deps amlgym==1.0.13 olam==1.0.3
 offlam nolam information-gain-aml`. It is therefore not an extra in pyproject.toml; the benchmark
 exits with this hint when it is missing.
 """.splitlines()
+
+
+def component_table(res: dict) -> list[str]:
+    """Mean per-component precision / recall over the domains each learner was scored on."""
+    comp = res["summary"]["components"]
+    heads = ("pre+", "pre−", "add", "del", "all")
+    lines = [
+        "## Per component (mean over domains; same scorer for every learner)",
+        "",
+        "pre+ / pre− = positive / negative preconditions, add / del = add / delete effects, all = the four together",
+        "(the overall score of the per-domain table). The like-for-like comparison is *ours+neg* against SAM: both",
+        "learn SAM's negative preconditions; *ours* learns none, and an empty set scores precision 1.",
+        "",
+        "| learner | n | " + " | ".join(f"{h} P | {h} R" for h in heads) + " |",
+        "|---|---|" + "---|---|" * len(heads),
+    ]
+
+    def cells(c: dict, fmt: str = "{:.2f}") -> str:
+        def f(x: float) -> str:
+            return fmt.format(round(x, 2) + 0.0)  # + 0.0: no "-0.00"
+
+        return " | ".join(f"{f(c['precision'][k])} | {f(c['recall'][k])}" for k in (*COMPONENTS, "mean"))
+
+    for key, label in LEARNERS:
+        if key in comp:
+            c = comp[key]
+            bold = key in ("ours_neg", "SAM")
+            lines.append(f"| {'**' + label + '**' if bold else label} | {c['n']} | {cells(c)} |")
+    diff = res["summary"].get("ours_neg_minus_SAM")
+    if diff:
+        lines.append(f"| ours+neg − SAM | {diff['n']} | {cells(diff, '{:+.2f}')} |")
+    common = res["summary"].get("components_common")
+    if common:
+        lines += [
+            "",
+            f"On the {common['n']} domains where every learner gave a scored file, overall P / R: "
+            + "; ".join(
+                f"{label} {common[key]['precision']['mean']:.2f} / {common[key]['recall']['mean']:.2f}"
+                for key, label in LEARNERS
+                if key in common
+            )
+            + ".",
+        ]
+    m = res["summary"]
+    lines += [
+        "",
+        f"The {len(res['domains'])} reference domains have {m['ref_negative_preconditions']} negative preconditions in all:"
+        " a learner's pre− precision is 0 on every operator where it learns any and 1 where it learns none, and pre−"
+        " recall is 1 by definition. SAM's files also carry"
+        f" {m.get('SAM_equality_literals_dropped', 0)} inequality preconditions `(not (= ?x ?y))`, which the scorer"
+        " leaves out (not predicate atoms; the reference has none; AMLGym's own reader counts them as negative"
+        " preconditions).",
+    ]
+    return lines
 
 
 def grid_valid(rows: list[dict]) -> str:
@@ -460,12 +566,51 @@ def summary(rows: list[dict]) -> dict:
             for r in rows
         ),
     }
+    out["ref_negative_preconditions"] = sum(r.get("ref_negative_preconditions", 0) for r in rows)
+
+    def scored(r: dict, key: str) -> dict | None:
+        v = r.get(key)
+        return v if v and isinstance(v.get("precision"), dict) else None
+
+    def components(rs: list[dict], key: str) -> dict:
+        vals = [scored(r, key) for r in rs if scored(r, key)]
+        return {
+            "n": len(vals),
+            **{
+                m: {k: mean([v[m][k] for v in vals]) for k in (*COMPONENTS, "mean")}
+                for m in ("precision", "recall")
+            },
+        }
+
+    keys = [key for key, _ in LEARNERS if any(scored(r, key) for r in rows)]
+    out["components"] = {key: components(rows, key) for key in keys}
+    common = [r for r in rows if all(scored(r, key) for key in keys)]
+    out["components_common"] = {"n": len(common), **{key: components(common, key) for key in keys}}
+    both = [r for r in rows if scored(r, "ours_neg") and scored(r, "SAM")]
+    if both:
+        a, b = components(both, "ours_neg"), components(both, "SAM")
+        out["ours_neg_minus_SAM"] = {
+            "n": len(both),
+            **{m: {k: a[m][k] - b[m][k] for k in a[m]} for m in ("precision", "recall")},
+        }
+    out["metric_agree_learners"] = {}
     for learner in ("SAM", "OffLAM"):
-        vals = [r[learner] for r in rows if learner in r and "error" not in r[learner]]
+        vals = [r[learner] for r in rows if scored(r, learner)]
         if vals:
-            out[f"{learner}_p"] = mean([v["precision"] for v in vals])
-            out[f"{learner}_r"] = mean([v["recall"] for v in vals])
+            out[f"{learner}_p"] = mean([v["precision"]["mean"] for v in vals])
+            out[f"{learner}_r"] = mean([v["recall"]["mean"] for v in vals])
+            out[f"{learner}_amlgym_p"] = mean([v["amlgym_metric"]["precision"] for v in vals])
+            out[f"{learner}_amlgym_r"] = mean([v["amlgym_metric"]["recall"] for v in vals])
             out[f"{learner}_domains"] = len(vals)
+            out[f"{learner}_equality_literals_dropped"] = sum(v["equality_literals_dropped"] for v in vals)
+            out["metric_agree_learners"][learner] = {
+                "n": len(vals),
+                "agree": sum(
+                    abs(v["amlgym_metric"]["precision"] - v["precision"]["mean"]) <= 0.01
+                    and abs(v["amlgym_metric"]["recall"] - v["recall"]["mean"]) <= 0.01
+                    for v in vals
+                ),
+            }
     return out
 
 

@@ -135,6 +135,13 @@ def test_table_from_run_directories(tmp_path):
     assert "**1.50 ± 6.35** (n=2)" in text
     # sac Elevated never converged (cap 3 000): a lower bound, never bold
     assert "| sac | > 3 (n=1) | > 3 (n=2) |" in text
+    # a column with one agent has no best: Elevated is not bold
+    assert "| sac | 0.00 ± 0.00 (n=1) | 0.77 ± 0.95 (n=2) |" in text
+    assert "| hygoal | – | **0.93 ± 0.32** (n=2) |" in text
+    # peak: sac Door seeds reach 0.85 and 0.7 (mean 0.775); hygoal 0.9 and 0.95
+    peak = text.split("**Peak evaluated success")[1]
+    assert "| sac | 0.00 ± 0.00 (n=1) | 0.77 ± 0.95 (n=2) |" in peak
+    assert "| hygoal | – | **0.93 ± 0.32** (n=2) |" in peak
 
 
 def test_a_cell_partly_converged_is_a_lower_bound_and_a_pooled_cell_is_refused(tmp_path):
@@ -174,12 +181,22 @@ def test_the_report_page_is_generated_and_checked(tmp_path):
     assert report.check(config, page, tmp_path) is None
     page.write_text(text.replace("1.50 ± 6.35", "1.20 ± 6.35"))  # a number typed by hand
     assert "differs" in report.check(config, page, tmp_path)
-    assert "| sac | **0.00 ± 0.00** (n=1) | 0.77 ± 0.95 (n=2) |" in text
-    assert "| hygoal | – | **0.93 ± 0.32** (n=2) |" in text
-    # peak: sac Door seeds reach 0.85 and 0.7 (mean 0.775); hygoal 0.9 and 0.95
-    peak = text.split("**Peak evaluated success")[1]
-    assert "| sac | **0.00 ± 0.00** (n=1) | 0.77 ± 0.95 (n=2) |" in peak
-    assert "| hygoal | – | **0.93 ± 0.32** (n=2) |" in peak
+
+
+def test_surmount_report_check_fails_on_a_stale_page(tmp_path, monkeypatch, capsys):
+    from surmount.cli.main import main
+
+    fixture_runs(tmp_path / "runs")
+    (tmp_path / "report.yaml").write_text("title: Results\nsections:\n- title: Door\n  runs: [runs]\n")
+    monkeypatch.chdir(tmp_path)
+    assert main(["report", "--config", "report.yaml", "--out", "B.md"]) == 0
+    assert main(["report", "--config", "report.yaml", "--out", "B.md", "--check"]) == 0
+    (tmp_path / "B.md").write_text("# typed by hand\n")
+    assert main(["report", "--config", "report.yaml", "--out", "B.md", "--check"]) == 1
+    assert "B.md differs from `surmount report` at line 1" in capsys.readouterr().err
+    (tmp_path / "report.yaml").write_text("title: Results\nsections:\n- title: Door\n  runs: [nowhere]\n")
+    assert main(["report", "--config", "report.yaml", "--out", "C.md"]) == 2
+    assert not (tmp_path / "C.md").exists()  # nothing half-written
 
 
 def test_two_variants_of_one_agent_are_told_apart_by_a_label(tmp_path, capsys):
@@ -188,10 +205,10 @@ def test_two_variants_of_one_agent_are_told_apart_by_a_label(tmp_path, capsys):
     fixture_runs(tmp_path / "a")
     fixture_runs(tmp_path / "b")
     merged = table([tmp_path / "a", tmp_path / "b"])
-    assert "| sac | **0.00 ± 0.00** (n=2) | 0.77 ± 0.14 (n=4) |" in merged  # one agent, 4 seeds
+    assert "| sac | 0.00 ± 0.00 (n=2) | 0.77 ± 0.14 (n=4) |" in merged  # one agent, 4 seeds
     text = table([f"{tmp_path / 'a'}=first", f"{tmp_path / 'b'}=second"])
-    assert "| sac (first) | **0.00 ± 0.00** (n=1) | 0.77 ± 0.95 (n=2) |" in text
-    assert "| sac (second) | **0.00 ± 0.00** (n=1) | 0.77 ± 0.95 (n=2) |" in text
+    assert "| sac (first) | 0.00 ± 0.00 (n=1) | 0.77 ± 0.95 (n=2) |" in text  # a tie: no best
+    assert "| sac (second) | 0.00 ± 0.00 (n=1) | 0.77 ± 0.95 (n=2) |" in text
     assert "| sac |" not in text
     both = table([tmp_path / "a", f"{tmp_path / 'a'}=again"])  # one directory, with and without a label
     assert "| sac |" in both and "| sac (again) |" in both

@@ -1,10 +1,14 @@
 """``surmount report``: the results page (``BENCHMARKS.md``) written from committed run directories.
 
 The page is a list of sections declared in a YAML file (``benchmarks/report.yaml``): each has a
-title, a few lines of text, the command that re-runs it and the run directories its table is read
-from (``DIR`` or ``DIR=LABEL``, as ``surmount table`` takes them). Every table is
-:func:`surmount.experiments.results.table` of those directories, so no number on the page is
-typed by hand; ``--check`` (CI) fails when the committed page differs from the one the files give.
+title, a few lines of text, the command that re-runs it and either the run directories its table is
+read from (``runs``: ``DIR`` or ``DIR=LABEL``, as ``surmount table`` takes them) or a Markdown file
+a benchmark script wrote (``include``). Every table is
+:func:`surmount.experiments.results.table` of those directories or the script's own output, so no
+number on the page is typed by hand; ``goal`` (novelty → steps) adds a line saying, per novelty,
+how many runs reached it. ``raw_outputs`` lists the raw benchmark outputs with the commands that
+write them. ``--check`` (CI) fails when the committed page differs from the one the
+files give.
 """
 
 from __future__ import annotations
@@ -25,12 +29,16 @@ HEADER = (
 @dataclass(frozen=True)
 class Section:
     title: str
-    runs: list[str]
+    runs: list[str] = field(default_factory=list)
     """Run directories of the table (``DIR`` or ``DIR=LABEL``); every one must exist."""
     text: str = ""
     command: str = ""
     """The command(s) that re-run the section's runs."""
     allow_mixed: bool = False
+    include: str = ""
+    """A Markdown file a benchmark script wrote, put in whole."""
+    goal: dict[str, int] = field(default_factory=dict)
+    """Per novelty, the T_adapt a run must not exceed (the section says how many did)."""
 
 
 @dataclass(frozen=True)
@@ -38,6 +46,8 @@ class Report:
     title: str
     intro: str = ""
     sections: list[Section] = field(default_factory=list)
+    raw_outputs: list[dict[str, str]] = field(default_factory=list)
+    """Raw benchmark outputs (``file``, ``command``), listed at the end."""
 
 
 def load_report(path: str | Path) -> Report:
@@ -50,17 +60,22 @@ def load_report(path: str | Path) -> Report:
     if not isinstance(data, dict) or "title" not in data or not isinstance(data.get("sections"), list):
         raise ConfigError(f"{path}: expected a mapping with 'title' and a list 'sections'")
     sections = []
+    known = ("title", "runs", "text", "command", "allow_mixed", "include", "goal")
     for i, s in enumerate(data["sections"]):
-        if not isinstance(s, dict) or "title" not in s or not s.get("runs"):
-            raise ConfigError(f"{path}: section {i + 1} needs 'title' and a non-empty list 'runs'")
-        unknown = set(s) - {"title", "runs", "text", "command", "allow_mixed"}
+        if not isinstance(s, dict) or "title" not in s or not (s.get("runs") or s.get("include")):
+            raise ConfigError(f"{path}: section {i + 1} needs 'title' and a list 'runs' or a file 'include'")
+        unknown = set(s) - set(known)
         if unknown:
             raise ConfigError(
-                f"{path}: section {s['title']!r} has unknown key {sorted(unknown)[0]!r}; "
-                "known: title, runs, text, command, allow_mixed"
+                f"{path}: section {s['title']!r} has unknown key {sorted(unknown)[0]!r}; known: {', '.join(known)}"
             )
-        sections.append(Section(**{**s, "runs": [str(r) for r in s["runs"]]}))
-    return Report(str(data["title"]), str(data.get("intro", "")), sections)
+        sections.append(Section(**{**s, "runs": [str(r) for r in s.get("runs") or []]}))
+    raw = data.get("raw_outputs") or []
+    if not isinstance(raw, list) or not all(
+        isinstance(e, dict) and set(e) == {"file", "command"} for e in raw
+    ):
+        raise ConfigError(f"{path}: raw_outputs must be a list of mappings with 'file' and 'command'")
+    return Report(str(data["title"]), str(data.get("intro", "")), sections, raw)
 
 
 def render(config: str | Path, root: str | Path = ".") -> str:
@@ -85,10 +100,49 @@ def render(config: str | Path, root: str | Path = ".") -> str:
             out += [s.text.strip(), ""]
         if s.command:
             out += ["```bash", s.command.strip(), "```", ""]
-        body = table(dirs, allow_mixed=s.allow_mixed)
-        out += [body.replace(str(root) + "/", "") if str(root) != "." else body, ""]
-        out += [f"Runs: {', '.join(f'`{r}`' for r in s.runs)}.", ""]
+        if s.include:
+            included = root / s.include
+            if not included.is_file():
+                raise ValidationError(f"section {s.title!r}: no file {s.include} to include")
+            out += [included.read_text().strip(), "", f"From `{s.include}`.", ""]
+        if dirs:
+            body = table(dirs, allow_mixed=s.allow_mixed)
+            out += [body.replace(str(root) + "/", "") if str(root) != "." else body, ""]
+            if s.goal:
+                out += [_goal_line(dirs, s.goal), ""]
+            out += [f"Runs: {', '.join(f'`{r}`' for r in s.runs)}.", ""]
+    if report.raw_outputs:
+        out += _raw_outputs(root, report.raw_outputs)
     return "\n".join(out).rstrip() + "\n"
+
+
+def _goal_line(dirs: list[str], goal: dict[str, int]) -> str:
+    """Per novelty of ``goal``: how many runs converged within its steps, and the worst run."""
+    from surmount.experiments.results import load_runs
+
+    runs = load_runs(dirs)
+    parts = []
+    for novelty, limit in goal.items():
+        group = [r for r in runs if r.novelty == novelty]
+        if not group:
+            parts.append(f"{novelty} ≤ {limit}: no runs")
+            continue
+        met = sum(r.converged and r.t_adapt <= limit for r in group)
+        worst = max(group, key=lambda r: (not r.converged, r.t_adapt))
+        shown = f"{worst.t_adapt}" if worst.converged else f"> {worst.max_steps}"
+        parts.append(f"{novelty} ≤ {limit}: {met}/{len(group)} (worst {shown})")
+    return "Goal (T_adapt per run): " + "; ".join(parts) + "."
+
+
+def _raw_outputs(root: Path, outputs: list[dict[str, str]]) -> list[str]:
+    """The raw benchmark outputs, each with the command that writes it (every file must exist)."""
+    rows = ["## Raw benchmark outputs", "", "| file | written by |", "|---|---|"]
+    for entry in outputs:
+        path = root / entry["file"]
+        if not path.is_file():
+            raise ValidationError(f"raw_outputs: no file {entry['file']}")
+        rows.append(f"| `{entry['file']}` | `{entry['command']}` |")
+    return [*rows, ""]
 
 
 def write(config: str | Path, out: str | Path, root: str | Path = ".") -> Path:

@@ -237,8 +237,9 @@ def table(root, allow_mixed: bool = False) -> str:
         lines.append("|---|" + "---|" * len(novelties))
         best = {}
         for n in novelties:
+            every = [stats[(a, n)][0] for a in agents if (a, n) in stats]
             vals = [stats[(a, n)][0] for a in agents if (a, n) in stats and complete[(a, n)]]
-            if vals:
+            if vals and max(every) - min(every) > 1e-12:  # a tie everywhere has no best
                 best[n] = max(vals) if best_is_max else min(vals)
         for a in agents:
             cells = []
