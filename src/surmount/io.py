@@ -1,12 +1,61 @@
-"""Small file helpers: atomic writes (nothing is half-written) and JSON lines."""
+"""Small file helpers: output paths checked before the work, atomic writes (nothing is
+half-written) and JSON lines."""
 
 from __future__ import annotations
 
 import json
 import os
 import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
+
+from surmount.errors import ValidationError
+
+
+def check_output_file(path: str | Path, option: str = "--out", suffix: str | None = None) -> Path:
+    """``path`` as a file about to be written, checked before any work is done: a
+    :class:`ValidationError` (one line) when it has not ``suffix``, is a directory, or lies where
+    nothing can be written. Writability is probed (a temporary file created and removed in the
+    nearest folder that exists): permission bits do not tell it for root or for ``/proc``."""
+    p = Path(path)
+    if p.is_dir():
+        example = f", e.g. {p / ('out' + suffix)}" if suffix else ""
+        raise ValidationError(f"{option} {p} is a directory; give a file path{example}")
+    if suffix is not None and p.suffix.lower() != suffix:
+        raise ValidationError(f"{option} must be a {suffix} file, got {str(path)!r}")
+    folder = p.parent
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    if not folder.is_dir():
+        raise ValidationError(f"{option} {p}: {folder} is not a directory")
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".surmount-probe-", dir=folder)
+    except OSError as e:
+        raise ValidationError(
+            f"{option} {p}: cannot create a file in {folder} ({e.strerror or e}); give a path in a writable folder"
+        ) from None
+    os.close(fd)
+    os.unlink(probe)
+    return p
+
+
+@contextmanager
+def atomic_output(path: str | Path) -> Iterator[Path]:
+    """A temporary path beside ``path`` (same suffix, for writers that read the format from it),
+    renamed to ``path`` when the block ends and removed when it raises."""
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    fd, name = tempfile.mkstemp(prefix=f".{p.name}.", suffix=p.suffix, dir=p.parent)
+    os.close(fd)
+    tmp = Path(name)
+    try:
+        yield tmp
+        os.replace(tmp, p)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
 
 
 def atomic_write_text(path: str | Path, text: str) -> None:

@@ -235,3 +235,39 @@ def test_a_parameter_the_driving_control_cannot_set_is_refused_before_anything_i
         "tune: family Driving has no numeric parameter 'steer'; accepted: approach_m",
     )
     assert not out.exists()
+
+
+UNWRITABLE = pytest.mark.skipif(not __import__("os").path.isdir("/proc"), reason="no /proc here")
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        pytest.param(["plot", "RUNS", "--out", "/proc/curves.png"], marks=UNWRITABLE),
+        pytest.param(["render", "--out", "/proc/x.png"], marks=UNWRITABLE),
+        ["plot", "RUNS", "--out", "FILE/curves.png"],
+        ["render", "--out", "FILE/x.png"],
+    ],
+)
+def test_an_output_file_that_cannot_be_written_is_refused_before_the_work(capsys, tmp_path, command):
+    (tmp_path / "file").write_text("mine\n")
+    argv = [
+        a.replace("RUNS", str(tmp_path / "runs")).replace("FILE", str(tmp_path / "file")) for a in command
+    ]
+    err = one_line_error(capsys, argv, "--out ")
+    assert "cannot create a file in /proc" in err or "file is not a directory" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["file"]
+
+
+def test_plot_into_a_directory_says_it_is_one(capsys, tmp_path):
+    one_line_error(
+        capsys, ["plot", str(tmp_path), "--out", str(tmp_path)], "is a directory; give a file path"
+    )
+
+
+def test_render_refuses_a_size_below_one_pixel(capsys, tmp_path):
+    out = tmp_path / "x.png"
+    one_line_error(
+        capsys, ["render", "--size", "0", "-5", "--out", str(out)], "--size takes a width and a height"
+    )
+    assert not out.exists()

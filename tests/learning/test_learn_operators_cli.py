@@ -118,3 +118,14 @@ def test_bad_input_is_one_line_exit_2_and_nothing_written(capsys, files, case, e
     assert code == 2
     assert expected in err and len(err.strip().splitlines()) == 1 and "Traceback" not in err
     assert not out.exists() and stdout == ""
+
+
+def test_out_that_is_a_directory_is_one_line_and_leaves_nothing_behind(capsys, files):
+    out = files / "emptydir"
+    out.mkdir()
+    before = sorted(p.name for p in files.iterdir())
+    code, stdout, err = run_cli(capsys, "learn-operators", files / "traces.jsonl", "--out", out)
+    assert code == 2 and stdout == ""
+    assert f"--out {out} is a directory" in err and len(err.strip().splitlines()) == 1
+    assert sorted(p.name for p in files.iterdir()) == before  # no .emptydir.* temporary file
+    assert not list(out.iterdir())

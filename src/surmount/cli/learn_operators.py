@@ -7,10 +7,7 @@ on stderr and exit code 2, and nothing is written.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
-import tempfile
-from pathlib import Path
 
 from surmount.errors import ValidationError
 
@@ -48,12 +45,14 @@ def add_parser(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from surmount.io import atomic_write_text, check_output_file
     from surmount.learning.strips_learner import infer_signature, learn_strips_operators
     from surmount.learning.traces import read_observations
     from surmount.symbolic import domain_to_pddl, read_domain, read_task
 
     if args.problem and not args.domain:
         raise ValidationError("--problem needs --domain (the domain the problem is written for)")
+    out = check_output_file(args.out)  # a directory or an unwritable place: refused before learning
     base = read_domain(args.domain) if args.domain else None
     task = read_task(base, args.problem) if (base is not None and args.problem) else None
     observations = read_observations(args.traces, domain=base, task=task)
@@ -67,7 +66,7 @@ def run(args: argparse.Namespace) -> int:
         domain = signature.replace_operators(ops)
     else:
         domain = _lifted(observations, signature, args.generalise)
-    _write_atomically(Path(args.out), domain_to_pddl(domain))
+    atomic_write_text(out, domain_to_pddl(domain))
     print(
         f"learned {len(domain.operators)} operator(s) from {len(observations)} transition(s) -> {args.out}",
         file=sys.stderr,
@@ -90,11 +89,3 @@ def _lifted(observations, signature, generalise: str):
         learner.observe(states[2 * i], states[2 * i + 1], steps=ob.steps)
     # Objects kept as constants are declared by the learned domain itself (§6.3 lifting).
     return learner.strips_domain(max_cells=0)
-
-
-def _write_atomically(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)

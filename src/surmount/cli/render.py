@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import os
-from pathlib import Path
 
 from surmount.cli.family_options import add_family_options, world_overrides
 
@@ -42,10 +41,12 @@ def run(args: argparse.Namespace) -> int:
     os.environ.setdefault("MUJOCO_GL", "osmesa")
     from surmount.envs.family import family
     from surmount.errors import ValidationError
+    from surmount.io import atomic_output, check_output_file
 
-    out = Path(args.out)
-    if out.suffix.lower() != ".png":
-        raise ValidationError(f"--out must be a .png file, got {args.out!r}")
+    width, height = args.size
+    if width < 1 or height < 1:
+        raise ValidationError(f"--size takes a width and a height of at least 1 pixel, got {width} {height}")
+    out = check_output_file(args.out, suffix=".png")  # before the scene is built and rendered
     fam = family(args.env)
     if args.novelty:
         from surmount.novelties import parse_novelty_spec
@@ -59,13 +60,13 @@ def run(args: argparse.Namespace) -> int:
         apply_novelties(world, args.novelty, seed=args.seed)
     _act(world, fam, args.seed, args.steps)
     image = world.render()
-    out.parent.mkdir(parents=True, exist_ok=True)
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    plt.imsave(out, image)
+    with atomic_output(out) as tmp:
+        plt.imsave(tmp, image)
     shown = ", ".join(f"{k} {v}" for k, v in world_overrides(args).items())
     print(
         f"wrote {out} ({image.shape[1]}x{image.shape[0]}{', ' + shown if shown else ''}, novelty {args.novelty or 'none'})"

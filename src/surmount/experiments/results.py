@@ -301,9 +301,9 @@ def plot(root, out: str | Path) -> Path:
     import matplotlib.pyplot as plt
     import numpy as np
 
-    out = Path(out)
-    if out.suffix.lower() != ".png":
-        raise ValidationError(f"--out must be a .png file, got {out}")
+    from surmount.io import atomic_output, check_output_file
+
+    out = check_output_file(out, suffix=".png")
     runs = load_runs(root)
     novelties = _order(runs)
     agents = sorted({r.agent for r in runs})
@@ -345,9 +345,11 @@ def plot(root, out: str | Path) -> Path:
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("success rate (full task)")
     fig.tight_layout()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
+    try:
+        with atomic_output(out) as tmp:
+            fig.savefig(tmp, dpi=120)
+    finally:
+        plt.close(fig)
     return out
 
 
