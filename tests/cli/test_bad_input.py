@@ -271,3 +271,20 @@ def test_render_refuses_a_size_below_one_pixel(capsys, tmp_path):
         capsys, ["render", "--size", "0", "-5", "--out", str(out)], "--size takes a width and a height"
     )
     assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    "argv,flag",
+    [
+        (["render", "--env", "Driving", "--camera", "frontview", "--out", "OUT.png"], "--camera"),
+        (["run", "--env", "Driving", "--robot", "Panda", "--out", "OUT"], "--robot"),
+        (["adapt", "--env", "Driving", "--novelty", "Ice", "--robot", "Panda", "--out", "OUT"], "--robot"),
+        (["sequence", "--env", "Driving", "--camera", "frontview", "--out", "OUT"], "--camera"),
+    ],
+)
+def test_an_option_of_another_family_is_said_not_to_apply(capsys, tmp_path, argv, flag):
+    out = tmp_path / "o"
+    argv = [a.replace("OUT", str(out)) for a in argv]
+    err = one_line_error(capsys, argv, f"{flag} does not apply to family Driving")
+    assert "world." not in err
+    assert not list(tmp_path.iterdir())

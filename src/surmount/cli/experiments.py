@@ -137,7 +137,7 @@ def adapt(args: argparse.Namespace) -> int:
             "threshold": args.threshold,
             "eval_fallback": args.eval_fallback,
             "agent_params": params,
-            "world": world_overrides(args),
+            "world": world_overrides(args, args.env),
             "prior_executors": list(args.prior),
             "transfer": args.transfer,
         },
@@ -313,7 +313,7 @@ def sequence(args: argparse.Namespace) -> int:
         SequenceConfig,
         {
             "env": args.env,
-            "world": world_overrides(args),
+            "world": world_overrides(args, args.env),
             "agent": args.agent,
             "seed": args.seed,
             "novelties": [n.strip() for n in args.novelties.split(",") if n.strip()],

@@ -32,6 +32,22 @@ def add_family_options(parser: argparse.ArgumentParser) -> None:
         )
 
 
-def world_overrides(args: argparse.Namespace) -> dict[str, Any]:
-    """The family options given on the command line, as ``world`` settings."""
-    return {k[len("world_") :]: v for k, v in vars(args).items() if k.startswith("world_") and v is not None}
+def world_overrides(args: argparse.Namespace, env: str) -> dict[str, Any]:
+    """The family options given on the command line, as ``world`` settings of family ``env``.
+
+    An option that another family declares but ``env`` does not (``--camera`` on Driving) is
+    refused in one line that says so, rather than as an unknown key of the family's config."""
+    from surmount.envs.family import family_cli_options, family_names
+    from surmount.errors import ValidationError
+
+    given = {k[len("world_") :]: v for k, v in vars(args).items() if k.startswith("world_") and v is not None}
+    offered = [opt.field for opt in family_cli_options(env)]  # an unknown family: "did you mean"
+    env = next(n for n in family_names() if n.lower() == env.lower())
+    for name in given:
+        if name not in offered:
+            flags = ", ".join(f"--{f.replace('_', '-')}" for f in offered)
+            accepted = (
+                f"its options: {flags}" if flags else "it takes no simulator options on the command line"
+            )
+            raise ValidationError(f"--{name.replace('_', '-')} does not apply to family {env}; {accepted}")
+    return given

@@ -52,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
         from surmount.novelties import parse_novelty_spec
 
         parse_novelty_spec(args.novelty, family=fam.name)
-    settings = {**_image_settings(fam.config_cls, args.size), **world_overrides(args)}
+    settings = {**_image_settings(fam.config_cls, args.size), **world_overrides(args, fam.name)}
     world = fam.world(settings)
     if args.novelty:
         from surmount.novelties import apply_novelties
@@ -67,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
 
     with atomic_output(out) as tmp:
         plt.imsave(tmp, image)
-    shown = ", ".join(f"{k} {v}" for k, v in world_overrides(args).items())
+    shown = ", ".join(f"{k} {v}" for k, v in world_overrides(args, fam.name).items())
     print(
         f"wrote {out} ({image.shape[1]}x{image.shape[0]}{', ' + shown if shown else ''}, novelty {args.novelty or 'none'})"
     )

@@ -100,7 +100,7 @@ def resolve_config(args: argparse.Namespace) -> RunConfig:
             data[key] = value
     if args.planner:
         data.setdefault("agent", {})["planner"] = args.planner
-    data.setdefault("world", {}).update(world_overrides(args))
+    data.setdefault("world", {}).update(world_overrides(args, str(data["env"])))
     if args.executor:
         data["executors"] = [str(Path(d)) for d in args.executor]
     cfg = from_dict(RunConfig, data)
