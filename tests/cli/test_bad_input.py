@@ -288,3 +288,35 @@ def test_an_option_of_another_family_is_said_not_to_apply(capsys, tmp_path, argv
     err = one_line_error(capsys, argv, f"{flag} does not apply to family Driving")
     assert "world." not in err
     assert not list(tmp_path.iterdir())
+
+
+def test_set_with_a_dotted_key_sets_a_key_of_a_nested_mapping():
+    from surmount.cli.experiments import _overrides, merge_settings
+
+    dotted = _overrides(["residual_sac.gamma=0.9", "residual_sac.tau=0.01", "gamma=0.5"])
+    assert dotted == {"residual_sac": {"gamma": 0.9, "tau": 0.01}, "gamma": 0.5}
+    braces = _overrides(["residual_sac={gamma: 0.9}", "residual_sac.tau=0.01"])
+    assert braces == {"residual_sac": {"gamma": 0.9, "tau": 0.01}}
+    from_file = {"residual_sac": {"gamma": 0.5, "buffer_size": 100}}
+    assert merge_settings(from_file, _overrides(["residual_sac.gamma=0.9"])) == {
+        "residual_sac": {"gamma": 0.9, "buffer_size": 100}
+    }
+    from surmount.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="--set a is given both as a value and as a mapping"):
+        _overrides(["a=1", "a.b=2"])
+    with pytest.raises(ConfigError, match="--set takes KEY=VALUE"):
+        _overrides(["a..b=2"])
+
+
+@pytest.mark.parametrize(
+    "pair,message",
+    [
+        ("residual_sac.gama=0.9", "unknown key 'agent_params.residual_sac.gama'; did you mean 'gamma'"),
+        ("residual_sac.gamma=1.5", "gamma must be in (0, 1], got 1.5"),  # reached the nested config
+    ],
+)
+def test_adapt_takes_a_dotted_set_for_a_nested_hyper_parameter(capsys, tmp_path, pair, message):
+    out = tmp_path / "o"
+    one_line_error(capsys, ["adapt", "--novelty", "Door", "--set", pair, "--out", str(out)], message)
+    assert not out.exists()

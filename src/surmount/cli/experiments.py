@@ -45,7 +45,9 @@ def _add_protocol_args(p: argparse.ArgumentParser, transfer_help: str) -> None:
         nargs="+",
         default=[],
         metavar="KEY=VALUE",
-        help="hyper-parameter overrides, e.g. --set net_arch=[256,256] gamma=0.95 (one or more; repeatable)",
+        help="hyper-parameter overrides, e.g. --set net_arch=[256,256] gamma=0.95; a dotted key sets one "
+        "key of a nested mapping, e.g. residual_sac.gamma=0.9 (the same as 'residual_sac={gamma: 0.9}'); "
+        "one or more pairs, repeatable; they win over --agent-config",
     )
     p.add_argument("--transfer", action="store_true", help=transfer_help)
 
@@ -106,24 +108,48 @@ def add_adapt_parser(sub) -> None:
 
 
 def _overrides(pairs: list[str]) -> dict:
+    """``--set`` pairs as a dict; a dotted key sets a key of a nested mapping
+    (``residual_sac.gamma=0.9`` is ``residual_sac={gamma: 0.9}``), merged with the others."""
     import yaml
 
     from surmount.errors import ConfigError
 
-    out = {}
+    out: dict = {}
     for pair in pairs:
         key, sep, value = pair.partition("=")
-        if not sep or not key:
-            raise ConfigError(f"--set takes KEY=VALUE, got {pair!r}")
-        out[key.strip()] = yaml.safe_load(value)
+        path = [k.strip() for k in key.split(".")]
+        if not sep or not all(path):
+            raise ConfigError(f"--set takes KEY=VALUE (KEY.SUBKEY=VALUE for a nested one), got {pair!r}")
+        nested: object = yaml.safe_load(value)
+        for k in reversed(path[1:]):
+            nested = {k: nested}
+        merge_settings(out, {path[0]: nested}, where="--set ")
     return out
+
+
+def merge_settings(base: dict, extra: dict, where: str = "") -> dict:
+    """Merge ``extra`` into ``base`` (in place): nested mappings key by key, any other value
+    replaced. A key set both as a value and as a mapping (``a=1 a.b=2``) is a :class:`ConfigError`."""
+    from surmount.errors import ConfigError
+
+    for key, value in extra.items():
+        old = base.get(key)
+        if isinstance(old, dict) and isinstance(value, dict):
+            merge_settings(old, value, f"{where}{key}.")
+        elif isinstance(old, dict) != isinstance(value, dict) and key in base:
+            raise ConfigError(
+                f"{where}{key} is given both as a value and as a mapping of keys; give it one way"
+            )
+        else:
+            base[key] = value
+    return base
 
 
 def adapt(args: argparse.Namespace) -> int:
     from surmount.experiments.harness import AdaptConfig, run_adaptation, run_dir_name
 
     params = load_yaml(args.agent_config) if args.agent_config else {}
-    params.update(_overrides(args.set))
+    merge_settings(params, _overrides(args.set), where="--set ")
     cfg = from_dict(
         AdaptConfig,
         {
