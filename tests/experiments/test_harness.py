@@ -309,7 +309,9 @@ def test_a_run_directory_claims_refuses_and_reports(tmp_path):
     assert run.status() == "new"
     assert run.open(cfg) is None and run.status() == "partial"
     assert {"config.yaml", "meta.json"} <= {p.name for p in run.path.iterdir()}
-    with pytest.raises(ConfigError, match="different config .max_steps: 80 there, 160 now"):
+    with pytest.raises(ConfigError, match="different config .seed: 0 there, 1 now"):
+        run.open(AdaptConfig(max_steps=80, eval_every=80, eval_episodes=1, seed=1))
+    with pytest.raises(ConfigError, match="max_steps 80; to raise it to 160, rerun with --extend"):
         run.open(AdaptConfig(max_steps=160, eval_every=80, eval_episodes=1))
     run.write_results([Evaluation(0, 0.0, 0.0, -40.0, 40.0, 1.0), Evaluation(80, 0.5, 1.0, 480.0, 30.0, 9.0)])
     assert rows(run.path) == [
@@ -330,6 +332,20 @@ def test_a_run_directory_claims_refuses_and_reports(tmp_path):
     ]
     run.write_summary({"T_adapt": 80})
     assert status(run.path) == "finished" and run.open(cfg) == {"T_adapt": 80}
+
+
+@pytest.mark.parametrize("extend", [False, True])
+def test_a_larger_cap_on_a_run_that_converged_says_it_converged(tmp_path, extend):
+    from surmount.experiments.rundir import RunDir
+
+    run = RunDir(tmp_path / "r")
+    run.open(AdaptConfig(max_steps=80, eval_every=40, eval_episodes=1))
+    summary = {"T_adapt": 40, "success_post": 0.95, "converged": True}
+    run.write_summary(summary)
+    with pytest.raises(ConfigError, match="converged at 40 steps .success 0.95.*nothing to extend"):
+        run.open(AdaptConfig(max_steps=160, eval_every=40, eval_episodes=1), extend=extend)
+    assert run.summary() == summary  # left as it was
+    assert run.open(AdaptConfig(max_steps=80, eval_every=40, eval_episodes=1), extend=extend) == summary
 
 
 def test_progress_is_written_every_n_steps_of_a_training_slice(tmp_path):

@@ -82,6 +82,8 @@ class RunDir:
         if saved.exists():
             if extend:
                 self.extend(saved, config)
+            else:
+                self._refuse_a_raised_cap(saved, config)
             check_saved_config(saved, config)
             summary = self.summary()
             if summary is not None:
@@ -99,14 +101,40 @@ class RunDir:
             atomic_write_json(self.path / "meta.json", meta)
         return None
 
-    def extend(self, saved: Path, config: Any) -> None:
-        """Raise the saved cap to ``config.max_steps`` (refused in one line when anything else
-        differs, when the cap would not rise, or when a finished run kept no checkpoint to go on
-        from); a finished run's summary is removed, so the run resumes. A run that stopped at
-        convergence is left as it is: there is nothing to extend."""
+    def _refuse_a_raised_cap(self, saved: Path, config: Any) -> None:
+        """Without ``--extend``, a config that only raises the saved ``max_steps`` is refused with
+        the way to do it (or, for a run that stopped at convergence, with why it need not be)."""
         old = to_dict(from_dict(type(config), load_yaml(saved)))
         new = to_dict(config)
-        others = sorted(k for k in set(old) | set(new) if k != "max_steps" and old.get(k) != new.get(k))
+        if "max_steps" not in old or _differences(old, new) != ["max_steps"]:
+            return  # check_saved_config names the difference
+        if new["max_steps"] <= old["max_steps"]:
+            return
+        self._refuse_a_converged_run(old, new)
+        raise ConfigError(
+            f"{self.path} holds this run with max_steps {old['max_steps']}; to raise it to "
+            f"{new['max_steps']}, rerun with --extend (it goes on from its last checkpoint), or use another --out"
+        )
+
+    def _refuse_a_converged_run(self, old: dict[str, Any], new: dict[str, Any]) -> None:
+        """A finished run that stopped at convergence: a larger cap would train no further."""
+        summary = self.summary()
+        if summary is None or not summary.get("converged") or not old.get("stop_at_convergence", True):
+            return
+        raise ConfigError(
+            f"{self.path} converged at {summary.get('T_adapt')} steps (success "
+            f"{float(summary.get('success_post', 0.0)):.2f}), under its max_steps {old['max_steps']}: there is "
+            f"nothing to extend; use another --out for a run with max_steps {new['max_steps']}"
+        )
+
+    def extend(self, saved: Path, config: Any) -> None:
+        """Raise the saved cap to ``config.max_steps`` (refused in one line when anything else
+        differs, when the cap would not rise, when the run stopped at convergence, or when a
+        finished run kept no checkpoint to go on from); a finished run's summary is removed, so
+        the run resumes."""
+        old = to_dict(from_dict(type(config), load_yaml(saved)))
+        new = to_dict(config)
+        others = [k for k in _differences(old, new) if k != "max_steps"]
         if others:
             k = others[0]
             raise ConfigError(
@@ -119,14 +147,10 @@ class RunDir:
             raise ConfigError(
                 f"--extend raises max_steps; {saved.parent} has {old['max_steps']}, got {new['max_steps']}"
             )
-        summary = self.summary()
-        if summary is not None:
-            if summary.get("converged") and old.get("stop_at_convergence", True):
-                return  # stopped at convergence: the saved config stays, the summary is returned
-            if not (self.checkpoints / "latest").exists() and not (self.checkpoints / "old").exists():
-                raise ConfigError(
-                    f"cannot extend {saved.parent}: it has no checkpoint to go on from (removed?)"
-                )
+        self._refuse_a_converged_run(old, new)
+        kept = (self.checkpoints / "latest").exists() or (self.checkpoints / "old").exists()
+        if self.summary() is not None and not kept:
+            raise ConfigError(f"cannot extend {saved.parent}: it has no checkpoint to go on from (removed?)")
         dump_yaml(config, saved)  # first: a kill now leaves a partial run with the new cap
         (self.path / "summary.json").unlink(missing_ok=True)
         events = self.events()
@@ -163,6 +187,11 @@ class RunDir:
     def write_summary(self, summary: dict[str, Any]) -> None:
         """Mark the run finished (written last: a run without it is resumed)."""
         atomic_write_json(self.path / "summary.json", summary)
+
+
+def _differences(old: dict[str, Any], new: dict[str, Any]) -> list[str]:
+    """The top-level keys whose values differ, sorted."""
+    return sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k))
 
 
 def status(out: str | Path) -> str:
