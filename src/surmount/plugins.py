@@ -12,6 +12,7 @@ from __future__ import annotations
 import importlib
 import importlib.util
 import sys
+import traceback
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
@@ -59,17 +60,43 @@ def import_plugins(specs: Iterable[PluginSpec]) -> None:
                 if spec.path and spec.path not in sys.path:
                     sys.path.insert(0, spec.path)
                 importlib.import_module(spec.module)
-        except ImportError as e:
-            raise ValidationError(f"cannot import plugin module {spec.module!r}: {e}") from None
-        except Exception as e:  # an error inside the plug-in: one line that names it
+        except Exception as e:  # an error inside the plug-in: one line that names it, at file:line
+            line = _plugin_line(e)
+            if line is not None:
+                raise ValidationError(f"plugin {line}: {type(e).__name__}: {e}") from None
+            if isinstance(e, ImportError):
+                raise ValidationError(f"cannot import plugin module {spec.module!r}: {e}") from None
             where = spec.path if spec.by_file else spec.module
             raise ValidationError(f"plugin {where}: {type(e).__name__}: {e}") from None
+
+
+def _plugin_line(error: BaseException) -> str | None:
+    """``file:line`` of the plug-in's own line that raised ``error`` (the deepest line of the
+    first file the import ran, past importlib's frames), or of a syntax error; None if none."""
+    if isinstance(error, SyntaxError) and error.filename:
+        return f"{error.filename}:{error.lineno}"
+    machinery = (__file__, importlib.__file__)
+    # walk_tb, not extract_tb: the pddl parser may leave sys.tracebacklimit at 0 behind it
+    frames = [
+        (frame.f_code.co_filename, line)
+        for frame, line in traceback.walk_tb(error.__traceback__)
+        if frame.f_code.co_filename not in machinery and not frame.f_code.co_filename.startswith("<frozen")
+    ]
+    if not frames:
+        return None
+    plugin = frames[0][0]
+    last = [line for name, line in frames if name == plugin][-1]
+    return f"{plugin}:{last}"
 
 
 def _resolve(ref: str) -> PluginSpec:
     """Where ``ref`` is: a ``.py`` file, a module on ``sys.path``, or a module in the current directory."""
     if ref.endswith(".py") or "/" in ref or "\\" in ref:
         path = Path(ref).expanduser().resolve()
+        if path.is_dir():
+            raise ValidationError(
+                f"cannot import plugin {ref!r}: it is a directory, not a .py file ({ACCEPTED})"
+            )
         if not path.is_file() or path.suffix != ".py":
             raise ValidationError(f"cannot import plugin {ref!r}: no such .py file ({ACCEPTED})")
         return PluginSpec(path.stem, str(path), by_file=True)

@@ -248,3 +248,26 @@ def test_a_sweep_worker_that_dies_fails_its_run_and_the_others_finish(tmp_path):
     assert "sac__Crash__seed0: FAILED: its worker process died 2 times" in r.stdout, r.stdout + r.stderr
     summary = json.loads((out / "sac__Gate__seed0" / "summary.json").read_text())
     assert summary["steps"] == 60
+
+
+@pytest.mark.parametrize(
+    "body,where,error",
+    [
+        ("x = 1\n\n\ndef f():\n    raise RuntimeError('boom')\n\n\nf()\n", 5, "RuntimeError: boom"),
+        ("import os\nfrom surmount.novelties import NoSuchHelper\n", 2, "ImportError: cannot import name"),
+        ("x = 1\ndef f(:\n    pass\n", 2, "SyntaxError"),
+    ],
+)
+@pytest.mark.parametrize("by", ["path", "module"])
+def test_a_plugin_that_raises_at_import_names_its_file_and_line(
+    tmp_path, capsys, clean_imports, monkeypatch, body, where, error, by
+):
+    # a module name per case: a folder put on sys.path stays there for the next case
+    path = tmp_path / f"raising_plugin_{by}_{where}_{error.split(':')[0].lower()}.py"
+    path.write_text(body)
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "tracebacklimit", 0, raising=False)  # as a failed pddl parse leaves it
+    assert main(["--plugin", str(path) if by == "path" else path.stem, "novelties"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"surmount: error: plugin {path}:{where}: {error}"), err
+    assert len(err.strip().splitlines()) == 1
