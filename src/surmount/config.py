@@ -123,6 +123,8 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
     import yaml
 
     p = Path(path)
+    if p.is_dir():
+        raise ConfigError(f"config file {path} is a directory; give a YAML file")
     if not p.is_file():
         raise ConfigError(f"no such config file: {path}")
     try:

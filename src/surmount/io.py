@@ -14,6 +14,15 @@ from typing import Any
 from surmount.errors import ValidationError
 
 
+def unreadable_file(path: str | Path) -> str | None:
+    """Why ``path`` cannot be read as a file (``"no such file"``, ``"is a directory, not a
+    file"``), or None when it can."""
+    p = Path(path)
+    if p.is_dir():
+        return "is a directory, not a file"
+    return None if p.is_file() else "no such file"
+
+
 def check_output_file(path: str | Path, option: str = "--out", suffix: str | None = None) -> Path:
     """``path`` as a file about to be written, checked before any work is done: a
     :class:`ValidationError` (one line) when it has not ``suffix``, is a directory, or lies where

@@ -320,3 +320,78 @@ def test_adapt_takes_a_dotted_set_for_a_nested_hyper_parameter(capsys, tmp_path,
     out = tmp_path / "o"
     one_line_error(capsys, ["adapt", "--novelty", "Door", "--set", pair, "--out", str(out)], message)
     assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    "argv,message",
+    [
+        (["run", "--novelty", "", "--episodes", "1", "--out", "OUT"], "--novelty '' names no novelty"),
+        (["run", "--novelty", " ", "--episodes", "1", "--out", "OUT"], "--novelty ' ' names no novelty"),
+        (["render", "--novelty", "", "--out", "OUT.png"], "empty novelty spec ''"),
+        (["adapt", "--novelty", "", "--out", "OUT"], "empty novelty spec ''"),
+    ],
+)
+def test_an_empty_novelty_is_refused_not_read_as_none(capsys, tmp_path, argv, message):
+    out = tmp_path / "o"
+    one_line_error(capsys, [a.replace("OUT", str(out)) for a in argv], message)
+    assert not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize(
+    "argv,message",
+    [
+        (["plan", "DIR", "DIR"], "DIR: is a directory, not a file"),
+        (["learn-operators", "DIR", "--out", "OUT.pddl"], "DIR: is a directory, not a file"),
+        (["run", "--config", "DIR", "--out", "OUT"], "config file DIR is a directory; give a YAML file"),
+        (
+            ["adapt", "--novelty", "Door", "--agent-config", "DIR", "--out", "OUT"],
+            "config file DIR is a directory",
+        ),
+        (["sweep", "DIR", "--out", "OUT"], "config file DIR is a directory"),
+        (["--plugin", "DIR", "novelties"], "cannot import plugin 'DIR': it is a directory, not a .py file"),
+    ],
+)
+def test_a_directory_where_a_file_is_expected_is_said_to_be_one(capsys, tmp_path, argv, message):
+    folder, out = tmp_path / "folder", tmp_path / "o"
+    folder.mkdir()
+    err = one_line_error(
+        capsys,
+        [a.replace("DIR", str(folder)).replace("OUT", str(out)) for a in argv],
+        message.replace("DIR", str(folder)),
+    )
+    assert "no such" not in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["folder"]
+
+
+def test_novelties_say_what_each_breaks_and_that_the_locality_label_is_the_papers(capsys):
+    assert main(["novelties"]) == 0
+    out = capsys.readouterr().out
+    assert "?" not in out
+    mist = next(line for line in out.splitlines() if line.strip().startswith("Mist"))
+    assert mist.endswith("[global; breaks no operator alone (composed only)]")
+
+
+def test_a_novelty_that_declares_nothing_it_breaks_is_listed_as_not_declared(capsys):
+    from surmount.novelties import NOVELTIES, Novelty, register_novelty
+
+    before = NOVELTIES.snapshot()
+    try:
+
+        @register_novelty("Undeclared", "a plug-in's novelty", family="PickPlaceCan")
+        class Undeclared(Novelty):
+            def _apply(self, world): ...
+
+            def _revert(self, world): ...
+
+        assert main(["novelties"]) == 0
+    finally:
+        NOVELTIES.restore(before)
+    line = next(x for x in capsys.readouterr().out.splitlines() if "Undeclared" in x)
+    assert line.endswith("[local; breaks: not declared]")
+
+
+def test_every_command_has_a_description_in_its_help():
+    parser = build_parser()
+    commands = parser._subparsers._group_actions[0].choices  # type: ignore[union-attr]
+    missing = [name for name, sub in commands.items() if not sub.description]
+    assert not missing, f"no description= for: {', '.join(missing)}"

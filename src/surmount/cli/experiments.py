@@ -256,7 +256,14 @@ DIRS_HELP = (
 
 
 def add_table_parser(sub) -> None:
-    p = sub.add_parser("table", help="print Table I (Markdown) from run directories")
+    p = sub.add_parser(
+        "table",
+        help="print Table I (Markdown) from run directories",
+        description="Print Table I of the paper as Markdown from the run directories under DIR: per "
+        "agent and novelty, the success rate after training, T_adapt and the peak evaluated success, "
+        "mean ± 95% CI over seeds, the best in bold. A cell that would pool runs of different protocol settings is refused "
+        "(--allow-mixed marks it instead).",
+    )
     p.add_argument("dir", nargs="+", help=DIRS_HELP)
     p.add_argument(
         "--allow-mixed",
@@ -274,7 +281,13 @@ def table(args: argparse.Namespace) -> int:
 
 
 def add_plot_parser(sub) -> None:
-    p = sub.add_parser("plot", help="plot learning curves from run directories")
+    p = sub.add_parser(
+        "plot",
+        help="plot learning curves from run directories",
+        description="Plot the learning curves of the run directories under DIR to a PNG: the "
+        "full-task success rate against training steps, a panel per novelty, a line per agent "
+        "(mean over seeds, each seed thin, a 95% CI band) and the runs' convergence threshold.",
+    )
     p.add_argument("dir", nargs="+", help=DIRS_HELP)
     p.add_argument("--out", required=True, help="output PNG")
     p.set_defaults(func=plot)
@@ -288,7 +301,13 @@ def plot(args: argparse.Namespace) -> int:
 
 
 def add_agents_parser(sub) -> None:
-    p = sub.add_parser("agents", help="list the adaptation agents")
+    p = sub.add_parser(
+        "agents",
+        help="list the adaptation agents",
+        description="List the registered adaptation agents (for `surmount adapt --agent NAME`) with "
+        "a line each; -v adds every hyper-parameter and its default (set them with --set KEY=VALUE "
+        "or --agent-config FILE).",
+    )
     p.add_argument(
         "-v", "--verbose", action="store_true", help="show each agent's hyper-parameters and defaults"
     )

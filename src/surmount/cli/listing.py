@@ -44,6 +44,12 @@ def novelties(args) -> int:
             cls = NOVELTIES.get(name, fam)
             scope = "local" if cls.local else "global"
             text = NOVELTIES.description(name, fam)
-            print(f"  {name:<10} {text}  [{scope}; breaks {', '.join(cls.breaks) or '?'}]")
+            print(f"  {name:<10} {text}  [{scope}; {_breaks(cls.breaks)}]")
     print("\nCompose with '+', e.g. --novelty Obstacle+Lightoff.")
     return 0
+
+
+def _breaks(operators: tuple[str, ...] | None) -> str:
+    if operators is None:
+        return "breaks: not declared"
+    return f"breaks {', '.join(operators)}" if operators else "breaks no operator alone (composed only)"

@@ -48,13 +48,13 @@ def run(args: argparse.Namespace) -> int:
         raise ValidationError(f"--size takes a width and a height of at least 1 pixel, got {width} {height}")
     out = check_output_file(args.out, suffix=".png")  # before the scene is built and rendered
     fam = family(args.env)
-    if args.novelty:
+    if args.novelty is not None:  # '' is refused, not read as no novelty
         from surmount.novelties import parse_novelty_spec
 
         parse_novelty_spec(args.novelty, family=fam.name)
     settings = {**_image_settings(fam.config_cls, args.size), **world_overrides(args, fam.name)}
     world = fam.world(settings)
-    if args.novelty:
+    if args.novelty is not None:
         from surmount.novelties import apply_novelties
 
         apply_novelties(world, args.novelty, seed=args.seed)

@@ -43,6 +43,11 @@ class RunConfig:
     def __post_init__(self) -> None:
         if self.episodes <= 0:
             raise ValidationError(f"--episodes must be > 0, got {self.episodes}")
+        if self.novelty is not None and not self.novelty.strip():
+            raise ValidationError(
+                f"--novelty {self.novelty!r} names no novelty: give one or more names joined with '+' "
+                "(see `surmount novelties`), or leave --novelty out for none"
+            )
         if self.inject_at < 0:
             raise ValidationError(f"--inject-at must be >= 0, got {self.inject_at}")
         if self.inject_at and not self.novelty:

@@ -20,6 +20,7 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from surmount.errors import SurmountError, UnknownNameError, ValidationError
+from surmount.io import unreadable_file
 from surmount.learning.strips_learner import ObservedTransition
 from surmount.symbolic.structs import OBJECT, Atom, Domain, Object, Predicate, State, Task, Type
 
@@ -40,8 +41,9 @@ def read_observations(
     raw: list[tuple[str, int, dict]] = []
     for path in paths:
         p = Path(path)
-        if not p.is_file():
-            raise TraceError("no such file", str(path))
+        problem = unreadable_file(p)
+        if problem is not None:
+            raise TraceError(problem, str(path))
         for i, line in enumerate(p.read_text().splitlines(), 1):
             if line.strip():
                 raw.append((str(path), i, _parse_line(line, str(path), i)))

@@ -41,8 +41,9 @@ class Novelty(ABC):
     local: ClassVar[bool] = True
     """Local (one operator breaks: learn a skill) or global (learn a control), §IV-A; the given
     label of the paper's faithful dispatch (the unified agent finds the class by itself)."""
-    breaks: ClassVar[tuple[str, ...]] = ()
-    """Operators this novelty is known to break (documentation and tests)."""
+    breaks: ClassVar[tuple[str, ...] | None] = None
+    """Operators this novelty is known to break (documentation and tests); ``()``: none on its own
+    (it matters in a composition, as Driving's Mist does with Obstacle); None: not declared."""
 
     def __init__(self, seed: int | None = None):
         self.seed = seed
@@ -174,8 +175,12 @@ def family_novelties(family: str) -> list[str]:
 def parse_novelty_spec(spec: str, family: str | None = None) -> list[type[Novelty]]:
     """``"Obstacle+Lightoff"`` -> the registered classes of ``family`` (or, without one, the
     unambiguous ones); unknown names get a suggestion."""
+    if not spec.strip():
+        raise ValidationError(
+            f"empty novelty spec {spec!r}: give one or more novelty names joined with '+' (see `surmount novelties`)"
+        )
     names = [n.strip() for n in spec.split("+")]
-    if not spec.strip() or any(not n for n in names):
+    if any(not n for n in names):
         raise ValidationError(f"bad novelty spec {spec!r}: names joined with '+', e.g. Obstacle+Lightoff")
     classes = [NOVELTIES.get(n, family) for n in names]
     if len(set(classes)) != len(classes):

@@ -67,10 +67,12 @@ def read_task(domain: Domain | str | Path, problem_path: str | Path) -> Task:
 
 
 def _read_text(path: str | Path) -> str:
-    p = Path(path)
-    if not p.is_file():
-        raise PDDLError("no such file", str(path))
-    return p.read_text()
+    from surmount.io import unreadable_file
+
+    problem = unreadable_file(path)
+    if problem is not None:
+        raise PDDLError(problem, str(path))
+    return Path(path).read_text()
 
 
 def parse_domain(text: str, source: str | None = None) -> Domain:

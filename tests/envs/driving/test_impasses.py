@@ -34,7 +34,7 @@ def test_novelty_shows_its_impasse_and_the_oracle_passes(clean_world, spec, seed
     try:
         broken = run_episodes(world, scripted_library(), 1, seed=seed).episodes[0]
         assert broken.impasses and not broken.success, f"{spec}: no impasse ({broken.reason})"
-        expected = {op for n in novelties for op in n.breaks}
+        expected = {op for n in novelties for op in n.breaks or ()}
         assert broken.impasses[0].operator.name in expected | {"goforward"}
         oracle = run_episodes(world, oracle_library(spec), 1, seed=seed).episodes[0]
         assert oracle.success, f"{spec}: the oracle failed too ({oracle.reason})"

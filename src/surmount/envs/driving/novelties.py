@@ -124,7 +124,7 @@ def _open_roads(world, edge) -> list[int]:
 class Mist(Novelty):
     family = FAMILY
     local = False
-    breaks = ()
+    breaks = ()  # it blinds the obstacle sensor only: alone, with no obstacle, nothing breaks
     DROPOUT = 0.3
 
     def _apply(self, world) -> None:
