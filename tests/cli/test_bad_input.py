@@ -369,6 +369,10 @@ def test_novelties_say_what_each_breaks_and_that_the_locality_label_is_the_paper
     assert "?" not in out
     mist = next(line for line in out.splitlines() if line.strip().startswith("Mist"))
     assert mist.endswith("[global; breaks no operator alone (composed only)]")
+    note = out.strip().splitlines()[-1]  # the label is the paper's; the unified agent finds its own
+    assert (
+        note.startswith("[local]/[global] is the paper's given label") and "unified agent classifies" in note
+    )
 
 
 def test_a_novelty_that_declares_nothing_it_breaks_is_listed_as_not_declared(capsys):

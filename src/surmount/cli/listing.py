@@ -46,7 +46,16 @@ def novelties(args) -> int:
             text = NOVELTIES.description(name, fam)
             print(f"  {name:<10} {text}  [{scope}; {_breaks(cls.breaks)}]")
     print("\nCompose with '+', e.g. --novelty Obstacle+Lightoff.")
+    print(LOCALITY_NOTE)
     return 0
+
+
+LOCALITY_NOTE = (
+    "[local]/[global] is the paper's given label (§IV-A), which `--agent hierarchy` dispatches on; "
+    "the unified agent classifies each novelty for itself, by the stage that resolves it, and may "
+    "report a [local] one resolved as global (Driving's Obstacle: by parameter search)."
+)
+"""The footnote of the listing: the label is not what every agent uses."""
 
 
 def _breaks(operators: tuple[str, ...] | None) -> str:
