@@ -10,8 +10,13 @@ from surmount.novelties import NOVELTIES
 ROOT = Path(__file__).parents[1]
 
 
-def python_blocks(path: Path) -> list[str]:
-    return re.findall(r"```python\n(.*?)```", path.read_text(), re.S)
+def python_blocks(path: Path, section: str | None = None) -> list[str]:
+    """The Python blocks of ``path`` (of its ``## section`` alone, with one)."""
+    text = path.read_text()
+    if section is not None:
+        text = re.split(r"^## ", text, flags=re.M)
+        text = next(part for part in text if part.startswith(f"{section}\n"))
+    return re.findall(r"```python\n(.*?)```", text, re.S)
 
 
 @pytest.fixture
@@ -22,9 +27,21 @@ def cleanup_registry():
 
 
 def test_readme_novelty_example_registers(cleanup_registry):
-    for block in python_blocks(ROOT / "README.md"):
+    for block in python_blocks(ROOT / "README.md", "Novelties"):
         exec(compile(block, "README.md", "exec"), {})
     assert "Narrow" in NOVELTIES
+
+
+@pytest.mark.integration
+def test_readme_python_api_example_runs_and_prints_the_impasse(capsys):
+    """The README's Python API block, as written: a world, a novelty, the agent, one episode."""
+    (block,) = python_blocks(ROOT / "README.md", "Python API")
+    exec(compile(block, "README.md", "exec"), {})
+    printed = capsys.readouterr().out.splitlines()
+    assert printed[0].startswith("success: False, ") and printed[0].endswith(" 1 impasse(s)")
+    assert printed[1] == "impasse on (move pick drop gripper):"
+    assert printed[2].startswith("  became true: ") and printed[3].startswith("  became false: ")
+    assert "(at can pick)" in printed[3]  # the can left the pick bin and never reached the drop
 
 
 @pytest.mark.integration
@@ -90,7 +107,7 @@ def test_novelty_doc_examples_do_what_the_doc_says(
 
 
 def test_plugin_option_loads_a_module(tmp_path, monkeypatch, capsys, cleanup_registry):
-    (tmp_path / "myplugin.py").write_text(python_blocks(ROOT / "README.md")[0])
+    (tmp_path / "myplugin.py").write_text(python_blocks(ROOT / "README.md", "Novelties")[0])
     monkeypatch.syspath_prepend(str(tmp_path))
     from surmount.cli.main import main
 

@@ -116,6 +116,22 @@ class PlanningAgent:
         task: Task | None = None,
         transitions: TransitionLog | None = None,
     ):
+        """An agent that plans with ``planner`` and acts through ``library`` in ``world``.
+
+        Args:
+            world: the environment it acts in (a family's ``fam.world()``), read through its
+                detector; it is reset at the start of every :meth:`run_episode`.
+            library: the executors of each operator (the family's ``fam.make_library()``, with
+                any learned ones added); the first that succeeds ends the operator.
+            planner: a :class:`~surmount.planning.base.Planner` (``make_planner()``: pyperplan,
+                cached).
+            config: how it plans and re-plans (default: ``AgentConfig()``).
+            events: where every decision is logged (default: nowhere).
+            novelty_patterns: the novelty names it is told, to pick the executors learned for them.
+            on_impasse: called with each :class:`Impasse` and the agent, e.g. by a learner.
+            task: the task to plan on (default: the world's current task).
+            transitions: where every executor run is recorded (default: a fresh log).
+        """
         self.world = world
         self.library = library
         self.planner = planner
