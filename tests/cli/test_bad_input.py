@@ -235,3 +235,167 @@ def test_a_parameter_the_driving_control_cannot_set_is_refused_before_anything_i
         "tune: family Driving has no numeric parameter 'steer'; accepted: approach_m",
     )
     assert not out.exists()
+
+
+UNWRITABLE = pytest.mark.skipif(not __import__("os").path.isdir("/proc"), reason="no /proc here")
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        pytest.param(["plot", "RUNS", "--out", "/proc/curves.png"], marks=UNWRITABLE),
+        pytest.param(["render", "--out", "/proc/x.png"], marks=UNWRITABLE),
+        ["plot", "RUNS", "--out", "FILE/curves.png"],
+        ["render", "--out", "FILE/x.png"],
+    ],
+)
+def test_an_output_file_that_cannot_be_written_is_refused_before_the_work(capsys, tmp_path, command):
+    (tmp_path / "file").write_text("mine\n")
+    argv = [
+        a.replace("RUNS", str(tmp_path / "runs")).replace("FILE", str(tmp_path / "file")) for a in command
+    ]
+    err = one_line_error(capsys, argv, "--out ")
+    assert "cannot create a file in /proc" in err or "file is not a directory" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["file"]
+
+
+def test_plot_into_a_directory_says_it_is_one(capsys, tmp_path):
+    one_line_error(
+        capsys, ["plot", str(tmp_path), "--out", str(tmp_path)], "is a directory; give a file path"
+    )
+
+
+def test_render_refuses_a_size_below_one_pixel(capsys, tmp_path):
+    out = tmp_path / "x.png"
+    one_line_error(
+        capsys, ["render", "--size", "0", "-5", "--out", str(out)], "--size takes a width and a height"
+    )
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    "argv,flag",
+    [
+        (["render", "--env", "Driving", "--camera", "frontview", "--out", "OUT.png"], "--camera"),
+        (["run", "--env", "Driving", "--robot", "Panda", "--out", "OUT"], "--robot"),
+        (["adapt", "--env", "Driving", "--novelty", "Ice", "--robot", "Panda", "--out", "OUT"], "--robot"),
+        (["sequence", "--env", "Driving", "--camera", "frontview", "--out", "OUT"], "--camera"),
+    ],
+)
+def test_an_option_of_another_family_is_said_not_to_apply(capsys, tmp_path, argv, flag):
+    out = tmp_path / "o"
+    argv = [a.replace("OUT", str(out)) for a in argv]
+    err = one_line_error(capsys, argv, f"{flag} does not apply to family Driving")
+    assert "world." not in err
+    assert not list(tmp_path.iterdir())
+
+
+def test_set_with_a_dotted_key_sets_a_key_of_a_nested_mapping():
+    from surmount.cli.experiments import _overrides, merge_settings
+
+    dotted = _overrides(["residual_sac.gamma=0.9", "residual_sac.tau=0.01", "gamma=0.5"])
+    assert dotted == {"residual_sac": {"gamma": 0.9, "tau": 0.01}, "gamma": 0.5}
+    braces = _overrides(["residual_sac={gamma: 0.9}", "residual_sac.tau=0.01"])
+    assert braces == {"residual_sac": {"gamma": 0.9, "tau": 0.01}}
+    from_file = {"residual_sac": {"gamma": 0.5, "buffer_size": 100}}
+    assert merge_settings(from_file, _overrides(["residual_sac.gamma=0.9"])) == {
+        "residual_sac": {"gamma": 0.9, "buffer_size": 100}
+    }
+    from surmount.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="--set a is given both as a value and as a mapping"):
+        _overrides(["a=1", "a.b=2"])
+    with pytest.raises(ConfigError, match="--set takes KEY=VALUE"):
+        _overrides(["a..b=2"])
+
+
+@pytest.mark.parametrize(
+    "pair,message",
+    [
+        ("residual_sac.gama=0.9", "unknown key 'agent_params.residual_sac.gama'; did you mean 'gamma'"),
+        ("residual_sac.gamma=1.5", "gamma must be in (0, 1], got 1.5"),  # reached the nested config
+    ],
+)
+def test_adapt_takes_a_dotted_set_for_a_nested_hyper_parameter(capsys, tmp_path, pair, message):
+    out = tmp_path / "o"
+    one_line_error(capsys, ["adapt", "--novelty", "Door", "--set", pair, "--out", str(out)], message)
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    "argv,message",
+    [
+        (["run", "--novelty", "", "--episodes", "1", "--out", "OUT"], "--novelty '' names no novelty"),
+        (["run", "--novelty", " ", "--episodes", "1", "--out", "OUT"], "--novelty ' ' names no novelty"),
+        (["render", "--novelty", "", "--out", "OUT.png"], "empty novelty spec ''"),
+        (["adapt", "--novelty", "", "--out", "OUT"], "empty novelty spec ''"),
+    ],
+)
+def test_an_empty_novelty_is_refused_not_read_as_none(capsys, tmp_path, argv, message):
+    out = tmp_path / "o"
+    one_line_error(capsys, [a.replace("OUT", str(out)) for a in argv], message)
+    assert not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize(
+    "argv,message",
+    [
+        (["plan", "DIR", "DIR"], "DIR: is a directory, not a file"),
+        (["learn-operators", "DIR", "--out", "OUT.pddl"], "DIR: is a directory, not a file"),
+        (["run", "--config", "DIR", "--out", "OUT"], "config file DIR is a directory; give a YAML file"),
+        (
+            ["adapt", "--novelty", "Door", "--agent-config", "DIR", "--out", "OUT"],
+            "config file DIR is a directory",
+        ),
+        (["sweep", "DIR", "--out", "OUT"], "config file DIR is a directory"),
+        (["--plugin", "DIR", "novelties"], "cannot import plugin 'DIR': it is a directory, not a .py file"),
+    ],
+)
+def test_a_directory_where_a_file_is_expected_is_said_to_be_one(capsys, tmp_path, argv, message):
+    folder, out = tmp_path / "folder", tmp_path / "o"
+    folder.mkdir()
+    err = one_line_error(
+        capsys,
+        [a.replace("DIR", str(folder)).replace("OUT", str(out)) for a in argv],
+        message.replace("DIR", str(folder)),
+    )
+    assert "no such" not in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["folder"]
+
+
+def test_novelties_say_what_each_breaks_and_that_the_locality_label_is_the_papers(capsys):
+    assert main(["novelties"]) == 0
+    out = capsys.readouterr().out
+    assert "?" not in out
+    mist = next(line for line in out.splitlines() if line.strip().startswith("Mist"))
+    assert mist.endswith("[global; breaks no operator alone (composed only)]")
+    note = out.strip().splitlines()[-1]  # the label is the paper's; the unified agent finds its own
+    assert (
+        note.startswith("[local]/[global] is the paper's given label") and "unified agent classifies" in note
+    )
+
+
+def test_a_novelty_that_declares_nothing_it_breaks_is_listed_as_not_declared(capsys):
+    from surmount.novelties import NOVELTIES, Novelty, register_novelty
+
+    before = NOVELTIES.snapshot()
+    try:
+
+        @register_novelty("Undeclared", "a plug-in's novelty", family="PickPlaceCan")
+        class Undeclared(Novelty):
+            def _apply(self, world): ...
+
+            def _revert(self, world): ...
+
+        assert main(["novelties"]) == 0
+    finally:
+        NOVELTIES.restore(before)
+    line = next(x for x in capsys.readouterr().out.splitlines() if "Undeclared" in x)
+    assert line.endswith("[local; breaks: not declared]")
+
+
+def test_every_command_has_a_description_in_its_help():
+    parser = build_parser()
+    commands = parser._subparsers._group_actions[0].choices  # type: ignore[union-attr]
+    missing = [name for name, sub in commands.items() if not sub.description]
+    assert not missing, f"no description= for: {', '.join(missing)}"

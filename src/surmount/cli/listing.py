@@ -44,6 +44,21 @@ def novelties(args) -> int:
             cls = NOVELTIES.get(name, fam)
             scope = "local" if cls.local else "global"
             text = NOVELTIES.description(name, fam)
-            print(f"  {name:<10} {text}  [{scope}; breaks {', '.join(cls.breaks) or '?'}]")
+            print(f"  {name:<10} {text}  [{scope}; {_breaks(cls.breaks)}]")
     print("\nCompose with '+', e.g. --novelty Obstacle+Lightoff.")
+    print(LOCALITY_NOTE)
     return 0
+
+
+LOCALITY_NOTE = (
+    "[local]/[global] is the paper's given label (§IV-A), which `--agent hierarchy` dispatches on; "
+    "the unified agent classifies each novelty for itself, by the stage that resolves it, and may "
+    "report a [local] one resolved as global (Driving's Obstacle: by parameter search)."
+)
+"""The footnote of the listing: the label is not what every agent uses."""
+
+
+def _breaks(operators: tuple[str, ...] | None) -> str:
+    if operators is None:
+        return "breaks: not declared"
+    return f"breaks {', '.join(operators)}" if operators else "breaks no operator alone (composed only)"
