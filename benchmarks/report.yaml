@@ -27,9 +27,14 @@ sections:
     command: |
       surmount sweep sweeps/unified.yaml --out results/unified
       surmount sweep sweeps/unified_combos.yaml --out results/unified_combos
-      python benchmarks/unified_stages.py results/unified   # the stage each run resolved in
     runs: [results/unified, results/unified_combos]
     goal: {Hole: 14500, Elevated: 4900, Obstacle: 18500, Door: 6500, Lightoff: 14000}
+  - title: The unified agent on Pick&Place, stage by stage
+    text: |
+      Which stage resolved each run (discovery: a skill over existing executors, local; search: a
+      re-parametrised *move*, global), the share of steps each stage took, and the mean wall time
+      of a run (two runs shared the machine's two cores).
+    script: benchmarks/unified_stages.py results/unified results/unified_combos
   - title: SAC and HyGOAL beside it (caps 7 000 to 15 000, code before issue 32)
     text: |
       The same evaluation (20 episodes every 1 000 steps, threshold 0.9, learned executor alone)

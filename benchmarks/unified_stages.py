@@ -1,7 +1,7 @@
 """The per-novelty stage table of the unified agent's runs (BENCHMARKS.md): which stage resolved
 each run, the share of steps per stage, the wall time, and the issue's goals.
 
-    python benchmarks/unified_stages.py results/unified
+    python benchmarks/unified_stages.py results/unified [results/unified_combos ...]
 """
 
 from __future__ import annotations
@@ -13,18 +13,18 @@ import sys
 from pathlib import Path
 
 ORDER = ["Door", "Lightoff", "Elevated", "Obstacle", "Hole", "Obstacle+Lightoff", "Door+Elevated"]
-GOALS = {  # one tenth and one twentieth of the original's best T_adapt (Table I)
-    "Hole": (29000, 14000),
-    "Elevated": (10000, 5000),
-    "Obstacle": (37000, 18000),
+GOALS = {  # one tenth and one twentieth of the original's best T_adapt (Table I, PRM&ICM's part)
+    "Hole": (29000, 14500),
+    "Elevated": (9800, 4900),
+    "Obstacle": (37000, 18500),
     "Door": (13000, 6500),
     "Lightoff": (28000, 14000),
 }
 
 
-def main(root: str) -> None:
+def main(roots: list[str]) -> None:
     runs = collections.defaultdict(list)
-    for f in sorted(Path(root).glob("*/summary.json")):
+    for f in sorted(f for root in roots for f in Path(root).glob("*/summary.json")):
         d = json.loads(f.read_text())
         runs[d["novelty"]].append(d)
     print(
@@ -65,4 +65,4 @@ def main(root: str) -> None:
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "results/unified")
+    main(sys.argv[1:] or ["results/unified"])

@@ -38,8 +38,9 @@ def test_a_failing_learned_executor_passes_only_with_the_scripted_fallback(polic
         spec = EvaluationSpec(WorldSpec("PointRooms"), episodes=4, eval_seed=0, fallback=fallback)
         with Evaluator(spec) as evaluator:
             library = evaluator.library(learned)
-            names = [x.name for x in library.executors("move")]
-            assert ("move/learned" in names) and (len(names) > 1) == fallback
+            evaluator.world.reset(0)
+            here = [x.name for x in library.candidates("move", evaluator.world.detect())]
+            assert here[0] == "move/learned" and (len(here) > 1) == fallback
             rates[fallback] = evaluator.evaluate(learned).success_rate
     assert rates == {True: 1.0, False: 0.0}
 
@@ -71,3 +72,18 @@ def test_an_evaluation_tells_where_its_failed_episodes_failed():
     no_failure = EvaluationSpec(WorldSpec("PointRooms"), episodes=2, eval_seed=0, fallback=True)
     with Evaluator(no_failure) as evaluator:  # the scripted move after it: every episode passes
         assert evaluator.evaluate(Executor("move/learned", "move", GiveUp())).failures_where_evaluated is None
+
+
+def test_without_the_fallback_the_scripted_executor_stays_where_the_learned_one_does_not_apply():
+    """A repair whose I is the impasse's place claims nothing elsewhere: there the operator's
+    scripted executor runs, as in the agent's library (a Driving plan's other roads)."""
+
+    class Nowhere:
+        def holds(self, state) -> bool:
+            return False
+
+    learned = Executor("move/learned", "move", GiveUp(), max_steps=20, initiation=Nowhere())
+    spec = EvaluationSpec(WorldSpec("PointRooms"), episodes=2, eval_seed=0, fallback=False)
+    with Evaluator(spec) as evaluator:
+        assert evaluator.evaluate(learned).success_rate == 1.0  # the scripted move, everywhere
+        assert evaluator.evaluate(Executor("move/l2", "move", GiveUp(), max_steps=20)).success_rate == 0.0

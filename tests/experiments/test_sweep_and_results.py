@@ -183,6 +183,20 @@ def test_the_report_page_is_generated_and_checked(tmp_path):
     assert "differs" in report.check(config, page, tmp_path)
 
 
+def test_a_report_section_may_hold_a_script_s_markdown(tmp_path):
+    from surmount.experiments import report
+
+    (tmp_path / "stages.py").write_text(
+        "import sys\nprint('| stage | runs |')\nprint('|---|---|')\nprint('| ' + sys.argv[1] + ' | 3 |')\n"
+    )
+    (tmp_path / "r.yaml").write_text("title: R\nsections:\n- title: Stages\n  script: stages.py search\n")
+    page = report.render(tmp_path / "r.yaml", tmp_path)
+    assert "| search | 3 |" in page and "From `python stages.py search`." in page
+    (tmp_path / "stages.py").write_text("raise SystemExit('no runs under results/x')\n")
+    with pytest.raises(ValidationError, match="failed: no runs under results/x"):
+        report.render(tmp_path / "r.yaml", tmp_path)
+
+
 def test_surmount_report_check_fails_on_a_stale_page(tmp_path, monkeypatch, capsys):
     from surmount.cli.main import main
 

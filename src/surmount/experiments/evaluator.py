@@ -14,6 +14,7 @@ index. So a later change can spread the episodes over worker processes — each 
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
@@ -21,6 +22,7 @@ from typing import Any, Protocol
 from surmount.agent import EventLog, PlanningAgent
 from surmount.executors.base import Executor, ExecutorLibrary
 from surmount.experiments.library import PriorExecutors
+from surmount.symbolic.structs import State
 
 CSV_COLUMNS = (
     "steps",
@@ -150,6 +152,18 @@ class EvaluationSpec:
     :attr:`~surmount.experiments.protocol.ProtocolConfig.eval_fallback`)."""
 
 
+class _Outside:
+    """I of an executor where none of ``learned`` applies (and its own I holds, if it has one)."""
+
+    def __init__(self, inner: Any, learned: tuple[Executor, ...]):
+        self.inner, self.learned = inner, learned
+
+    def holds(self, state: State) -> bool:
+        if self.inner is not None and not self.inner.holds(state):
+            return False
+        return not any(x.applicable(state) for x in self.learned)
+
+
 class Evaluator:
     """Builds the world, the planner and the prior executors of ``spec``, and evaluates libraries.
 
@@ -171,15 +185,21 @@ class Evaluator:
         """A fresh library: the family's scripted executors, the prior ones, then ``extra``.
 
         Without :attr:`EvaluationSpec.fallback`, ``extra``'s executors are the only ones of their
-        operators.
+        operators wherever one of them applies (its I holds): a learned executor that fails is not
+        followed by the scripted one. Where none applies (another road than the impasse's, for a
+        repair whose I is the failure's place), the operator's other executors stay, as in the
+        agent's library: there the learned executor claims nothing.
         """
         library = self.priors.library(self._family.make_library, *extra)
         if not self.spec.fallback:
             keep = {id(x) for x in extra}
             for operator in {o for x in extra for o in x.operators}:
+                learned = tuple(x for x in extra if operator in x.operators)
                 for other in library.executors(operator):
                     if id(other) not in keep:
                         library.remove(other.name)
+                        outside = _Outside(other.initiation, learned)
+                        library.add(dataclasses.replace(other, initiation=outside))  # type: ignore[arg-type]
         return library
 
     def evaluate(self, executor: Executor | None = None, operator: str | None = None) -> Scores:

@@ -37,6 +37,9 @@ class Section:
     allow_mixed: bool = False
     include: str = ""
     """A Markdown file a benchmark script wrote, put in whole."""
+    script: str = ""
+    """A Python script (with its arguments) run from the root; its Markdown output is put in whole
+    (a script that reads committed files only, such as ``benchmarks/unified_stages.py``)."""
     goal: dict[str, int] = field(default_factory=dict)
     """Per novelty, the T_adapt a run must not exceed (the section says how many did)."""
 
@@ -60,10 +63,16 @@ def load_report(path: str | Path) -> Report:
     if not isinstance(data, dict) or "title" not in data or not isinstance(data.get("sections"), list):
         raise ConfigError(f"{path}: expected a mapping with 'title' and a list 'sections'")
     sections = []
-    known = ("title", "runs", "text", "command", "allow_mixed", "include", "goal")
+    known = ("title", "runs", "text", "command", "allow_mixed", "include", "goal", "script")
     for i, s in enumerate(data["sections"]):
-        if not isinstance(s, dict) or "title" not in s or not (s.get("runs") or s.get("include")):
-            raise ConfigError(f"{path}: section {i + 1} needs 'title' and a list 'runs' or a file 'include'")
+        if (
+            not isinstance(s, dict)
+            or "title" not in s
+            or not (s.get("runs") or s.get("include") or s.get("script"))
+        ):
+            raise ConfigError(
+                f"{path}: section {i + 1} needs 'title' and a list 'runs', a file 'include' or a 'script'"
+            )
         unknown = set(s) - set(known)
         if unknown:
             raise ConfigError(
@@ -111,9 +120,24 @@ def render(config: str | Path, root: str | Path = ".") -> str:
             if s.goal:
                 out += [_goal_line(dirs, s.goal), ""]
             out += [f"Runs: {', '.join(f'`{r}`' for r in s.runs)}.", ""]
+        if s.script:
+            out += [_script(root, s), "", f"From `python {s.script}`.", ""]
     if report.raw_outputs:
         out += _raw_outputs(root, report.raw_outputs)
     return "\n".join(out).rstrip() + "\n"
+
+
+def _script(root: Path, s: Section) -> str:
+    import shlex
+    import subprocess
+    import sys
+
+    args = shlex.split(s.script)
+    done = subprocess.run([sys.executable, *args], cwd=root, capture_output=True, text=True, timeout=600)
+    if done.returncode != 0:
+        last = (done.stderr.strip().splitlines() or ["no output"])[-1]
+        raise ValidationError(f"section {s.title!r}: `python {s.script}` failed: {last}")
+    return done.stdout.strip()
 
 
 def _goal_line(dirs: list[str], goal: dict[str, int]) -> str:
