@@ -12,7 +12,10 @@ intro: |
   evaluation that reaches the threshold (`T_adapt_grid` in each `summary.json` rounds it up to
   the grid). Evaluation episodes use seeds 100 000 + i; every training episode draws from the
   run's training streams (`surmount.seeds`, seeds ≥ 2^30). The learned executor is evaluated
-  alone (`eval_fallback: false`) unless a section says otherwise. A cell whose runs did not all
+  alone wherever it applies (`eval_fallback: false`): a failed learned executor is not followed
+  by the scripted one, which runs only where the learned one's I does not hold (since 3ca408a;
+  the Pick&Place runs before it re-evaluate to the same scores, raw outputs below) unless a
+  section says otherwise. A cell whose runs did not all
   converge is a lower bound (`> cap`, or `≥ …` with k/n converged) and is never bold.
   Earlier measurements, on the protocol before issue 32, are in
   `docs/notes/2026-12-23-benchmarks-before-issue-32.md`.
@@ -48,8 +51,12 @@ sections:
     runs: [results/unified_baselines, results/unified_baselines_hole, results/unified_baselines_obstacle]
   - title: The unified agent on Driving
     text: |
-      MetaDrive's town, the five driving novelties, seeds 0–1, on the protocol of the first
-      section. (The runs before the wheel fix, 7d1503e, are deleted.)
+      MetaDrive's town, Obstacle and Obstacle+Mist, seeds 0–1, on the protocol of the first
+      section. Ice, TireRain and Obstacle+Ice were not re-run this round: their runs go to the
+      cap (about 25 min each here), and before issue 32 none converged within 20 000 steps (lab
+      notes). The runs before the wheel fix, 7d1503e, are deleted. Every run here is on 3ca408a
+      or later: before it, an evaluation without the fallback left every road but the impasse's
+      without a goforward executor (Obstacle seed 0 ended at 0.05 after 30 000 steps).
     command: surmount sweep sweeps/driving_unified.yaml --out results/driving_unified --workers 2
     runs: [results/driving_unified]
   - title: The nested hierarchy on Driving (code before issue 32)
@@ -74,3 +81,4 @@ raw_outputs:
   - {file: benchmarks/results/ignored_action.json, command: python benchmarks/bench_ignored_action.py --seeds 0 1 2 --steps 4000}
   - {file: benchmarks/results/residual_learners.json, command: PYTHONPATH=. python benchmarks/bench_residual_learners.py --out results/residual_learners}
   - {file: benchmarks/results/operator_learning.json, command: python benchmarks/bench_operator_learning.py}
+  - {file: benchmarks/results/reevaluate_issue32.jsonl, command: "python benchmarks/reevaluate_runs.py results/unified/unified__{Door,Lightoff,Elevated}__seed0 2> benchmarks/results/reevaluate_issue32.jsonl   # the converged executors again, after the evaluation fix of 3ca408a: unchanged"}

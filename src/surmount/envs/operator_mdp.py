@@ -544,7 +544,7 @@ class OperatorMix(gym.Env):
         w = np.array([self.places[k].failure_rate for k in failing])
         key = failing[int(self.np_random.choice(len(failing), p=w / w.sum()))]
         place = self.places[key]
-        seed = int(self.np_random.integers(2**31 - 1))
+        seed = int(self.np_random.integers(2**31 - 1))  # seeds OperatorEnv.reset, which draws a training seed
         self.index, self.place = place.index, key
         try:
             out = self.envs[place.index].reset(seed=seed, options={"where": place.where})

@@ -73,7 +73,11 @@ def test_a_places_mix_starts_episodes_at_the_impasses_ground_operator(clean_worl
     mix.place_share = 1.0
     assert list(mix.places) == [str(failed)]
     at = []
-    for seed in range(4):  # (a reset also records the unfinished episode before it as failed)
+    # Seeds 8-11: their drawn training tasks reach the failed turn within the prefix's limits.
+    # Since issue 32 training tasks are drawn from other seeds, and under seeds 0-3 (or 4-7) a
+    # prefix ends at the goal three times, so the mix gives the place up (by design, with a
+    # warning) and the assertion below cannot hold.
+    for seed in range(8, 12):  # (a reset also records the unfinished episode before it as failed)
         agent.wrappers[-1].reset(seed=seed)
         assert mix.place == str(agent.core._op)
         at.append(agent.core._op == failed)
