@@ -107,16 +107,9 @@ class StepCap:
         setattr(self._world, name, value)
 
 
-class StepBudget:
+class StepBudget(StepCap):
     """A world whose episode ends after ``steps`` primitive steps (or at its own horizon): every
     other attribute is the wrapped world's."""
 
     def __init__(self, world: World, steps: int):
-        self._world, self._budget = world, steps
-
-    @property
-    def time_up(self) -> bool:
-        return self._world.time_up or self._world.steps >= self._budget
-
-    def __getattr__(self, name: str) -> Any:
-        return getattr(self._world, name)
+        super().__init__(world, lambda: steps)

@@ -211,6 +211,14 @@ def test_surmount_report_check_fails_on_a_stale_page(tmp_path, monkeypatch, caps
     (tmp_path / "report.yaml").write_text("title: Results\nsections:\n- title: Door\n  runs: [nowhere]\n")
     assert main(["report", "--config", "report.yaml", "--out", "C.md"]) == 2
     assert not (tmp_path / "C.md").exists()  # nothing half-written
+    (tmp_path / "report.yaml").write_text(
+        "title: R\nsections:\n- {title: D, runs: [runs], goal: {Door: lots}}\n"
+    )
+    assert main(["report", "--config", "report.yaml", "--out", "C.md"]) == 2
+    assert main(["report", "--config", str(tmp_path), "--out", "C.md"]) == 2
+    assert main(["report", "--out", "/proc/B.md"]) == 2
+    err = capsys.readouterr().err
+    assert "goal maps novelties to steps" in err and "is a directory" in err and "cannot create a file" in err
 
 
 def test_two_variants_of_one_agent_are_told_apart_by_a_label(tmp_path, capsys):
