@@ -246,7 +246,7 @@ def test_the_prior_steps_are_the_base_alone_and_half_of_every_batch(tmp_path):
     again.setup()
     again.load(tmp_path / "ckpt")
     assert again.model.replay_buffer.prior_steps == 40 and again.model.replay_buffer.pos == 200
-    assert "_sample_action" in vars(again.model)
+    assert len(vars(again.model)["action_hooks"]) == 1  # the base-first sampler, installed again
 
 
 def test_the_prior_buffer_samples_uniformly_without_prior_steps():

@@ -705,15 +705,14 @@ class ResidualAgent(SB3Agent):
         if n == 0:
             return
         model = self.model
-        sample = model._sample_action
 
         def sample_action(learning_starts, action_noise=None, n_envs=1):
             if model.num_timesteps < n:
                 zero = np.zeros((n_envs, *model.action_space.shape), dtype=np.float32)
                 return zero, zero
-            return sample(learning_starts, action_noise, n_envs)
+            return None  # the other hooks (exploration noise), then SB3's own
 
-        model._sample_action = sample_action
+        model.add_action_hook(sample_action, first=True)
 
     def executor(self, name: str):
         ctx = self.context

@@ -14,6 +14,7 @@ wrappers stacked on the environment (reward terms, HyGOAL's goal set). The regis
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -420,14 +421,14 @@ class SB3Agent(AdaptationAgent):
 
             self.noise = ColoredNoiseProcess(beta=1.0, size=(dim, self.config.max_episode_steps), rng=rng)
         seen = {"episode": -1}
-        sample, noise, colored = model._sample_action, self.noise, self.colored_components()
+        noise, colored = self.noise, self.colored_components()
         place = None
         if self.config.noise == "bandit" and self.config.bandit_counts == "impasse":
             place = self.context.family.initiation(self.context.failure_state)
 
         def sample_action(learning_starts, action_noise=None, n_envs=1):
             if model.num_timesteps < learning_starts or n_envs != 1:
-                return sample(learning_starts, action_noise, n_envs)
+                return None  # SB3's own (uniform) start-up sampling
             if model._episode_num != seen["episode"]:  # a new episode: a new signal
                 seen["episode"] = model._episode_num
                 noise.reset()
@@ -446,7 +447,7 @@ class SB3Agent(AdaptationAgent):
         def new_episode() -> None:
             seen["episode"] = -1  # every slice starts a fresh episode (see learn)
 
-        model._sample_action = sample_action
+        model.add_action_hook(sample_action)
         self._noise_new_episode = new_episode
 
     def colored_components(self) -> np.ndarray:
@@ -645,13 +646,7 @@ class SB3Agent(AdaptationAgent):
 
     def save(self, path: Path) -> None:
         path.mkdir(parents=True, exist_ok=True)
-        # SB3 pickles the model's attributes: not a sampler of ours (it holds the env)
-        sampler = self.model.__dict__.pop("_sample_action", None)
-        try:
-            self.model.save(path / "model.zip")
-        finally:
-            if sampler is not None:
-                self.model._sample_action = sampler
+        self.model.save(path / "model.zip")  # without its action hooks (ActionHooks)
         save_buffer(self.model.replay_buffer, path / "replay_buffer.npz")
         save_rng(path / "rng.npz", {"action_space": self.model.action_space, "env": self.core})
         if self.noise is not None:
@@ -723,15 +718,39 @@ class SB3Agent(AdaptationAgent):
             self.env.close()
 
 
+class ActionHooks:
+    """Mixin for an SB3 off-policy algorithm: ``_sample_action`` asks :attr:`action_hooks` in
+    turn (each ``hook(learning_starts, action_noise, n_envs)`` returns ``(action, scaled)`` or
+    None to pass) before SB3's own sampling. The agents' exploration (coloured noise, a residual's
+    base-first steps) plugs in here instead of replacing the method on the instance; the hooks
+    are not saved with the model (they hold the environment)."""
+
+    action_hooks: list
+
+    def _sample_action(self, learning_starts, action_noise=None, n_envs=1):
+        for hook in self.__dict__.get("action_hooks", ()):
+            out = hook(learning_starts, action_noise, n_envs)
+            if out is not None:
+                return out
+        return super()._sample_action(learning_starts, action_noise, n_envs)  # type: ignore[misc]
+
+    def _excluded_save_params(self) -> list[str]:
+        return [*super()._excluded_save_params(), "action_hooks"]  # type: ignore[misc]
+
+    def add_action_hook(self, hook, first: bool = False) -> None:
+        hooks = self.__dict__.setdefault("action_hooks", [])
+        hooks.insert(0, hook) if first else hooks.append(hook)
+
+
+@functools.cache
 def algorithm_class(name: str) -> Any:
-    """The SB3 algorithm class of ``SACConfig.algorithm``."""
+    """The SB3 algorithm class of ``SACConfig.algorithm``, with :class:`ActionHooks`."""
+    base: Any
     if name == "crossq":
-        from sb3_contrib import CrossQ
-
-        return CrossQ
-    from stable_baselines3 import SAC
-
-    return SAC
+        from sb3_contrib import CrossQ as base
+    else:
+        from stable_baselines3 import SAC as base
+    return type(base.__name__, (ActionHooks, base), {"__module__": __name__, "__doc__": base.__doc__})
 
 
 def sb3_agent(name: str, description: str, recipe: Recipe, config: type = SACConfig, base: type = SB3Agent):
