@@ -17,4 +17,10 @@ for agent in sac hygoal; do
     --set learning_starts=1000 --set net_arch=[64,64] --set buffer_size=10000 --quiet \
     --out "$out/adapt_$agent" > "$out/adapt_$agent.log" 2>&1
 done
+for nov in Door Elevated; do
+  $S adapt --novelty "$nov" --agent unified --seed 0 --max-steps 3000 --eval-every 1000 --eval-episodes 5 --quiet \
+    --out "$out/unified_$nov" > "$out/unified_$nov.log" 2>&1
+done
+$S adapt --env Driving --novelty Obstacle --agent hierarchy --seed 0 --max-steps 2000 --eval-every 1000 \
+  --eval-episodes 5 --quiet --out "$out/hierarchy_Obstacle" > "$out/hierarchy_Obstacle.log" 2>&1
 echo done

@@ -10,7 +10,9 @@ run takes seconds. Novelties:
 - ``Mirror`` (global): with the token held, the robot's x motor runs backwards; no plan helps, a
   new control executor for *move* does;
 - ``Pillar`` (global): a pillar on the straight path from home to the goal; the same plan works
-  with the scripted *move* through a via-point around it (skill-parameter search).
+  with the scripted *move* through a via-point around it (skill-parameter search);
+- ``Slip`` (test of the monitor): with the token held, the robot loses it where it crosses
+  ``x = 0.5``; *move* still reaches the goal (its β holds), *drop* is then run without the token.
 
 Nothing in ``src/`` knows this family: it registers itself with :func:`register`.
 """
@@ -132,6 +134,9 @@ class PointRoomsWorld:
         """A wall with a gated doorway that the button unlocks (the Gate novelty)."""
         self.mirror = False
         self.pillar = False
+        self.slip: str | None = None
+        """Lose the held token at x = 0.5 (the Slip novelty): ``"here"`` it stays where it fell,
+        ``"home"`` it rolls back home (so that a re-plan can pick it again)."""
         self.episode = -1
         self.detector = PointDetector(self)
         self.reset(seed)
@@ -168,6 +173,10 @@ class PointRoomsWorld:
             self.closed, self.holding = False, False
         if self.holding:
             self.token = self.pos.copy()
+        if self.slip and self.holding and self.pos[0] > 0.5:
+            self.holding, self.closed = False, False
+            if self.slip == "home":
+                self.token = np.array(AREAS["home"])
         if self.locked and np.linalg.norm(self.pos - AREAS["button"]) < RADIUS:
             self.locked = False
         self._steps += 1
@@ -379,13 +388,27 @@ class Mirror(Novelty):
         world.mirror = False
 
 
+class Slip(Novelty):
+    """With the token held, the robot loses it where it crosses x = 0.5."""
+
+    family = NAME
+    local = False
+    breaks = ("move",)
+
+    def _apply(self, world) -> None:
+        world.slip = "here"
+
+    def _revert(self, world) -> None:
+        world.slip = None
+
+
 def register() -> None:
     """Register the family, its novelties and its Gymnasium ids (idempotent)."""
     from surmount.envs import register_envs
 
     if NAME not in family_names():
         register_family(NAME, make_family, "a point robot carries a token between two rooms (test family)")
-    for cls in (Gate, Mirror, Pillar):
+    for cls in (Gate, Mirror, Pillar, Slip):
         if cls.__name__ not in NOVELTIES:
             register_novelty(cls.__name__, (cls.__doc__ or "").strip())(cls)
     register_envs()

@@ -33,7 +33,7 @@ def _episodes(novelty, n=10):
 
 
 def test_registered_through_the_public_api():
-    assert family_novelties("PointRooms") == ["Gate", "Mirror", "Pillar"]
+    assert family_novelties("PointRooms") == ["Gate", "Mirror", "Pillar", "Slip"]
     assert {"surmount/PointRooms-v0", "surmount/PointRooms-Move-v0"} <= set(environment_ids())
 
 

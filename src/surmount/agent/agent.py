@@ -1,24 +1,39 @@
 """The plan-execute-monitor agent (prior-work-notes §1.3).
 
-detect → plan → execute operator by operator → monitor the expected effects. When every executor
-of an operator fails, the agent records an **impasse** (the operator, its arguments, the symbolic
-state before and after, every executor tried), tells its impasse handler (the learner, if any),
-and re-plans in the domain restricted so that the failed operator cannot be applied with that
-first argument (§5.3). Every decision is an event.
+detect → plan → execute operator by operator → monitor. When every executor of an operator
+fails, the agent records an **impasse** (the operator, its arguments, the symbolic state before
+and after, every executor tried), tells its impasse handler (the learner, if any), and re-plans in
+the domain restricted so that the failed operator cannot be applied with that first argument
+(§5.3). Every decision is an event.
+
+Monitoring (``AgentConfig.monitor``): the paper checks an executor's expected effects β and moves
+on (``effects``). By default (``plan``) the agent also checks, after each step, the *causal links*
+of the rest of the plan (a triangle table): the facts that a later step's precondition or the goal
+needs and that no step in between adds must still hold. A needed fact that the detector saw before
+the step and no longer sees was deleted by that step (a can slipping out of the gripper during
+*move* leaves move's β true but deletes ``picked_up(can)``, which *drop* needs). That is the check
+before the next step of its preconditions, done where the blame belongs. An unexpected state is
+first a re-plan from where the agent is; the operator that deleted the fact is the impasse when it
+does so ``lost_limit`` times in an episode, when no plan leads on from the state it left, or when
+the episode ends before the agent recovered (event ``unexpected``; the impasse's ``check`` says
+which check failed: ``effects`` or ``causal_link``). Only facts the detector saw are checked: a
+fact the agent believes from the problem's initial facts alone (a blinded detector) is not.
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections import Counter
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 from surmount.agent.events import EventLog
 from surmount.agent.transitions import Transition, TransitionLog
+from surmount.errors import ValidationError
 from surmount.executors.base import ExecutorLibrary, ExecutorResult
 from surmount.planning.base import Planner, PlanResult
-from surmount.symbolic.structs import Domain, GroundOperator, State, Task
+from surmount.symbolic.structs import Atom, Domain, GroundOperator, State, Task
 from surmount.symbolic.transforms import restrict, restrict_ground
 from surmount.world import RestorableWorld, World
 
@@ -41,17 +56,25 @@ class AgentConfig:
     snapshots: bool = False
     """Save the world's state before each operator, so that an impasse carries where its
     operator started (for worlds that can restore one: :class:`~surmount.world.RestorableWorld`)."""
+    monitor: str = "plan"
+    """``plan``: check β and, after each step, the facts the rest of the plan needs (the causal
+    links; the module docstring); ``effects``: β only (the paper's monitor)."""
+    lost_limit: int = 2
+    """Unexpected states (a needed fact deleted) one ground operator may produce in an episode
+    before it is the impasse; the earlier ones are re-planned from where the agent is."""
     restriction: str = "first_argument"
     """After an impasse, forbid the failed operator with its first argument (the original's rule,
     §5.3: ``first_argument``) or only the failed ground operator (``ground``)."""
 
     def __post_init__(self) -> None:
         if self.restriction not in ("first_argument", "ground"):
-            from surmount.errors import ValidationError
-
             raise ValidationError(
                 f"restriction must be 'first_argument' or 'ground', got {self.restriction!r}"
             )
+        if self.monitor not in ("plan", "effects"):
+            raise ValidationError(f"monitor must be 'plan' or 'effects', got {self.monitor!r}")
+        if self.lost_limit < 1:
+            raise ValidationError(f"lost_limit must be >= 1, got {self.lost_limit}")
 
 
 @dataclass(frozen=True)
@@ -65,9 +88,16 @@ class Impasse:
     step: int
     snapshot: Any = None
     """The world's saved state where the operator started, where the world can save one."""
+    check: str = "effects"
+    """The check that failed: ``effects`` (no executor reached β) or ``causal_link`` (the operator
+    reached β but deleted a fact the rest of the plan needed: ``lost``)."""
+    lost: tuple[str, ...] = ()
+    """The needed facts the operator deleted (``causal_link`` only)."""
 
     def to_json(self) -> dict:
         return {
+            "check": self.check,
+            "lost": list(self.lost),
             "operator": str(self.operator),
             "operator_name": self.operator.name,
             "arguments": [o.name for o in self.operator.objects],
@@ -76,6 +106,35 @@ class Impasse:
             "tried": [r.to_json() for r in self.tried],
             "step": self.step,
         }
+
+
+@dataclass(frozen=True)
+class _Unexpected:
+    """A step that reached β but deleted facts the rest of the plan needed (not yet the impasse)."""
+
+    operator: GroundOperator
+    before: State
+    tried: tuple[ExecutorResult, ...]
+    snapshot: Any
+    lost: tuple[str, ...]
+
+
+def needed_after(plan: Sequence[GroundOperator], goal_atoms: frozenset[Atom]) -> list[dict[Atom, str]]:
+    """For each step ``i`` of ``plan``, the facts the rest of the plan needs once ``i`` is done —
+    a precondition of a later step, or a goal atom, that no step between adds — each with the
+    step (or ``goal``) that needs it: the causal links of a triangle table."""
+    out = []
+    for i in range(len(plan)):
+        needed: dict[Atom, str] = {}
+        added: set[Atom] = set()
+        for later in plan[i + 1 :]:
+            for atom in later.precondition.positive - added:
+                needed.setdefault(atom, str(later))
+            added |= later.add_effects
+        for atom in goal_atoms - added:
+            needed.setdefault(atom, "goal")
+        out.append(needed)
+    return out
 
 
 @dataclass
@@ -219,21 +278,34 @@ class PlanningAgent:
 
     def _pursue(self, task: Task, state: State, result: EpisodeResult) -> str:
         replans = 0
+        self._unexpected: Counter[str] = Counter()
+        suspect: _Unexpected | None = None
         while True:
             plan = self._plan(task.with_init(state), result, "initial" if result.plans == 0 else "replan")
             if not plan.solved:
-                return f"no plan ({plan.status.value})"
+                if suspect is None:
+                    return f"no plan ({plan.status.value})"
+                # No way on from the state the operator left: it is the impasse.
+                blamed = self._blame(suspect, result, "no plan from the state it left")
+                suspect = None
+                task = self._restrict(task, blamed.operator)
+                continue
             if self._stop_where is not None and not self._passes(plan.plan, state):
                 return f"{NOT_ON_PLAN} {self._stop_at} where asked"
-            impasse = self._execute(plan.plan, task, result)
+            outcome = self._execute(plan.plan, task, result)
+            impasse = outcome if isinstance(outcome, Impasse) else None
+            suspect = outcome if isinstance(outcome, _Unexpected) else None
             if self._reached is not None:
                 return f"reached {self._reached}"
             if self.task.goal_reached(self.world.detect()):
                 return "goal reached"
-            if self.world.time_up:
-                return "episode time limit"
-            if replans >= self.config.max_replans:
-                return "re-plan budget spent"
+            end = "episode time limit" if self.world.time_up else None
+            if end is None and replans >= self.config.max_replans:
+                end = "re-plan budget spent"
+            if end is not None:
+                if suspect is not None:
+                    self._blame(suspect, result, f"{end} before the agent recovered")
+                return end
             replans += 1
             if impasse is not None:
                 task = self._restrict(task, impasse.operator)
@@ -280,11 +352,15 @@ class PlanningAgent:
         )
         return plan
 
-    def _execute(self, plan: tuple[GroundOperator, ...], task: Task, result: EpisodeResult) -> Impasse | None:
-        """Execute ``plan``; return the impasse that stopped it, if any."""
-        for planned in plan:
-            # Plans of a restricted task name re-typed objects; act with the agent's own operator.
-            op = self.task.ground_operator(planned.name, *(o.name for o in planned.objects))
+    def _execute(
+        self, plan: tuple[GroundOperator, ...], task: Task, result: EpisodeResult
+    ) -> Impasse | _Unexpected | None:
+        """Execute ``plan``; return the impasse that stopped it, or the unexpected state that
+        calls for a re-plan, if any."""
+        # Plans of a restricted task name re-typed objects; act with the agent's own operators.
+        ops = [self.task.ground_operator(p.name, *(o.name for o in p.objects)) for p in plan]
+        needs = needed_after(ops, self.task.goal.positive) if self.config.monitor == "plan" else None
+        for i, op in enumerate(ops):
             if (
                 self._stop_at is not None
                 and op.name == self._stop_at
@@ -315,12 +391,48 @@ class PlanningAgent:
                 self.events.emit("executor", **r.to_json(), step=self.world.steps)
                 if r.succeeded or self.world.time_up:
                     break
-            if tried and tried[-1].succeeded:
+            if not (tried and tried[-1].succeeded):
+                impasse = Impasse(op, before, self.world.detect(), tuple(tried), self.world.steps, snapshot)
+                return self._record_impasse(impasse, result)
+            if needs is None:
                 continue
-            impasse = Impasse(op, before, self.world.detect(), tuple(tried), self.world.steps, snapshot)
-            result.impasses.append(impasse)
-            self.events.emit("impasse", **impasse.to_json())
-            if self.on_impasse is not None:
-                self.on_impasse(impasse, self)
-            return impasse
+            after = self.world.detect()
+            lost = {a: by for a, by in needs[i].items() if a in before.atoms and a not in after.atoms}
+            if not lost:
+                continue
+            self._unexpected[str(op)] += 1
+            unexpected = _Unexpected(op, before, tuple(tried), snapshot, tuple(sorted(map(str, lost))))
+            self.events.emit(
+                "unexpected",
+                check="causal_link",
+                operator=str(op),
+                lost={str(a): by for a, by in lost.items()},
+                times=self._unexpected[str(op)],
+                step=self.world.steps,
+            )
+            if self._unexpected[str(op)] >= self.config.lost_limit:
+                return self._blame(unexpected, result, f"deleted needed facts {self.config.lost_limit} times")
+            return unexpected
         return None
+
+    def _blame(self, unexpected: _Unexpected, result: EpisodeResult, why: str) -> Impasse:
+        """The operator that left an unexpected state is the impasse (``why``)."""
+        self.events.emit("blame", operator=str(unexpected.operator), why=why)
+        impasse = Impasse(
+            unexpected.operator,
+            unexpected.before,
+            self.world.detect(),
+            unexpected.tried,
+            self.world.steps,
+            unexpected.snapshot,
+            check="causal_link",
+            lost=unexpected.lost,
+        )
+        return self._record_impasse(impasse, result)
+
+    def _record_impasse(self, impasse: Impasse, result: EpisodeResult) -> Impasse:
+        result.impasses.append(impasse)
+        self.events.emit("impasse", **impasse.to_json())
+        if self.on_impasse is not None:
+            self.on_impasse(impasse, self)
+        return impasse
