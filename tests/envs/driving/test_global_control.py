@@ -224,16 +224,17 @@ def test_the_parameter_map_tunes_the_numeric_parameters_active_at_the_base():
         "turn_mps",
         "pass_offset",
     )  # in the executor's order, whatever the order asked
-    with pytest.raises(ValidationError, match="no numeric parameter 'avoid_obstacles'; it has: cruise_mps"):
-        ParameterMap(spec, {}, scale=2.0, names=("avoid_obstacles",))  # categorical: not tuned
+    with pytest.raises(ValidationError, match="no numeric parameter 'shift'; it has: cruise_mps"):
+        ParameterMap(spec, {}, scale=2.0, names=("shift",))  # categorical: not tuned
     from surmount.envs.driving.executors import CONTROL_PARAMETERS, DRIVE_PARAMETERS
 
     assert spec.parameters == DRIVE_PARAMETERS and spec.control_parameters == CONTROL_PARAMETERS
     assert "pass_offset" not in {p.name for p in spec.parameters}  # the search never sets it
     half = ParameterMap(spec, {"turn_mps": 6.0}, scale=1.0)  # around the base's value, half as far
     assert half(np.array([0, 0, 0, 1.0, 0, 0]))["turn_mps"] == 11.0
-    passing = ParameterMap(spec, {"avoid_obstacles": True}, scale=2.0)  # what becomes active
-    assert {"avoid_lateral_m", "avoid_before_m", "avoid_mps"} <= set(passing.names)
+    shifted = ParameterMap(spec, {"shift": "window"}, scale=2.0)  # what becomes active
+    assert {"shift_lanes", "shift_from", "shift_to", "shift_mps"} <= set(shifted.names)
+    assert not {p.name for p in DRIVE_PARAMETERS} & {"avoid_obstacles", "avoid_lateral_m", "avoid_mps"}
 
 
 def test_a_control_that_sets_the_controllers_parameters(clean_world, tmp_path):

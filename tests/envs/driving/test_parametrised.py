@@ -75,3 +75,29 @@ def test_a_pass_offset_takes_the_car_past_an_obstacle_and_does_nothing_without_o
         obstacle.revert(world)
     assert not crash.success and crash.impasses[0].operator.name == "goforward"
     assert passed.success and not passed.impasses, passed.reason
+
+
+def test_a_lateral_offset_window_of_the_search_space_passes_the_obstacle(clean_world):
+    """The search's generic steering (issue 33): the pre-novelty goforward driven one lane to the
+    left (the window's defaults: the whole road) passes the parked car; the search space holds no
+    setting of the Obstacle oracle (``avoid_obstacles``)."""
+    from surmount.envs.driving.novelties import make_driving_novelties
+    from surmount.envs.driving.runs import run_episodes
+    from surmount.executors import ExecutorLibrary
+
+    assert "avoid_obstacles" not in {p.name for p in DRIVE_PARAMETERS}
+    world = clean_world
+    spec = family("Driving").parametrised["goforward"]
+    scripted = scripted_library()
+    turns = [x for op in ("turnleft", "turnright") for x in scripted.executors(op)]
+    obstacle = make_driving_novelties("Obstacle", seed=0)[0]
+    obstacle.apply(world)
+    try:
+        runs = {
+            shift: run_episodes(world, ExecutorLibrary([spec.make("g", {"shift": shift}), *turns]), 3, seed=2000)
+            for shift in ("none", "window")
+        }
+    finally:
+        obstacle.revert(world)
+    assert runs["none"].success_rate < 1.0
+    assert runs["window"].success_rate == 1.0, [e.reason for e in runs["window"].episodes]

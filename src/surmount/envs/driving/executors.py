@@ -61,6 +61,14 @@ class DriveSettings:
     from ``avoid_before_m`` before it to ``avoid_after_m`` past it, gradually: each step the shift
     closes ``offset_rate`` of its gap. 0: none (the pre-novelty controller). It is the steering of
     a per-step control (:data:`CONTROL_PARAMETERS`), and has no effect where no obstacle is seen."""
+    shift: str = "none"
+    """``window``: drive ``shift_lanes`` lanes to the left (+) of the path between the fractions
+    ``shift_from`` and ``shift_to`` of the way to the destination, at most ``shift_mps``: a
+    lateral-offset profile along the road, the generic searchable steering of the controller."""
+    shift_lanes: float = 1.0
+    shift_from: float = 0.0
+    shift_to: float = 1.0
+    shift_mps: float = 16.0
     offset_rate: float = 0.5
     """Under Mist the sensor sees the parked car 8–12 m ahead: at the Mist oracle's speeds and
     ``pass_offset = 1`` the car passes it in 0 of 10 tasks at 0.1, 9 at 0.3, 10 at 0.5 and 1.0
@@ -140,6 +148,9 @@ class PathPolicy:
         if lateral:
             v_target = min(v_target, c.avoid_mps)
         drift_to = c.pass_offset * self.lane_width_m if passing else 0.0
+        if c.shift == "window" and c.shift_from <= s_now / max(self.arrival_s, 1e-6) < c.shift_to:
+            drift_to += c.shift_lanes * self.lane_width_m
+            v_target = min(v_target, c.shift_mps)
         self.drift_m += c.offset_rate * (drift_to - self.drift_m)
         lateral += self.offset_m + self.drift_m
         world.set_reference(self.path, v_target)
@@ -238,23 +249,27 @@ DRIVE_PARAMETERS = (
     SkillParameter("approach_m", PRE_NOVELTY.approach_m, 10.0, 50.0, 5.0),
     SkillParameter("turn_mps", PRE_NOVELTY.turn_mps, 2.0, 12.0, 0.5),
     SkillParameter("speed_gain", PRE_NOVELTY.speed_gain, 0.1, 1.0, 0.05),
-    SkillParameter("avoid_obstacles", PRE_NOVELTY.avoid_obstacles, choices=(False, True)),
-    SkillParameter(
-        "avoid_lateral_m", PRE_NOVELTY.avoid_lateral_m, 2.0, 5.0, 0.25, active_if=("avoid_obstacles", True)
+    SkillParameter("shift", PRE_NOVELTY.shift, choices=("none", "window")),
+    *(
+        SkillParameter(name, getattr(PRE_NOVELTY, name), low, high, step, active_if=("shift", "window"))
+        for name, low, high, step in (
+            ("shift_lanes", -1.0, 1.0, 0.25),
+            ("shift_from", 0.0, 1.0, 0.05),
+            ("shift_to", 0.0, 1.0, 0.05),
+            ("shift_mps", 2.0, 16.0, 0.5),
+        )
     ),
-    SkillParameter(
-        "avoid_before_m", PRE_NOVELTY.avoid_before_m, 10.0, 50.0, 5.0, active_if=("avoid_obstacles", True)
-    ),
-    SkillParameter("avoid_mps", PRE_NOVELTY.avoid_mps, 2.0, 12.0, 0.5, active_if=("avoid_obstacles", True)),
 )
 """The scripted controller's searchable settings (issue 11 stage 2 on Driving): its speeds, how
-hard it throttles and brakes, and whether and how it passes an obstacle its sensor sees. The
-ranges are the controller's, the same for every novelty; the defaults are the pre-novelty
-controller's."""
+hard it throttles and brakes, and a lateral-offset profile along the road (a window of the way in
+which it drives in another lane, and its speed there). The ranges are the controller's, the same
+for every novelty; the defaults are the pre-novelty controller's. No parameter switches on a
+behaviour written for a novelty: the Obstacle oracle's ``avoid_obstacles`` (a lane change around
+an obstacle the sensor sees) is not searchable (issue 33)."""
 
 CONTROL_PARAMETERS = (SkillParameter("pass_offset", PRE_NOVELTY.pass_offset, -1.0, 1.0),)
 """The settings that only a per-step control sets (``correction = "parameters"``), never the
-search, which has ``avoid_obstacles`` for the same. A lateral offset applied everywhere (tried
+search. A lateral offset applied everywhere (tried
 first) took the parameter control's Ice and TireRain seed 0 from T_adapt 2 000 and 3 000 to
 0.60 and 0.50 at 6 000–8 000 steps: its exploration noise steers the car on every road. Around
 an obstacle alone, it costs nothing where there is none."""
