@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from surmount.envs.family import SkillParameter
+from surmount.envs.family import ParametrisedExecutor, SkillParameter
 from surmount.executors.base import Executor, ExecutorLibrary
 from surmount.symbolic.structs import GroundOperator
 
@@ -40,9 +40,32 @@ def goto(
 
 
 class PickPolicy:
-    """Open, hover over the can, descend to grab level, close until grasped, lift (§2.4)."""
+    """Open, hover over the can, descend to grab level, close until grasped, lift (§2.4).
+
+    Its generic parameters (the search space :data:`PICK_PARAMETERS`; the defaults are the
+    pre-novelty pick, step for step): the hover height and speed, the alignment tolerances that
+    end the approach, the descent speed, the grasp height (relative to the can's centre) and its
+    tolerance, the closing steps, and the lift's height and speed."""
 
     PHASE_LIMIT = 200
+
+    def __init__(
+        self,
+        hover_dz: float = 0.10,
+        approach_speed: float = 0.8,
+        align_xy: float = 0.01,
+        align_z: float = 0.02,
+        descend_speed: float = 0.5,
+        grasp_dz: float = 0.0,
+        grasp_tolerance: float = 0.005,
+        close_steps: int = 8,
+        lift_z: float = TRANSPORT_Z,
+        lift_speed: float = 0.5,
+    ):
+        self.hover_dz, self.approach_speed = hover_dz, approach_speed
+        self.align_xy, self.align_z = align_xy, align_z
+        self.descend_speed, self.grasp_dz, self.grasp_tolerance = descend_speed, grasp_dz, grasp_tolerance
+        self.close_steps, self.lift_z, self.lift_speed = close_steps, lift_z, lift_speed
 
     def reset(self, world, operator: GroundOperator) -> None:
         self.phase, self.t = "approach", 0
@@ -56,24 +79,26 @@ class PickPolicy:
         if self.t > self.PHASE_LIMIT:
             return None
         if self.phase == "approach":
-            target = s.can + np.array([0.0, 0.0, 0.10])
+            target = s.can + np.array([0.0, 0.0, self.hover_dz])
             if (
-                np.linalg.norm(s.eef[:2] - s.can[:2]) < 0.01
-                and abs(s.eef[2] - target[2]) < 0.02
+                np.linalg.norm(s.eef[:2] - s.can[:2]) < self.align_xy
+                and abs(s.eef[2] - target[2]) < self.align_z
                 and s.finger_gap > world.detector.open_gap_m
             ):
                 self._next("descend")
-            return goto(s.eef, target, OPEN, max_speed=0.8)
+            return goto(s.eef, target, OPEN, max_speed=self.approach_speed)
         if self.phase == "descend":
-            if abs(s.eef[2] - s.can[2]) < 0.005 or (self.t > 60 and abs(s.eef[2] - s.can[2]) < 0.015):
+            grasp = s.can + np.array([0.0, 0.0, self.grasp_dz])
+            dz = abs(s.eef[2] - grasp[2])
+            if dz < self.grasp_tolerance or (self.t > 60 and dz < 3 * self.grasp_tolerance):
                 self._next("close")
-            return goto(s.eef, s.can, OPEN, max_speed=0.5)
+            return goto(s.eef, grasp, OPEN, max_speed=self.descend_speed)
         if self.phase == "close":
-            if s.grasped and self.t >= 8:
+            if s.grasped and self.t >= self.close_steps:
                 self._next("lift")
             return np.array([0.0, 0.0, 0.0, CLOSE])
         # lift: β (picked_up) ends the executor
-        return goto(s.eef, np.array([s.eef[0], s.eef[1], TRANSPORT_Z]), CLOSE, max_speed=0.5)
+        return goto(s.eef, np.array([s.eef[0], s.eef[1], self.lift_z]), CLOSE, max_speed=self.lift_speed)
 
 
 class MovePolicy:
@@ -147,14 +172,24 @@ class MovePolicy:
 
 
 class DropPolicy:
-    """Open the gripper in place (§2.4: Executor_Drop opens until open(gripper))."""
+    """Open the gripper in place (§2.4: Executor_Drop opens until open(gripper)).
+
+    Its generic parameters (:data:`DROP_PARAMETERS`; the defaults are the pre-novelty drop): the
+    release height (descend or rise by ``release_dz`` before opening, within 1 cm) and the opening
+    speed (the gripper command's magnitude)."""
+
+    def __init__(self, release_dz: float = 0.0, open_speed: float = 1.0):
+        self.release_dz, self.open_speed = release_dz, open_speed
 
     def reset(self, world, operator: GroundOperator) -> None:
-        self.hold = world.sensors().eef.copy()
+        self.hold = world.sensors().eef + np.array([0.0, 0.0, self.release_dz])
+        self.released = self.release_dz == 0.0
 
     def act(self, world):
         s = world.sensors()
-        return goto(s.eef, self.hold, OPEN, max_speed=0.3)
+        self.released = self.released or abs(float(s.eef[2] - self.hold[2])) < 0.01
+        gripper = OPEN * self.open_speed if self.released else CLOSE
+        return goto(s.eef, self.hold, gripper, max_speed=0.3)
 
 
 def _grid(name: str, low: float, high: float, via: str) -> SkillParameter:
@@ -209,6 +244,51 @@ def parametrised_move(name: str, params) -> Executor:
         tuple(vias), transport_z=float(p["transport_z"]), release_offset=offset, stall_steps=STALL_STEPS
     )
     return Executor(name, "move", policy, max_steps=500)
+
+
+PICK_PARAMETERS = (
+    SkillParameter("hover_dz", 0.10, 0.04, 0.20, 0.01),
+    SkillParameter("approach_speed", 0.8, 0.2, 1.0, 0.05),
+    SkillParameter("align_xy", 0.01, 0.004, 0.03, 0.002),
+    SkillParameter("align_z", 0.02, 0.005, 0.05, 0.005),
+    SkillParameter("descend_speed", 0.5, 0.1, 1.0, 0.05),
+    SkillParameter("grasp_dz", 0.0, -0.04, 0.04, 0.005),
+    SkillParameter("grasp_tolerance", 0.005, 0.002, 0.02, 0.001),
+    SkillParameter("close_steps", 8, 2, 30, 1),
+    SkillParameter("lift_z", TRANSPORT_Z, 0.90, 1.35, 0.01),
+    SkillParameter("lift_speed", 0.5, 0.1, 1.0, 0.05),
+)
+"""The scripted pick's searchable parameters (issue 33): its own approach, alignment tolerance,
+descent speed, grasp height, closing steps and lift; the defaults are the pre-novelty pick."""
+
+DROP_PARAMETERS = (
+    SkillParameter("release_dz", 0.0, -0.10, 0.10, 0.01),
+    SkillParameter("open_speed", 1.0, 0.1, 1.0, 0.05),
+)
+"""The scripted drop's searchable parameters (issue 33): the release height (relative to where the
+drop starts) and the opening speed; the defaults are the pre-novelty drop."""
+
+
+def parametrised_pick(name: str, params) -> Executor:
+    """The scripted pick for ``params`` (see :data:`PICK_PARAMETERS`; missing: defaults)."""
+    p = {**{q.name: q.default for q in PICK_PARAMETERS}, **params}
+    p["close_steps"] = int(p["close_steps"])
+    return Executor(name, "pick", PickPolicy(**p), max_steps=500)
+
+
+def parametrised_drop(name: str, params) -> Executor:
+    """The scripted drop for ``params`` (see :data:`DROP_PARAMETERS`; missing: defaults)."""
+    p = {**{q.name: q.default for q in DROP_PARAMETERS}, **params}
+    return Executor(name, "drop", DropPolicy(**p), max_steps=100)
+
+
+def parametrised_executors() -> dict[str, ParametrisedExecutor]:
+    """A search space for each of the family's operators (:attr:`EnvFamily.parametrised`)."""
+    return {
+        "pick": ParametrisedExecutor("pick", PICK_PARAMETERS, parametrised_pick),
+        "move": ParametrisedExecutor("move", MOVE_PARAMETERS, parametrised_move),
+        "drop": ParametrisedExecutor("drop", DROP_PARAMETERS, parametrised_drop),
+    }
 
 
 def scripted_library(max_steps: int = 500) -> ExecutorLibrary:

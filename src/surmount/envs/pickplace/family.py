@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-from surmount.envs.family import CliOption, EnvFamily, ParametrisedExecutor, RewardConstants
+from surmount.envs.family import CliOption, EnvFamily, RewardConstants
 from surmount.envs.pickplace.world import CAMERAS, ROBOTS
 from surmount.symbolic.structs import GroundOperator, State
 
@@ -122,7 +122,7 @@ def _imagination(operator: GroundOperator, task):
 
 def make_family() -> EnvFamily:
     from surmount.envs.pickplace.detector import TABLE
-    from surmount.envs.pickplace.executors import MOVE_PARAMETERS, parametrised_move
+    from surmount.envs.pickplace.executors import parametrised_executors
     from surmount.envs.pickplace.world import PickPlaceConfig
 
     return EnvFamily(
@@ -144,5 +144,5 @@ def make_family() -> EnvFamily:
         env_success=_env_success,
         imagination=_imagination,
         default_operator="move",
-        parametrised={"move": ParametrisedExecutor("move", MOVE_PARAMETERS, parametrised_move)},
+        parametrised=parametrised_executors(),
     )
