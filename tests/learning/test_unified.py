@@ -179,16 +179,17 @@ def test_discovery_leads_the_search_to_where_an_unknown_effect_happened(tmp_path
     search's nominal via-point becomes the button (the lead of stage 1 for stage 2)."""
     from surmount.envs import family
     from surmount.learning.agents.unified import UnifiedAgent, UnifiedConfig
+    from surmount.learning.agents.unified.search import search_anchor
     from tests.families.pointrooms import adapt_context
 
     fam = family("PointRooms")
     ctx = adapt_context("Gate", tmp_path)
     agent = UnifiedAgent(UnifiedConfig(), ctx)
     agent.setup()
-    assert agent._search_anchor(fam.parametrised["move"]) == {}  # nothing learned yet
+    assert search_anchor(fam.parametrised["move"], agent.shared) == {}  # nothing learned yet
     agent.learn(400)
-    assert agent.resolved_by == "discovery"
-    assert agent._search_anchor(fam.parametrised["move"]) == {"via": "button"}
+    assert agent.shared.resolved_by == "discovery"
+    assert search_anchor(fam.parametrised["move"], agent.shared) == {"via": "button"}
 
 
 @pytest.mark.parametrize("where", ["failure", "any"])
@@ -212,3 +213,42 @@ def test_the_searched_repair_applies_where_repair_initiation_says(tmp_path, wher
     fam = family("PointRooms")
     x = load_executor(tmp_path / "run" / "executor", fam.world().task, fam)
     assert (x.initiation is None) == (where == "any")
+
+
+SAVED_KEYS = {
+    "stage",
+    "stage_steps",
+    "episodes",
+    "discovery_episodes",
+    "resolved_by",
+    "offered",
+    "found",
+    "partial",
+    "plan_after",
+    "story",
+    "transitions",
+    "search",
+    "search_retry",
+    "search_pending",
+    "residual_base",
+}
+"""The keys of a checkpoint's ``unified.json``: the format earlier runs wrote, which must still load."""
+
+
+def test_a_killed_run_resumes_in_its_stage_from_the_checkpoint(tmp_path, monkeypatch):
+    """Killed after its first checkpoint (in the search, 200 steps), the run resumes there: the
+    story goes on without repeating itself and every step is charged to a stage once."""
+    from tests.resume import cut_after_first_checkpoint
+
+    cfg = AdaptConfig(
+        env="PointRooms", novelty="Pillar", agent="unified", max_steps=3000, eval_every=200, eval_episodes=5
+    )
+    cut_after_first_checkpoint(cfg, tmp_path / "run", monkeypatch)
+    saved = json.loads((tmp_path / "run" / "checkpoints" / "latest" / "unified.json").read_text())
+    assert set(saved) == SAVED_KEYS
+    assert saved["stage"] == "search" and saved["stage_steps"]["search"] > 0
+    s = run_adaptation(cfg, tmp_path / "run", progress=False)
+    assert s["converged"] and s["stage_resolved"] == "search"
+    assert [e["stage"] for e in s["story"]] == ["replan", "discovery", "search"]
+    assert s["steps_per_stage"]["discovery"] == saved["stage_steps"]["discovery"]
+    assert sum(s["steps_per_stage"].values()) == s["steps"] == s["T_adapt"]
