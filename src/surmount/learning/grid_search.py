@@ -15,6 +15,8 @@ import time
 from dataclasses import dataclass
 
 from surmount.learning.grid import ASSIGN, GridState, GridTask, GroundGridOperator
+from surmount.learning.grid_compile import compile_task
+from surmount.planning import make_planner
 from surmount.planning.base import PlanStatus
 
 
@@ -124,9 +126,6 @@ def solve_grid_task(
     """
     if planner == "numeric-astar":
         return grid_astar(task, timeout_s, max_expanded)
-    from surmount.learning.grid_compile import compile_task
-    from surmount.planning import make_planner
-
     start = time.perf_counter()
     compiled = compile_task(task)
     result = make_planner(planner, cached=False, timeout_s=timeout_s).solve(compiled.task)

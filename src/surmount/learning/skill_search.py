@@ -56,7 +56,7 @@ def fitness(world: Any, beta: Conjunction[Atom], succeeded: bool) -> float:
 
 
 def _distribution(p: SkillParameter):
-    import optuna
+    import optuna  # lazy: optuna
 
     if p.choices:
         return optuna.distributions.CategoricalDistribution(p.choices)
@@ -76,7 +76,7 @@ class SkillSearch:
         anchor: Mapping[str, Any] | None = None,
         explore_every: int = 0,
     ):
-        import optuna
+        import optuna  # lazy: optuna
 
         if startup not in STARTUPS:
             raise ValueError(f"unknown search start-up {startup!r}; expected one of {', '.join(STARTUPS)}")
@@ -140,7 +140,7 @@ class SkillSearch:
 
     def restore(self, history: list[tuple[dict[str, Any], float]]) -> None:
         """Re-add saved trials (``history`` as :attr:`history` holds it)."""
-        import optuna
+        import optuna  # lazy: optuna
 
         dists = {p.name: _distribution(p) for p in self.spec.parameters}
         for params, value in history:
