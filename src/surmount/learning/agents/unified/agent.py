@@ -45,11 +45,12 @@ class UnifiedAgent(AdaptationAgent):
 
     def setup(self) -> None:
         cfg = self.config
-        self.discovery = DiscoveryStage(budget_episodes=cfg.discovery_episodes, seed=self.context.seed)
-        self.search = SearchStage(budget_trials=cfg.search_trials)
-        self.residual = ResidualStage(enabled=cfg.residual)  # no budget: until the run's cap
-        # stage 0, the re-plan, was the harness's first episode under the novelty (§5.3)
-        self.stages: tuple[Stage, ...] = (self.discovery, self.search, self.residual)
+        # in order, each with its budget; stage 0, the re-plan, was the harness's first episode (§5.3)
+        self.stages: tuple[Stage, ...] = (
+            DiscoveryStage(budget_episodes=cfg.discovery_episodes, seed=self.context.seed),
+            SearchStage(budget_trials=cfg.search_trials),
+            ResidualStage(enabled=cfg.residual),  # no budget: until the run's cap
+        )
         self.shared = StageContext(self.context, cfg, ["replan", *(s.name for s in self.stages)])
         self.at = 0
         self.stage.enter(self.shared)
@@ -113,9 +114,10 @@ class UnifiedAgent(AdaptationAgent):
     def executor(self, name: str) -> Executor:
         """The verified repair (a skill, a re-parametrised control executor, stage 3's residual);
         before one is found, an empty skill (:func:`~.repairs.repair_executor`)."""
-        learned = self.residual.executor(name)
-        if learned is not None:
-            return learned
+        for stage in reversed(self.stages):  # a stage that learned an executor holds it (stage 3)
+            learned = stage.executor(name)
+            if learned is not None:
+                return learned
         anywhere = self.config.repair_initiation == "any"
         return repair_executor(self.context, name, self.shared.found, anywhere)
 

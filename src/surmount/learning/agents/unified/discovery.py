@@ -17,21 +17,10 @@ from pathlib import Path
 from typing import Any
 
 from surmount.agent.transitions import Transition
+from surmount.executors.base import ExecutorResult
 from surmount.learning.agents.unified.repairs import skill_executor
-from surmount.learning.agents.unified.stage import (
-    GOING_ON,
-    OFFERED,
-    Outcome,
-    Stage,
-    StageContext,
-    hand_over,
-)
-from surmount.learning.discovery import (
-    CuriosityExplorer,
-    groundings,
-    learn_specialised_domain,
-    unspecialise,
-)
+from surmount.learning.agents.unified.stage import GOING_ON, OFFERED, Outcome, Stage, StageContext, hand_over
+from surmount.learning.discovery import CuriosityExplorer, groundings, learn_specialised_domain, unspecialise
 from surmount.symbolic.structs import GroundOperator, State
 
 
@@ -154,7 +143,7 @@ class DiscoveryStage(Stage):
         ctx.learned = learn_specialised_domain(task, name, self.transitions)
 
 
-def _failed_step(result: Any) -> int | None:
+def _failed_step(result: ExecutorResult | None) -> int | None:
     """Index of the first option that failed in a skill's episode ``result``."""
     if result is None or not result.children:
         return None

@@ -21,14 +21,7 @@ from typing import Any
 
 from surmount.envs.family import ParametrisedExecutor
 from surmount.learning.agents.unified.repairs import parametrised_executor, plan_steps, skill_executor
-from surmount.learning.agents.unified.stage import (
-    GOING_ON,
-    OFFERED,
-    Outcome,
-    Stage,
-    StageContext,
-    hand_over,
-)
+from surmount.learning.agents.unified.stage import GOING_ON, OFFERED, Outcome, Stage, StageContext, hand_over
 from surmount.learning.skill_search import SkillSearch, as_json, fitness
 from surmount.symbolic.structs import GroundOperator
 

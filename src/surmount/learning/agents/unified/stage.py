@@ -18,14 +18,15 @@ from pathlib import Path
 from typing import Any
 
 from surmount.agent import EventLog, PlanningAgent
-from surmount.executors.base import Executor
+from surmount.executors.base import Executor, ExecutorResult
 from surmount.io import atomic_write_text
 from surmount.learning.agents.base import AdaptContext, StepCallback
 from surmount.learning.agents.unified.config import UnifiedConfig
+from surmount.learning.discovery import Specialisation
 from surmount.planning import make_planner
 from surmount.seeds import training_seed
 from surmount.symbolic.pddl_io import domain_to_pddl
-from surmount.symbolic.structs import GroundOperator, State
+from surmount.symbolic.structs import Atom, Conjunction, Domain, GroundOperator, State
 from surmount.world import StepCap
 
 
@@ -81,7 +82,7 @@ class StageContext:
         self.found: dict[str, Any] | None = None
         self.plan_before = self._plan_lines()
         self.plan_after: list[str] | None = None
-        self.learned: tuple[Any, Any] | None = None
+        self.learned: tuple[Domain, Specialisation] | None = None
         """Stage 1's specialised domain and the specialisation it came from (a lead for stage 2)."""
         self.partial: dict[str, Any] | None = None
         """A plan of stage 1 that failed its verification at a parametrised step: its ``options``
@@ -118,10 +119,10 @@ class StageContext:
         """The slice's steps are spent (an episode just ended may have been cut short)."""
         return self.steps >= self.limit
 
-    def verify(self, make: Callable[[], Executor], stage: str) -> tuple[bool, Any]:
+    def verify(self, make: Callable[[], Executor], stage: str) -> tuple[bool, ExecutorResult | None]:
         """Whether the executor ``make()`` succeeds on ``verify_episodes`` fresh episodes (it stops
         at the first failure), and the last episode's result (None: the operator not reached)."""
-        last = None
+        last: ExecutorResult | None = None
         for _ in range(self.config.verify_episodes):
             op = self.start("verification")
             last = None if op is None else make().execute(self.world, op, self.world.expected_effects(op))
@@ -162,7 +163,7 @@ class StageContext:
         plan = self.planner.solve(task.with_init(task.init), self.config.planner_timeout_s)
         return [str(g) for g in plan.plan] if plan.solved else []
 
-    def plan(self, state: State, goal: Any, domain: Any) -> list[GroundOperator] | None:
+    def plan(self, state: State, goal: Conjunction[Atom], domain: Domain) -> list[GroundOperator] | None:
         """A plan from ``state`` to ``goal`` in ``domain`` (None: none found)."""
         task = self.adapt.task.with_domain(domain)
         result = self.planner.solve(replace(task, init=state, goal=goal), self.config.planner_timeout_s)
@@ -200,6 +201,11 @@ class Stage:
         """The evaluation turned down the repair this stage offered (``learn`` is called again)."""
         ctx.story.append({"stage": ctx.resolved_by, "outcome": "evaluation below threshold"})
         return GOING_ON
+
+    def executor(self, name: str) -> Executor | None:
+        """The executor the stage learned, if it holds one (stage 3); the others' repairs are data
+        (:attr:`StageContext.found`, built by :func:`~.repairs.repair_executor`)."""
+        return None
 
     def save(self, path: Path) -> dict[str, Any]:
         """The stage's state for the checkpoint's ``unified.json`` (files may go under ``path``)."""
