@@ -252,3 +252,28 @@ def test_a_killed_run_resumes_in_its_stage_from_the_checkpoint(tmp_path, monkeyp
     assert [e["stage"] for e in s["story"]] == ["replan", "discovery", "search"]
     assert s["steps_per_stage"]["discovery"] == saved["stage_steps"]["discovery"]
     assert sum(s["steps_per_stage"].values()) == s["steps"] == s["T_adapt"]
+
+
+def test_a_stage_added_to_the_order_runs_in_its_place(tmp_path):
+    """Adding a stage is one entry in ``make_stages``: it runs in its place, and its hand-over
+    goes into the story like the others'."""
+    from surmount.learning.agents.unified import UnifiedAgent, UnifiedConfig
+    from surmount.learning.agents.unified.stage import Stage, hand_over
+    from tests.families.pointrooms import adapt_context
+
+    class NothingToTry(Stage):
+        name = "nothing"
+
+        def run(self, budget, ctx):
+            return hand_over("nothing to try")
+
+    class Agent(UnifiedAgent):
+        def make_stages(self):
+            return (NothingToTry(), *super().make_stages())
+
+    agent = Agent(UnifiedConfig(), adapt_context("Gate", tmp_path))
+    agent.setup()
+    agent.learn(400)
+    assert agent.shared.story[1] == {"stage": "nothing", "steps": 0, "outcome": "nothing to try"}
+    assert agent.shared.resolved_by == "discovery" and agent.shared.stage_steps["nothing"] == 0
+    agent.close()

@@ -43,15 +43,19 @@ class UnifiedAgent(AdaptationAgent):
     Config = UnifiedConfig
     config: UnifiedConfig
 
-    def setup(self) -> None:
+    def make_stages(self) -> tuple[Stage, ...]:
+        """The stages in order, each with its budget; stage 0, the re-plan, was the harness's
+        first episode under the novelty (§5.3)."""
         cfg = self.config
-        # in order, each with its budget; stage 0, the re-plan, was the harness's first episode (§5.3)
-        self.stages: tuple[Stage, ...] = (
+        return (
             DiscoveryStage(budget_episodes=cfg.discovery_episodes, seed=self.context.seed),
             SearchStage(budget_trials=cfg.search_trials),
             ResidualStage(enabled=cfg.residual),  # no budget: until the run's cap
         )
-        self.shared = StageContext(self.context, cfg, ["replan", *(s.name for s in self.stages)])
+
+    def setup(self) -> None:
+        self.stages = self.make_stages()
+        self.shared = StageContext(self.context, self.config, ["replan", *(s.name for s in self.stages)])
         self.at = 0
         self.stage.enter(self.shared)
 
