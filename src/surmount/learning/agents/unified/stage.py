@@ -54,6 +54,7 @@ OFFERED = Outcome(Status.OFFERED)
 
 
 def hand_over(why: str) -> Outcome:
+    """A hand-over; ``why`` goes into the story."""
     return Outcome(Status.HAND_OVER, why)
 
 
