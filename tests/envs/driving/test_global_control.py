@@ -233,7 +233,7 @@ def test_the_parameter_map_tunes_the_numeric_parameters_active_at_the_base():
     half = ParameterMap(spec, {"turn_mps": 6.0}, scale=1.0)  # around the base's value, half as far
     assert half(np.array([0, 0, 0, 1.0, 0, 0]))["turn_mps"] == 11.0
     shifted = ParameterMap(spec, {"shift": "window"}, scale=2.0)  # what becomes active
-    assert {"shift_lanes", "shift_from", "shift_to", "shift_mps"} <= set(shifted.names)
+    assert {"shift_lanes", "shift_from", "shift_length"} <= set(shifted.names)
     assert not {p.name for p in DRIVE_PARAMETERS} & {"avoid_obstacles", "avoid_lateral_m", "avoid_mps"}
 
 

@@ -79,7 +79,7 @@ def test_a_pass_offset_takes_the_car_past_an_obstacle_and_does_nothing_without_o
 
 def test_a_lateral_offset_window_of_the_search_space_passes_the_obstacle(clean_world):
     """The search's generic steering (issue 33): the pre-novelty goforward driven one lane to the
-    left (the window's defaults: the whole road) passes the parked car; the search space holds no
+    left (the window's defaults: the whole way) passes the parked car; the search space holds no
     setting of the Obstacle oracle (``avoid_obstacles``)."""
     from surmount.envs.driving.novelties import make_driving_novelties
     from surmount.envs.driving.runs import run_episodes

@@ -62,13 +62,12 @@ class DriveSettings:
     closes ``offset_rate`` of its gap. 0: none (the pre-novelty controller). It is the steering of
     a per-step control (:data:`CONTROL_PARAMETERS`), and has no effect where no obstacle is seen."""
     shift: str = "none"
-    """``window``: drive ``shift_lanes`` lanes to the left (+) of the path between the fractions
-    ``shift_from`` and ``shift_to`` of the way to the destination, at most ``shift_mps``: a
-    lateral-offset profile along the road, the generic searchable steering of the controller."""
+    """``window``: drive ``shift_lanes`` lanes to the left (+) of the path from the fraction
+    ``shift_from`` of the way to the destination, over ``shift_length`` of it: a lateral-offset
+    profile along the road, the generic searchable steering of the controller."""
     shift_lanes: float = 1.0
     shift_from: float = 0.0
-    shift_to: float = 1.0
-    shift_mps: float = 16.0
+    shift_length: float = 1.0
     offset_rate: float = 0.5
     """Under Mist the sensor sees the parked car 8–12 m ahead: at the Mist oracle's speeds and
     ``pass_offset = 1`` the car passes it in 0 of 10 tasks at 0.1, 9 at 0.3, 10 at 0.5 and 1.0
@@ -148,9 +147,8 @@ class PathPolicy:
         if lateral:
             v_target = min(v_target, c.avoid_mps)
         drift_to = c.pass_offset * self.lane_width_m if passing else 0.0
-        if c.shift == "window" and c.shift_from <= s_now / max(self.arrival_s, 1e-6) < c.shift_to:
+        if c.shift == "window" and 0.0 <= s_now / max(self.arrival_s, 1e-6) - c.shift_from < c.shift_length:
             drift_to += c.shift_lanes * self.lane_width_m
-            v_target = min(v_target, c.shift_mps)
         self.drift_m += c.offset_rate * (drift_to - self.drift_m)
         lateral += self.offset_m + self.drift_m
         world.set_reference(self.path, v_target)
@@ -254,15 +252,14 @@ DRIVE_PARAMETERS = (
         SkillParameter(name, getattr(PRE_NOVELTY, name), low, high, step, active_if=("shift", "window"))
         for name, low, high, step in (
             ("shift_lanes", -1.0, 1.0, 0.25),
-            ("shift_from", 0.0, 1.0, 0.05),
-            ("shift_to", 0.0, 1.0, 0.05),
-            ("shift_mps", 2.0, 16.0, 0.5),
+            ("shift_from", 0.0, 0.9, 0.05),
+            ("shift_length", 0.1, 1.0, 0.05),
         )
     ),
 )
 """The scripted controller's searchable settings (issue 11 stage 2 on Driving): its speeds, how
 hard it throttles and brakes, and a lateral-offset profile along the road (a window of the way in
-which it drives in another lane, and its speed there). The ranges are the controller's, the same
+which it drives in another lane). The ranges are the controller's, the same
 for every novelty; the defaults are the pre-novelty controller's. No parameter switches on a
 behaviour written for a novelty: the Obstacle oracle's ``avoid_obstacles`` (a lane change around
 an obstacle the sensor sees) is not searchable (issue 33)."""
