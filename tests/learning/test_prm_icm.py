@@ -18,6 +18,7 @@ from surmount.learning.imagination import (
     GridLabel,
     GridPlanRewardMachine,
     Imagination,
+    ImaginationSpec,
     grid_state,
     imagination_for,
     signature,
@@ -64,7 +65,8 @@ def test_pickplace_move_plans_to_the_original_goal():
     from surmount.envs.pickplace.world import base_task
 
     task = base_task()
-    spec = family("PickPlaceCan").imagination(task.ground_operator("move", "pick", "drop", "gripper"), task)
+    goal = family("PickPlaceCan").imagination(task.ground_operator("move", "pick", "drop", "gripper"), task)
+    spec = ImaginationSpec.of(goal)
     assert spec.distances == {task.atom("at", "can", "drop"): (0.0, 0.10)}
     assert {c.lo for c in spec.numeric_goal(GridConfig())} == {0}
     assert {c.hi for c in spec.numeric_goal(GridConfig())} == {1}  # §3.5: at(can, drop) = 1 cell

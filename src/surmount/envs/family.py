@@ -9,7 +9,6 @@ or ``cli/`` names a domain.
 
 A family registers itself with :func:`register_family`, lazily: the factory runs (and imports the
 simulator) only when the family is first asked for::
-
     register_family("PointRooms", make_point_rooms_family, "a 2-D point robot between rooms")
 """
 
@@ -21,8 +20,9 @@ from typing import Any
 
 import numpy as np
 
+from surmount.config import from_dict, to_dict
 from surmount.registry import Registry
-from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State
+from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
 
 
 @dataclass(frozen=True)
@@ -31,6 +31,23 @@ class RewardConstants:
 
     success: float = 1000.0
     step: float = -1.0
+
+
+@dataclass(frozen=True)
+class ImaginationGoal:
+    """What PRM&ICM's imagination plans toward for one operator, in the family's symbols (§3.5,
+    §6.4); :mod:`surmount.learning.imagination` reads it into its grid spec, so the family imports
+    no learner."""
+
+    goal: Conjunction[Atom] = field(default_factory=Conjunction)
+    """Boolean goal literals."""
+    distances: Mapping[Atom, tuple[float, float]] = field(default_factory=dict)
+    """Fluent goals: the distance (metres) within ``[lo, hi)``."""
+    required: frozenset[Atom] = frozenset()
+    """Atoms that must hold at every step, else the violation reward (Pick&Place *move*: the can
+    grasped)."""
+    generalisable: frozenset[str] = frozenset()
+    """Objects the learner lifts to variables (§6.3)."""
 
 
 @dataclass(frozen=True)
@@ -121,9 +138,9 @@ class EnvFamily:
     """The operator whose MDP the ``...-Move-v0``-style ids and examples use."""
     parametrised: Mapping[str, ParametrisedExecutor] = field(default_factory=dict)
     """Per lifted operator, its scripted executor with searchable parameters (may be empty)."""
-    imagination: Callable[[GroundOperator, Any], Any] | None = None
-    """PRM&ICM's imagination goal of an operator (``imagination(operator, task) ->
-    ImaginationSpec`` of :mod:`surmount.learning.imagination`, or None for β's)."""
+    imagination: Callable[[GroundOperator, Task], ImaginationGoal | None] | None = None
+    """PRM&ICM's imagination goal of an operator (``imagination(operator, task)``; None, or a
+    family without it: the operator's expected effects β)."""
     skill_options: Callable[[str], Sequence[Any]] | None = None
     """The executors a learned skill of a lifted operator chooses among (its options, seed §IV-A;
     ``skill_options(operator) -> [Executor]``, each run for the failed ground operator); None: the
@@ -138,8 +155,6 @@ class EnvFamily:
 
     def config(self, config: Any = None, **overrides: Any) -> Any:
         """The family's config from a dataclass, a dict or None, with ``overrides`` applied."""
-        from surmount.config import from_dict, to_dict
-
         if isinstance(config, self.config_cls) and not overrides:
             return config
         base = to_dict(config) if isinstance(config, self.config_cls) else dict(config or {})

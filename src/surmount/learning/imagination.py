@@ -29,6 +29,8 @@ from typing import Any
 
 import numpy as np
 
+from surmount.detection import MAX_DISTANCE
+from surmount.envs.family import ImaginationGoal
 from surmount.errors import ValidationError
 from surmount.io import atomic_write_text
 from surmount.learning.grid import (
@@ -39,12 +41,14 @@ from surmount.learning.grid import (
     GroundGridOperator,
     NumericCondition,
 )
+from surmount.learning.grid_search import solve_grid_task
 from surmount.learning.operators import Constraint, LearnerConfig, LiftedOperatorLearner
 from surmount.learning.reward_machine import (
     PlanMachine,
     PlanMachineConfig,
     PlanRewardMachine,
 )
+from surmount.planning.base import PlanStatus
 from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, Task
 
 # ---------------------------------------------------------------------- grid states of a detector
@@ -68,8 +72,6 @@ def grid_state(
     detector's for their keys (:meth:`Imagination.sense`: remembered landmarks while blinded);
     ``readings``: an earlier reading of the detector's instead of its current one.
     """
-    from surmount.detection import MAX_DISTANCE
-
     readings = readings if readings is not None else detector.readings()
     fluents = fluent_predicates(detector.table)
     true, false, values = [], [], {}
@@ -138,6 +140,11 @@ class ImaginationSpec:
     """Must hold at every step, else the violation reward (Pick&Place *move*: the can grasped)."""
     generalisable: frozenset[str] = frozenset()
     """Objects the learner lifts to variables (§6.3; default: the failed operator's arguments)."""
+
+    @classmethod
+    def of(cls, goal: ImaginationGoal) -> ImaginationSpec:
+        """The spec of a family's :class:`~surmount.envs.family.ImaginationGoal`."""
+        return cls(goal.goal, dict(goal.distances), GridLabel(goal.required), goal.generalisable)
 
     def numeric_goal(self, config: GridConfig) -> frozenset[NumericCondition]:
         out = set()
@@ -274,9 +281,6 @@ class Imagination:
         self, state: GridState, goal: ImaginationSpec | None = None
     ) -> tuple[GroundGridOperator, ...] | None:
         """A plan from ``state`` to the spec's goal (or ``goal``'s) in the learned domain, or None."""
-        from surmount.learning.grid_search import solve_grid_task
-        from surmount.planning.base import PlanStatus
-
         task = self.goal_task(state, goal)
         if task.goal_reached(state):
             return ()
@@ -487,9 +491,11 @@ def imagination_for(family: Any, world: Any, operator: GroundOperator, **kw: Any
     has one (``EnvFamily.imagination``), else β's."""
     table = world.detector.table
     make = getattr(family, "imagination", None)
-    spec = make(operator, world.task) if make is not None else None
-    if spec is None:
+    goal = make(operator, world.task) if make is not None else None
+    if goal is None:
         spec = spec_from_expected_effects(world.expected_effects(operator), table, operator)
+    else:
+        spec = ImaginationSpec.of(goal)
     return Imagination(world.task, spec, signature(world.task, table), **kw)
 
 

@@ -6,9 +6,17 @@ from typing import Any
 
 import numpy as np
 
-from surmount.envs.family import CliOption, EnvFamily, ParametrisedExecutor, RewardConstants
-from surmount.envs.pickplace.world import CAMERAS, ROBOTS
-from surmount.symbolic.structs import GroundOperator, State
+from surmount.envs.family import CliOption, EnvFamily, ImaginationGoal, ParametrisedExecutor, RewardConstants
+from surmount.envs.pickplace.detector import TABLE, goal_encoding
+from surmount.envs.pickplace.executors import MOVE_PARAMETERS, parametrised_move, scripted_library
+from surmount.envs.pickplace.world import (
+    CAMERAS,
+    ROBOTS,
+    PickPlaceConfig,
+    PickPlaceWorld,
+    initiation_from_failure,
+)
+from surmount.symbolic.structs import Conjunction, GroundOperator, State, Task
 
 NAME = "PickPlaceCan"
 DESCRIPTION = "RoboSuite Pick&Place Can, Kinova3 + OSC_POSITION, scripted pick/move/drop executors"
@@ -60,26 +68,10 @@ def _gym_ids() -> dict[str, tuple[dict[str, Any], str]]:
 
 
 def _make_world(config, seed: int | None = None):
-    from surmount.envs.pickplace.world import PickPlaceWorld
-
     return PickPlaceWorld(config, seed=seed)
 
 
-def _make_library():
-    from surmount.envs.pickplace.executors import scripted_library
-
-    return scripted_library()
-
-
-def _initiation(state: State):
-    from surmount.envs.pickplace.world import initiation_from_failure
-
-    return initiation_from_failure(state)
-
-
 def _goal_encoding(mode: str = "mask", reward_success: float = 1000.0, reward_step: float = -1.0):
-    from surmount.envs.pickplace.detector import goal_encoding
-
     return goal_encoding(mode, reward_success, reward_step)
 
 
@@ -103,35 +95,28 @@ def _env_success(world, operator: GroundOperator, state: State) -> bool | None:
     return world.task.atom("at", "can", operator.objects[1].name) in state
 
 
-def _imagination(operator: GroundOperator, task):
+def _imagination(operator: GroundOperator, task: Task) -> ImaginationGoal | None:
     """§3.5/§6.4: the learned *move* plans toward ``at(can, drop)`` within one 5 cm cell with the
     can grasped; losing the grasp is the −2 violation. The original lifts pick, drop, gripper."""
     if operator.name != "move":
         return None
-    from surmount.learning.imagination import GridLabel, ImaginationSpec
-    from surmount.symbolic.structs import Conjunction
-
     grasped = task.atom("grasped", "can")
-    return ImaginationSpec(
-        Conjunction(frozenset({grasped})),
-        {task.atom("at", "can", operator.objects[1].name): (0.0, 0.10)},
-        GridLabel(frozenset({grasped})),
-        frozenset({"pick", "drop", "gripper"}),
+    return ImaginationGoal(
+        goal=Conjunction(frozenset({grasped})),
+        distances={task.atom("at", "can", operator.objects[1].name): (0.0, 0.10)},
+        required=frozenset({grasped}),
+        generalisable=frozenset({"pick", "drop", "gripper"}),
     )
 
 
 def make_family() -> EnvFamily:
-    from surmount.envs.pickplace.detector import TABLE
-    from surmount.envs.pickplace.executors import MOVE_PARAMETERS, parametrised_move
-    from surmount.envs.pickplace.world import PickPlaceConfig
-
     return EnvFamily(
         name=NAME,
         description=DESCRIPTION,
         config_cls=PickPlaceConfig,
         make_world=_make_world,
-        make_library=_make_library,
-        initiation=_initiation,
+        make_library=scripted_library,
+        initiation=initiation_from_failure,
         goal_encoding=_goal_encoding,
         goal_predicates=tuple(dict.fromkeys(r.name for r in TABLE.rows if r.goal)),
         held_actions=_held_actions,
