@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from surmount.errors import ValidationError
+from surmount.errors import UnknownNameError, ValidationError
 from surmount.goals import GoalEncoding, PredicateSpec
 from surmount.symbolic.structs import Atom, State, Task
 
@@ -77,8 +77,6 @@ class PredicateTable:
         try:
             return self._index[key]
         except KeyError:
-            from surmount.errors import UnknownNameError
-
             raise UnknownNameError("predicate", key, self.keys) from None
 
     def specs(self) -> tuple[PredicateSpec, ...]:

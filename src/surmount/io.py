@@ -11,6 +11,8 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from surmount.errors import ValidationError
 
 
@@ -88,8 +90,6 @@ def atomic_write_json(path: str | Path, data: Any) -> None:
 
 
 def _default(o: Any) -> Any:
-    import numpy as np
-
     if isinstance(o, np.generic):
         return o.item()
     if isinstance(o, np.ndarray):

@@ -6,32 +6,22 @@ first asked for. The operator MDP of every family is :mod:`surmount.envs.operato
 
 from __future__ import annotations
 
+import gymnasium as gym
+
+from surmount.envs.driving.family import register as _register_driving
 from surmount.envs.family import EnvFamily, family, family_names, register_family
+from surmount.envs.pickplace import novelties as _pickplace_novelties  # noqa: F401  (registers the five)
+from surmount.envs.pickplace.family import CLI_OPTIONS, make_family
 
 ENTRY = "surmount.envs.operator_mdp:make_env"
 
 
-def _pickplace() -> EnvFamily:
-    from surmount.envs.pickplace.family import make_family
-
-    return make_family()
-
-
-def _pickplace_options():
-    from surmount.envs.pickplace.family import CLI_OPTIONS
-
-    return CLI_OPTIONS
-
-
 register_family(
     "PickPlaceCan",
-    _pickplace,
+    make_family,
     "RoboSuite Pick&Place Can, Kinova3 + OSC_POSITION, scripted pick/move/drop executors",
-    _pickplace_options(),
+    CLI_OPTIONS,
 )
-from surmount.envs.driving.family import register as _register_driving  # noqa: E402
-from surmount.envs.pickplace import novelties as _pickplace_novelties  # noqa: E402,F401  (registers the five)
-
 _register_driving()  # cheap: MetaDrive is imported when a driving world is built (the `driving` extra)
 
 
@@ -45,7 +35,6 @@ def environments() -> dict[str, tuple[dict, str]]:
 
 def register_envs() -> None:
     """Register every family's ``surmount/...`` Gymnasium environments (idempotent)."""
-    import gymnasium as gym
 
     for env_id, (kwargs, _) in environments().items():
         if env_id not in gym.registry:

@@ -26,7 +26,14 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from surmount.errors import ValidationError
+from surmount.agent import AgentConfig, PlanningAgent
+from surmount.agent.agent import NOT_ON_PLAN
+from surmount.envs.family import family as get_family
+from surmount.envs.rewards import SparseReward
+from surmount.errors import UnknownNameError, ValidationError
+from surmount.executors.store import initiation_from_literals
+from surmount.novelties import apply_novelties
+from surmount.planning import make_planner
 from surmount.seeds import training_seed_from
 from surmount.symbolic.structs import Atom, Conjunction, GroundOperator
 from surmount.world import RestorableWorld
@@ -184,9 +191,6 @@ class OperatorEnv(gym.Env):
         free_actions: bool = False,
         where: Conjunction[Atom] | None = None,
     ):
-        from surmount.agent import AgentConfig, PlanningAgent
-        from surmount.planning import make_planner
-
         if success not in SUCCESS_MODES:
             raise ValidationError(
                 f"success must be 'beta' (the operator's expected effects) or 'env' (the family's own test), got {success!r}"
@@ -299,7 +303,6 @@ class OperatorEnv(gym.Env):
         Prefixes that fail in the same operator are not given up after ``SAME_FAILURE_LIMIT``,
         as :attr:`where` is: under Obstacle+Ice the pre-novelty turn before the parked car's road
         fails on some tasks' plans, and 121 of 200 drawn tasks reach that road without a turn."""
-        from surmount.agent.agent import NOT_ON_PLAN
 
         reasons: list[str] = []
         tasks: list[tuple[Any, Any]] = []
@@ -436,8 +439,6 @@ class OperatorMix(gym.Env):
         if not envs:
             raise ValidationError("an operator mix needs at least one operator MDP")
         if draw not in MIX_DRAWS:
-            from surmount.errors import UnknownNameError
-
             raise UnknownNameError("operator mix draw", draw, MIX_DRAWS)
         if window < 1 or not 0.0 < floor <= 1.0 or not 0.0 <= place_share <= 1.0:
             raise ValidationError(
@@ -641,8 +642,6 @@ class Place:
 
     @classmethod
     def from_state(cls, state: dict[str, Any], task: Any) -> Place:
-        from surmount.executors.store import initiation_from_literals
-
         where = initiation_from_literals(state["where"], task)
         assert where is not None
         return cls(int(state["index"]), where, [bool(x) for x in state["outcomes"]])
@@ -684,16 +683,12 @@ def make_env(
     ``world`` (a built world, novelties applied) takes the place of ``config``/``novelty``: a
     learner is given its world by the harness and never builds one from a novelty's name.
     """
-    from surmount.envs.family import family as get_family
-    from surmount.envs.rewards import SparseReward
 
     fam = get_family(env)
     if world is None:
         overrides = {"render": True} if render_mode == "rgb_array" else {}
         world = fam.world(config, **overrides)
         if novelty:
-            from surmount.novelties import apply_novelties
-
             # The novelty's random draws are seeded: the same scene in every process, and the same
             # as the harness's evaluation world for the same seed.
             apply_novelties(world, novelty, seed=novelty_seed)

@@ -25,13 +25,16 @@ from typing import Any
 from surmount.agent import AgentConfig, EventLog, Impasse, PlanningAgent
 from surmount.agent.transitions import TransitionLog
 from surmount.config import from_dict
+from surmount.envs.family import family
 from surmount.errors import ValidationError
 from surmount.experiments.checkpointer import Checkpointer
 from surmount.experiments.evaluator import CSV_COLUMNS, Evaluation, EvaluationSpec, Evaluator, WorldSpec
 from surmount.experiments.library import agent_class, load_executor
+from surmount.experiments.parallel import ParallelEvaluator
 from surmount.experiments.progress import Progress
 from surmount.experiments.protocol import ProtocolConfig
 from surmount.experiments.rundir import RunDir, run_metadata, status
+from surmount.novelties import parse_novelty_spec
 from surmount.seeds import training_seed
 
 __all__ = [
@@ -98,8 +101,6 @@ class AdaptConfig(ProtocolConfig):
 
     def validate(self) -> None:
         """Check every name and nested key before anything is written."""
-        from surmount.envs.family import family
-        from surmount.novelties import parse_novelty_spec
 
         from_dict(family(self.env).config_cls, self.world, where="world")
         parse_novelty_spec(self.novelty, family=self.env)
@@ -197,7 +198,7 @@ class _Adaptation:
         self.start = time.perf_counter()
 
     def execute(self) -> dict[str, Any]:
-        import torch
+        import torch  # lazy: torch
 
         torch.set_num_threads(1)
         cfg = self.cfg
@@ -240,8 +241,7 @@ class _Adaptation:
 
     def _make_agent(self, impasse: Impasse) -> Any:
         """The adaptation agent for the failed operator, set up (and warm-started with transfer)."""
-        from surmount.envs.family import family
-        from surmount.learning.agents import AdaptContext
+        from surmount.learning.agents import AdaptContext  # lazy: torch
 
         cfg, state, fam = self.cfg, impasse.state_before, family(self.cfg.env)
         context = AdaptContext(
@@ -308,8 +308,6 @@ class _Adaptation:
             return self.evaluator.evaluate(None, operator=agent.context.operator.name)
         if self.eval_workers == 1:
             return self.evaluator.evaluate(agent.executor(f"{agent.context.operator.name}/{agent.name}"))
-        from surmount.envs.family import family
-        from surmount.experiments.parallel import ParallelEvaluator
 
         if self.parallel is None:
             self.parallel = ParallelEvaluator(self.cfg.evaluation_spec(), self.eval_workers)

@@ -34,6 +34,7 @@ import torch
 from stable_baselines3.common.callbacks import BaseCallback
 from torch import nn
 
+from surmount.config import from_dict
 from surmount.envs.rewards import RewardTerm
 from surmount.errors import UnknownNameError, ValidationError
 from surmount.io import atomic_write_json
@@ -192,7 +193,6 @@ class ICM(nn.Module):
     @classmethod
     def load(cls, path: str | Path) -> ICM:
         """An ICM saved by :meth:`save` (weights loaded with ``weights_only=True``)."""
-        from surmount.config import from_dict
 
         pt = Path(path).with_suffix(".pt")
         meta = json.loads(pt.with_suffix(".json").read_text())

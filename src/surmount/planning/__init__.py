@@ -4,20 +4,18 @@ from __future__ import annotations
 
 from surmount.planning.base import Planner, PlanResult, PlanStats, PlanStatus, validate_plan
 from surmount.planning.cache import CachedPlanner
+from surmount.planning.fast_downward import FastDownwardPlanner
+from surmount.planning.pyperplan_planner import PyperplanPlanner
 from surmount.registry import Registry
 
 PLANNERS: Registry = Registry("planner")
 
 
 def _pyperplan(**kw):
-    from surmount.planning.pyperplan_planner import PyperplanPlanner
-
     return PyperplanPlanner(**kw)
 
 
 def _fast_downward(**kw):
-    from surmount.planning.fast_downward import FastDownwardPlanner
-
     return FastDownwardPlanner(**kw)
 
 

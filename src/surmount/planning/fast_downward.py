@@ -16,7 +16,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from surmount.errors import MissingDependencyError
+from surmount.errors import MissingDependencyError, UnknownNameError
 from surmount.planning.base import Planner, PlanResult, PlanStats, PlanStatus
 from surmount.symbolic.pddl_io import domain_to_pddl, task_to_pddl
 from surmount.symbolic.structs import Task
@@ -35,7 +35,7 @@ _TIMEOUT = {21, 23, 24}
 def fast_downward_script() -> Path:
     """Path of the ``fast-downward.py`` driver inside the installed wheel."""
     try:
-        import up_fast_downward
+        import up_fast_downward  # lazy: up_fast_downward
     except ImportError:
         raise MissingDependencyError("Fast Downward (up-fast-downward)", "fast-downward") from None
     script = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
@@ -52,8 +52,6 @@ class FastDownwardPlanner(Planner):
     def __init__(self, timeout_s: float = 30.0, config: str = "lama-first"):
         super().__init__(timeout_s)
         if config not in ALIASES:
-            from surmount.errors import UnknownNameError
-
             raise UnknownNameError("Fast Downward configuration", config, ALIASES)
         self.config = config
         self.script = fast_downward_script()

@@ -12,6 +12,11 @@ from __future__ import annotations
 import logging
 import time
 
+from pyperplan import search
+from pyperplan.heuristics import blind, lm_cut, relaxation
+from pyperplan.task import Operator
+from pyperplan.task import Task as StripsTask
+
 from surmount.errors import UnknownNameError
 from surmount.planning.base import Planner, PlanResult, PlanStats, PlanStatus
 from surmount.symbolic.grounding import ground_task
@@ -61,9 +66,6 @@ class PyperplanPlanner(Planner):
         return PlanStats(self.name, time.perf_counter() - start, strips.expansions, n_ops)
 
     def _search(self, strips) -> list[str] | None:
-        from pyperplan import search
-        from pyperplan.heuristics import blind, lm_cut, relaxation
-
         if self.search == "bfs":
             plan = search.breadth_first_search(strips)
         else:
@@ -84,9 +86,6 @@ class PyperplanPlanner(Planner):
 
 
 def _to_strips(task: Task, ops: tuple[GroundOperator, ...], deadline: float):
-    from pyperplan.task import Operator
-    from pyperplan.task import Task as StripsTask
-
     class _DeadlineTask(StripsTask):
         expansions = 0
 

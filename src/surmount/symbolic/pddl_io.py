@@ -18,6 +18,7 @@ import re
 from pathlib import Path
 
 from surmount.errors import PDDLError, SurmountError
+from surmount.io import unreadable_file
 from surmount.symbolic.structs import (
     OBJECT,
     Atom,
@@ -44,8 +45,8 @@ _ADL = {"Or", "Imply", "ForallCondition", "ExistsCondition", "When", "Forall"}
 
 @functools.cache
 def _parsers():
-    from pddl.parser.domain import DomainParser
-    from pddl.parser.problem import ProblemParser
+    from pddl.parser.domain import DomainParser  # lazy: pddl
+    from pddl.parser.problem import ProblemParser  # lazy: pddl
 
     return DomainParser(), ProblemParser()
 
@@ -67,8 +68,6 @@ def read_task(domain: Domain | str | Path, problem_path: str | Path) -> Task:
 
 
 def _read_text(path: str | Path) -> str:
-    from surmount.io import unreadable_file
-
     problem = unreadable_file(path)
     if problem is not None:
         raise PDDLError(problem, str(path))
@@ -140,7 +139,7 @@ def _section(text: str, keyword: str) -> tuple[int, int]:
 
 
 def _parse(text: str, which: int, source: str | None):
-    from lark.exceptions import UnexpectedInput
+    from lark.exceptions import UnexpectedInput  # lazy: lark
 
     parser = _parsers()[which]
     _precheck(text, source)
@@ -353,8 +352,8 @@ class _DomainReader:
 
 def _literals(formula, make, where: str) -> tuple[list, list]:
     """Split a conjunctive condition into positive and negative atoms."""
-    from pddl.logic.base import And, Not
-    from pddl.logic.predicates import Predicate as RawPredicate
+    from pddl.logic.base import And, Not  # lazy: pddl
+    from pddl.logic.predicates import Predicate as RawPredicate  # lazy: pddl
 
     pos: list = []
     neg: list = []
@@ -377,9 +376,9 @@ def _literals(formula, make, where: str) -> tuple[list, list]:
 
 
 def _effects(formula, make, where: str) -> tuple[list, list, int | None]:
-    from pddl.logic.base import And, Not
-    from pddl.logic.functions import Increase, NumericFunction, NumericValue
-    from pddl.logic.predicates import Predicate as RawPredicate
+    from pddl.logic.base import And, Not  # lazy: pddl
+    from pddl.logic.functions import Increase, NumericFunction, NumericValue  # lazy: pddl
+    from pddl.logic.predicates import Predicate as RawPredicate  # lazy: pddl
 
     add: list = []
     dele: list = []
@@ -404,7 +403,7 @@ def _effects(formula, make, where: str) -> tuple[list, list, int | None]:
 
 
 def _problem(raw, domain: Domain, source: str | None, text: str) -> Task:
-    from pddl.logic.functions import EqualTo as FnEqualTo
+    from pddl.logic.functions import EqualTo as FnEqualTo  # lazy: pddl
 
     reader_types = {t.name: t for t in domain.types}
     objects: dict[str, Object] = {c.name: c for c in domain.constants}
@@ -454,9 +453,9 @@ def _problem(raw, domain: Domain, source: str | None, text: str) -> Task:
 
 def domain_to_pddl(domain: Domain) -> str:
     """Format a domain as PDDL text with the ``pddl`` package's formatter."""
-    from pddl.core import Domain as RawDomain
-    from pddl.formatter import domain_to_string
-    from pddl.logic.functions import NumericFunction
+    from pddl.core import Domain as RawDomain  # lazy: pddl
+    from pddl.formatter import domain_to_string  # lazy: pddl
+    from pddl.logic.functions import NumericFunction  # lazy: pddl
 
     functions = {NumericFunction("total-cost"): None} if domain.uses_costs else None
     typed = _typed(domain)
@@ -477,9 +476,9 @@ def domain_to_pddl(domain: Domain) -> str:
 
 def task_to_pddl(task: Task) -> str:
     """Format a task's problem as PDDL text (objects, init, goal; a cost metric if used)."""
-    from pddl.core import Problem as RawProblem
-    from pddl.formatter import problem_to_string
-    from pddl.logic.functions import EqualTo, Metric, NumericFunction, NumericValue
+    from pddl.core import Problem as RawProblem  # lazy: pddl
+    from pddl.formatter import problem_to_string  # lazy: pddl
+    from pddl.logic.functions import EqualTo, Metric, NumericFunction, NumericValue  # lazy: pddl
 
     typed = _typed(task.domain)
     init: list = [_raw_atom(a, typed) for a in sorted(task.init.atoms)]
@@ -506,7 +505,7 @@ def write_task(task: Task, domain_path: str | Path, problem_path: str | Path) ->
 
 
 def _requirements(domain: Domain, task: Task | None):
-    from pddl.requirements import Requirements as R
+    from pddl.requirements import Requirements as R  # lazy: pddl
 
     reqs = {R.STRIPS}
     if any(t.name != "object" for t in domain.types):
@@ -530,13 +529,13 @@ def _tag(t: Type, typed: bool) -> str | None:
 
 
 def _raw_constant(o: Object, typed: bool):
-    from pddl.logic.terms import Constant
+    from pddl.logic.terms import Constant  # lazy: pddl
 
     return Constant(o.name, _tag(o.type, typed))
 
 
 def _raw_term(t, typed: bool):
-    from pddl.logic.terms import Variable as RawVariable
+    from pddl.logic.terms import Variable as RawVariable  # lazy: pddl
 
     if isinstance(t, Variable):
         tag = _tag(t.type, typed)
@@ -545,22 +544,22 @@ def _raw_term(t, typed: bool):
 
 
 def _raw_predicate_decl(p: Predicate, typed: bool):
-    from pddl.logic.predicates import Predicate as RawPredicate
-    from pddl.logic.terms import Variable as RawVariable
+    from pddl.logic.predicates import Predicate as RawPredicate  # lazy: pddl
+    from pddl.logic.terms import Variable as RawVariable  # lazy: pddl
 
     terms = [RawVariable(f"x{i}", [t.name] if typed else None) for i, t in enumerate(p.types)]
     return RawPredicate(p.name, *terms)
 
 
 def _raw_atom(a: Atom | LiftedAtom, typed: bool):
-    from pddl.logic.predicates import Predicate as RawPredicate
+    from pddl.logic.predicates import Predicate as RawPredicate  # lazy: pddl
 
     terms = a.objects if isinstance(a, Atom) else a.terms
     return RawPredicate(a.predicate.name, *(_raw_term(t, typed) for t in terms))
 
 
 def _raw_conjunction(c: Conjunction, typed: bool):
-    from pddl.logic.base import And, Not
+    from pddl.logic.base import And, Not  # lazy: pddl
 
     # sorted by text: a learned operator may name one slot with a constant and with a variable
     parts = [_raw_atom(a, typed) for a in sorted(c.positive, key=str)] + [
@@ -570,9 +569,9 @@ def _raw_conjunction(c: Conjunction, typed: bool):
 
 
 def _raw_action(op: LiftedOperator, typed: bool):
-    from pddl.action import Action
-    from pddl.logic.base import And, Not
-    from pddl.logic.functions import Increase, NumericFunction, NumericValue
+    from pddl.action import Action  # lazy: pddl
+    from pddl.logic.base import And, Not  # lazy: pddl
+    from pddl.logic.functions import Increase, NumericFunction, NumericValue  # lazy: pddl
 
     effects: list = [_raw_atom(a, typed) for a in sorted(op.add_effects, key=str)]
     effects += [Not(_raw_atom(a, typed)) for a in sorted(op.delete_effects, key=str)]

@@ -4,7 +4,6 @@ MetaDrive 0.4.3 downloads ``assets.zip`` from a GitHub release the first time an
 (``BaseEngine.try_pull_asset``), which fails offline. Its headless, state-observation mode needs
 none of those files except a version marker and one texture path that the terrain checks for, so
 the set-up writes these two files into the installed package (measured-dependencies §3):
-
     python -m surmount.envs.driving.assets
 
 Rendering with MetaDrive's own 3-D or top-down renderers would need the real assets; Surmount's
@@ -28,7 +27,7 @@ class MissingAssetsError(SurmountError, RuntimeError):
 def asset_dir() -> Path:
     """``site-packages/metadrive/assets`` (raises if MetaDrive is not installed)."""
     try:
-        import metadrive
+        import metadrive  # lazy: metadrive
     except ImportError:
         raise MissingDependencyError("the driving family (MetaDrive)", "driving") from None
     return Path(metadrive.__file__).parent / "assets"

@@ -13,8 +13,25 @@ from __future__ import annotations
 
 from typing import Any
 
-from surmount.envs.family import CliOption, EnvFamily, RewardConstants, register_family
-from surmount.symbolic.structs import State
+from surmount.envs.driving.detector import predicate_table
+from surmount.envs.driving.executors import (
+    CONTROL_PARAMETERS,
+    DRIVE_PARAMETERS,
+    MAX_STEPS,
+    lane_options,
+    parametrised_drive,
+    scripted_library,
+)
+from surmount.envs.driving.novelties import NOVELTY_ORDER
+from surmount.envs.driving.world import DrivingConfig, DrivingWorld, initiation_from_failure, last_graph
+from surmount.envs.family import (
+    FAMILIES,
+    CliOption,
+    EnvFamily,
+    ParametrisedExecutor,
+    RewardConstants,
+    register_family,
+)
 
 NAME = "Driving"
 DESCRIPTION = (
@@ -55,48 +72,18 @@ def _gym_ids() -> dict[str, tuple[dict[str, Any], str]]:
 
 
 def _make_world(config, seed: int | None = None):
-    from surmount.envs.driving.world import DrivingWorld
-
     return DrivingWorld(config, seed=seed)
 
 
-def _make_library():
-    from surmount.envs.driving.executors import scripted_library
-
-    return scripted_library()
-
-
-def _initiation(state: State):
-    from surmount.envs.driving.world import initiation_from_failure
-
-    return initiation_from_failure(state)
-
-
 def _parametrised() -> dict[str, Any]:
-    from surmount.envs.driving.executors import (
-        CONTROL_PARAMETERS,
-        DRIVE_PARAMETERS,
-        MAX_STEPS,
-        parametrised_drive,
-    )
-    from surmount.envs.family import ParametrisedExecutor
-
     return {
         op: ParametrisedExecutor(op, DRIVE_PARAMETERS, parametrised_drive(op), CONTROL_PARAMETERS)
         for op in MAX_STEPS
     }
 
 
-def _skill_options(operator: str):
-    from surmount.envs.driving.executors import lane_options
-
-    return lane_options(operator)
-
-
 def goal_encoding(mode: str = "mask", reward_success: float = 1000.0, reward_step: float = -1.0):
     """The goal encoding over the detector's table of the last world built (see the module docstring)."""
-    from surmount.envs.driving.detector import predicate_table
-    from surmount.envs.driving.world import DrivingWorld, last_graph
 
     graph = last_graph()
     if graph is None:
@@ -107,16 +94,13 @@ def goal_encoding(mode: str = "mask", reward_success: float = 1000.0, reward_ste
 
 
 def make_family() -> EnvFamily:
-    from surmount.envs.driving.novelties import NOVELTY_ORDER
-    from surmount.envs.driving.world import DrivingConfig
-
     return EnvFamily(
         name=NAME,
         description=DESCRIPTION,
         config_cls=DrivingConfig,
         make_world=_make_world,
-        make_library=_make_library,
-        initiation=_initiation,
+        make_library=scripted_library,
+        initiation=initiation_from_failure,
         goal_encoding=goal_encoding,
         goal_predicates=("at", "dir", "canturn"),
         rewards=RewardConstants(1000.0, -1.0),
@@ -130,14 +114,12 @@ def make_family() -> EnvFamily:
         default_operator="goforward",
         one_world_per_process=True,  # MetaDrive: one engine per process
         parametrised=_parametrised(),
-        skill_options=_skill_options,
+        skill_options=lane_options,
     )
 
 
 def register() -> None:
     """Register the Driving family (idempotent) and its novelties' names."""
-    from surmount.envs.family import FAMILIES
 
     if NAME not in FAMILIES:
         register_family(NAME, make_family, DESCRIPTION)
-    from surmount.envs.driving import novelties  # noqa: F401  (registers Ice, TireRain, Obstacle, Mist)

@@ -12,8 +12,10 @@ operator's dynamics change: a new control executor).
 
 from __future__ import annotations
 
+import numpy as np
+
 from surmount.envs.driving.sim import ObstacleSpec
-from surmount.errors import ValidationError
+from surmount.errors import UnknownNameError, ValidationError
 from surmount.novelties.base import Novelty, register_novelty
 
 FAMILY = "Driving"
@@ -138,9 +140,6 @@ class Mist(Novelty):
 
 def make_driving_novelties(spec: str, seed: int | None = None) -> list[Novelty]:
     """The novelties of a spec such as ``Obstacle+Ice``, each with its own seeded generator."""
-    import numpy as np
-
-    from surmount.errors import UnknownNameError
 
     names = [n.strip() for n in spec.split("+")]
     if not spec.strip() or len(set(names)) != len(names):

@@ -11,6 +11,8 @@ import math
 
 import numpy as np
 
+from surmount.envs.driving.sim import is_internal
+
 
 def _lane_polygon(lane, step_m: float = 2.0) -> np.ndarray:
     n = max(2, int(math.ceil(lane.length / step_m)) + 1)
@@ -29,13 +31,11 @@ def _box(x: float, y: float, heading: float, length: float = 4.5, width: float =
 
 def top_down(world, title: str | None = None, size_px: int = 900) -> np.ndarray:
     """An RGB image (H, W, 3) of ``world`` seen from above."""
-    import matplotlib
+    import matplotlib  # lazy: matplotlib
 
     matplotlib.use("Agg")
-    from matplotlib import pyplot as plt
-    from matplotlib.patches import Circle, Polygon
-
-    from surmount.envs.driving.sim import is_internal
+    from matplotlib import pyplot as plt  # lazy: matplotlib
+    from matplotlib.patches import Circle, Polygon  # lazy: matplotlib
 
     fig, ax = plt.subplots(figsize=(size_px / 100, size_px / 100), dpi=100)
     for lanes in world.roads.values():

@@ -24,7 +24,7 @@ import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
-from surmount.errors import ValidationError
+from surmount.errors import UnknownNameError, ValidationError
 from surmount.symbolic.structs import (
     OBJECT,
     Atom,
@@ -119,7 +119,6 @@ class RoadGraph:
         for loc in self.locations:
             if loc.name == name:
                 return loc
-        from surmount.errors import UnknownNameError
 
         raise UnknownNameError("location", name, [x.name for x in self.locations])
 

@@ -82,7 +82,7 @@ class Path:
 def make_metadrive_env(config: DrivingConfig):
     """The raw MetaDriveEnv of ``config`` (state-only, no traffic, no termination)."""
     require_assets()
-    from metadrive.envs.metadrive_env import MetaDriveEnv
+    from metadrive.envs.metadrive_env import MetaDriveEnv  # lazy: metadrive
 
     return MetaDriveEnv(
         dict(

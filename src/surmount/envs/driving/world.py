@@ -20,6 +20,8 @@ from typing import Any
 import numpy as np
 
 from surmount.envs.driving import roadgraph as rg
+from surmount.envs.driving.detector import DrivingDetector, path_features
+from surmount.envs.driving.render import top_down
 from surmount.envs.driving.sim import (
     DRIVING_LANE,
     ObstacleSpec,
@@ -104,8 +106,6 @@ class DrivingWorld:
     family_name = "Driving"
 
     def __init__(self, config: DrivingConfig | None = None, seed: int | None = None):
-        from surmount.envs.driving.detector import DrivingDetector
-
         self.config = config or DrivingConfig()
         self.env = make_metadrive_env(self.config)
         self.env.reset()
@@ -206,7 +206,6 @@ class DrivingWorld:
 
     def observation(self) -> np.ndarray:
         """Lane-relative features along the current operator's path (§12 Q9), float32."""
-        from surmount.envs.driving.detector import path_features
 
         return path_features(self)
 
@@ -259,7 +258,6 @@ class DrivingWorld:
     def render_top_down(self, title: str | None = None) -> np.ndarray:
         """A top-down RGB picture (matplotlib, from the road network; MetaDrive's renderers need
         its downloadable assets)."""
-        from surmount.envs.driving.render import top_down
 
         return top_down(self, title)
 
@@ -489,7 +487,7 @@ class DrivingWorld:
             self._obstacles = []
 
     def _spawn_vehicle(self, lane, s: float):
-        from metadrive.component.vehicle.vehicle_type import StaticDefaultVehicle
+        from metadrive.component.vehicle.vehicle_type import StaticDefaultVehicle  # lazy: metadrive
 
         obj = self.env.engine.spawn_object(
             StaticDefaultVehicle,
@@ -505,7 +503,7 @@ class DrivingWorld:
 
 
 def _vec3(x: float, y: float, z: float):
-    from panda3d.core import Vec3
+    from panda3d.core import Vec3  # lazy: panda3d
 
     return Vec3(x, y, z)
 

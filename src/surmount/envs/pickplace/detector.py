@@ -14,6 +14,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from surmount.detection import PredicateRow, PredicateTable, TableDetector
+from surmount.envs.pickplace.gripper import read_fingers
 from surmount.goals import GoalEncoding
 from surmount.symbolic.structs import Task
 
@@ -85,7 +86,6 @@ class PickPlaceDetector(TableDetector):
         self.can_geoms = frozenset(env.obj_geom_id["Can"])
         # From robosuite's gripper model (its finger pads and the bodies holding them), so that
         # every arm with a parallel gripper works, not only Kinova3's Robotiq 85.
-        from surmount.envs.pickplace.gripper import read_fingers
 
         fingers = read_fingers(env)
         self.left_pad, self.right_pad = fingers.left_pads, fingers.right_pads

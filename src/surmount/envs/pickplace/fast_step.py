@@ -335,7 +335,7 @@ class _Direct:
     def __call__(self, *args):
         if self.fn is not None:
             return self.fn(*args)
-        import numba
+        import numba  # lazy: numba
 
         out = self.dispatcher(*args)
         compiled = self.dispatcher.overloads.get(tuple(numba.typeof(a) for a in args))

@@ -39,8 +39,8 @@ class Fingers:
 def check_parallel_gripper(robot: str) -> None:
     """Refuse, before any simulator is built, a robot whose default gripper is not a parallel
     two-finger gripper (from robosuite's robot and gripper models alone)."""
-    from robosuite.models.grippers import gripper_factory
-    from robosuite.models.robots.robot_model import REGISTERED_ROBOTS
+    from robosuite.models.grippers import gripper_factory  # lazy: robosuite
+    from robosuite.models.robots.robot_model import REGISTERED_ROBOTS  # lazy: robosuite
 
     gripper = gripper_factory(REGISTERED_ROBOTS[robot]().default_gripper["right"])
     holder = {g.get("name"): b.get("name") for b in gripper.worldbody.iter("body") for g in b.findall("geom")}
@@ -86,7 +86,7 @@ def _check_pads(robot: str, gripper, bodies: list[set]) -> None:
 def _settled_gap(env, gripper, left_body: int, right_body: int, action: float) -> float:
     """Finger distance once the gripper has fully obeyed ``action`` (-1 open, 1 close), measured on
     a scratch MjData so that the episode's state is untouched; the arm is held where it is."""
-    import mujoco
+    import mujoco  # lazy: mujoco
 
     robot = env.robots[0]
     m = env.sim.model

@@ -15,7 +15,8 @@ from typing import Any
 
 import numpy as np
 
-from surmount.errors import ValidationError
+from surmount.envs.pickplace.detector import PickPlaceDetector
+from surmount.errors import UnknownNameError, ValidationError
 from surmount.symbolic.pddl_io import read_task
 from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
 
@@ -64,18 +65,12 @@ class PickPlaceConfig:
 
     def __post_init__(self) -> None:
         if self.robot not in ROBOTS:
-            from surmount.errors import UnknownNameError
-
             raise UnknownNameError("robot", self.robot, ROBOTS)
         if self.controller not in ("OSC_POSITION", "OSC_POSE"):
             raise ValidationError(f"controller must be OSC_POSITION or OSC_POSE, got {self.controller!r}")
         if self.camera not in CAMERAS:
-            from surmount.errors import UnknownNameError
-
             raise UnknownNameError("camera", self.camera, CAMERAS)
         if self.step not in STEPPERS:
-            from surmount.errors import UnknownNameError
-
             raise UnknownNameError("step", self.step, STEPPERS)
         if self.horizon <= 0 or self.control_freq <= 0:
             raise ValidationError(
@@ -146,11 +141,11 @@ class PickPlaceWorld:
     def __init__(self, config: PickPlaceConfig | None = None, layout=None, seed: int | None = None):
         if config is not None and config.render:
             os.environ.setdefault("MUJOCO_GL", "osmesa")  # CPU offscreen rendering (Debian's libosmesa6)
-        from surmount.envs.pickplace.detector import PickPlaceDetector
-        from surmount.envs.pickplace.scene import SurmountPickPlace
+        from surmount.envs.pickplace.scene import SurmountPickPlace  # lazy: robosuite
 
         _quiet_robosuite()
-        from robosuite.utils.errors import RandomizationError  # after the quieting: robosuite warns at import
+        # after the quieting: robosuite warns at import
+        from robosuite.utils.errors import RandomizationError  # lazy: robosuite
 
         self.config = config or PickPlaceConfig()
         self.task = base_task()
@@ -176,7 +171,7 @@ class PickPlaceWorld:
         self.reset(seed)
         self._fast_step = None
         if self.config.step == "fast":
-            from surmount.envs.pickplace.fast_step import FastOSCStep
+            from surmount.envs.pickplace.fast_step import FastOSCStep  # lazy: mujoco
 
             self._fast_step = FastOSCStep(self.env)  # follows env.reset()/rebuild() by itself
 
@@ -189,7 +184,7 @@ class PickPlaceWorld:
         objects``); the reset then draws again from the same generator (so a seeded episode stays
         reproducible) and logs it, up to :data:`RESET_ATTEMPTS` draws.
         """
-        from robosuite.utils.errors import RandomizationError
+        from robosuite.utils.errors import RandomizationError  # lazy: robosuite
 
         if seed is not None:
             rng = np.random.default_rng(seed)
@@ -314,8 +309,6 @@ class PickPlaceWorld:
         """Centre of a named area (pick, drop, activate, lightswitch)."""
         areas = self.detector.area_positions()
         if name not in areas:
-            from surmount.errors import UnknownNameError
-
             raise UnknownNameError("area", name, areas)
         return np.array(areas[name], dtype=float)
 
@@ -381,7 +374,10 @@ def _quiet_robosuite() -> None:
 
 
 def _robosuite_kwargs(config: PickPlaceConfig, seed: int | None) -> dict[str, Any]:
-    from robosuite.controllers import load_composite_controller_config, load_part_controller_config
+    from robosuite.controllers import (  # lazy: robosuite
+        load_composite_controller_config,
+        load_part_controller_config,
+    )
 
     composite = load_composite_controller_config(robot=config.robot)
     arm = load_part_controller_config(default_controller=config.controller)

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, ClassVar
 
+from surmount.config import to_dict
 from surmount.registry import Registry
 from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
 
@@ -115,7 +116,6 @@ class AdaptationAgent(ABC):
 
     def describe_executor(self) -> dict[str, Any]:
         """The JSON sidecar saved with the final executor: what it was trained for (STYLE habit 7)."""
-        from surmount.config import to_dict
 
         ctx = self.context
         return {

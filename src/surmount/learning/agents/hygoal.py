@@ -23,11 +23,14 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from surmount.agent.transitions import state_from_literals
 from surmount.envs.operator_mdp import ObservationSpec
 from surmount.errors import ValidationError
 from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent, sb3_agent
 from surmount.learning.her_buffer import HER_DONES
+from surmount.planning import make_planner
 from surmount.symbolic.structs import State
+from surmount.symbolic.transforms import restrict
 
 
 @dataclass(frozen=True)
@@ -136,8 +139,6 @@ class GoalSetWrapper(gym.Wrapper):
         }
 
     def load_state_dict(self, d: dict, task) -> None:
-        from surmount.agent.transitions import state_from_literals
-
         self.goals = [np.array(g, dtype=np.float32) for g in d["goals"]]
         self._keys = {g.tobytes() for g in self.goals}
         self.seen = {state_from_literals(lits, task) for lits in d["seen"]}
@@ -148,8 +149,6 @@ class GoalSetWrapper(gym.Wrapper):
 
 def _goal_set(env, agent: SB3Agent) -> GoalSetWrapper:
     """HyGOAL's goal set over the restricted task (the failed operator forbidden, §5.3)."""
-    from surmount.planning import make_planner
-    from surmount.symbolic.transforms import restrict
 
     ctx, c = agent.context, agent.config
     op = ctx.operator

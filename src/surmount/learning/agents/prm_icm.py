@@ -33,10 +33,14 @@ import numpy as np
 import torch
 
 from surmount.envs.operator_mdp import ObservationSpec
-from surmount.errors import ValidationError
+from surmount.errors import UnknownNameError, ValidationError
 from surmount.io import atomic_write_json, atomic_write_text
 from surmount.learning.agents.hygoal import HERConfig
 from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent, sb3_agent
+from surmount.learning.icm import ICM, CuriosityReward, ICMCallback, ICMConfig, ICMTrainer
+from surmount.learning.imagination import GoalGrid, GridPlanRewardMachine, imagination_for
+from surmount.learning.operators import LearnerConfig
+from surmount.learning.reward_machine import PlanMachineConfig
 
 SCHEDULES = ("faithful", "frequent")
 
@@ -66,8 +70,6 @@ class PRMICMConfig(SACConfig):
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.icm_schedule not in SCHEDULES:
-            from surmount.errors import UnknownNameError
-
             raise UnknownNameError("icm_schedule", self.icm_schedule, SCHEDULES)
         if self.icm_eta < 0 or self.imagination_expansions < 1:
             raise ValidationError("icm_eta must be >= 0 and imagination_expansions >= 1")
@@ -110,9 +112,6 @@ def attach_plan_machine(
     """Wrap ``env`` in the plan reward machine of imagined plans; the agent keeps the
     imagination and the machine as ``agent.imagination`` and ``agent.machine``. ``her``: ``env``
     has symbolic goals, and a relabelled goal is rewarded by its own machine (``prm_her``)."""
-    from surmount.learning.imagination import GoalGrid, GridPlanRewardMachine, imagination_for
-    from surmount.learning.operators import LearnerConfig
-    from surmount.learning.reward_machine import PlanMachineConfig
 
     ctx, core = agent.context, env.unwrapped
     agent.imagination = imagination_for(
@@ -136,8 +135,6 @@ def attach_plan_machine(
 
 
 def _with_curiosity(env: Any, agent: Any) -> Any:
-    from surmount.learning.icm import ICM, CuriosityReward, ICMConfig, ICMTrainer
-
     obs_dim = int(np.prod(env.observation_space.shape))
     act_dim = int(np.prod(env.action_space.shape))
     config = ICMConfig.schedule(agent.config.icm_schedule, eta=agent.config.icm_eta)
@@ -160,8 +157,6 @@ class PRMICMAgent(SB3Agent):
         self.transferred: dict[str, Any] | None = None
 
     def callbacks(self) -> list[Any]:
-        from surmount.learning.icm import ICMCallback
-
         return [ICMCallback(self.icm_trainer)] if self.icm_trainer is not None else []
 
     def save(self, path: Path) -> None:
@@ -208,7 +203,6 @@ class PRMICMAgent(SB3Agent):
     def warm_start(self, executor) -> None:
         """The policy (``SB3Agent.warm_start``), then the prior's ICM weights and learned operators
         where its directory has them (an executor of ``sac`` has neither: the policy alone)."""
-        from surmount.learning.icm import ICM
 
         super().warm_start(executor)
         source = executor.meta.get("path")
