@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from surmount.errors import UnknownNameError, ValidationError
-from surmount.goals import GoalEncoding, PredicateSpec
+from surmount.goals import STEP_REWARD, SUCCESS_REWARD, GoalEncoding, PredicateSpec
 from surmount.symbolic.structs import Atom, State, Task
 
 MAX_DISTANCE = 10.0
@@ -82,7 +82,9 @@ class PredicateTable:
     def specs(self) -> tuple[PredicateSpec, ...]:
         return tuple(r.spec() for r in self.rows)
 
-    def goal_encoding(self, mode: str = "mask", reward_success: float = 1000.0, reward_step: float = -1.0):
+    def goal_encoding(
+        self, mode: str = "mask", reward_success: float = SUCCESS_REWARD, reward_step: float = STEP_REWARD
+    ):
         return GoalEncoding(self.specs(), mode=mode, reward_success=reward_success, reward_step=reward_step)
 
     def atoms(self, task: Task) -> tuple[Atom, ...]:

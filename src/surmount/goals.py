@@ -41,14 +41,20 @@ class PredicateSpec:
     has_distance: bool
 
 
+SUCCESS_REWARD = 1000.0
+"""The sparse reward of reaching a goal (§6.1); a family may set its own (``EnvFamily.rewards``)."""
+STEP_REWARD = -1.0
+"""The sparse reward of every other step (§6.1)."""
+
+
 @dataclass(frozen=True)
 class GoalEncoding:
     """Encodes symbolic goals and computes batched rewards on them."""
 
     specs: tuple[PredicateSpec, ...]
     mode: str = "mask"
-    reward_success: float = 1000.0
-    reward_step: float = -1.0
+    reward_success: float = SUCCESS_REWARD
+    reward_step: float = STEP_REWARD
 
     def __post_init__(self) -> None:
         if self.mode not in ("mask", "index0"):

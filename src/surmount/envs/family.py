@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 
 from surmount.config import from_dict, to_dict
+from surmount.goals import STEP_REWARD, SUCCESS_REWARD
 from surmount.registry import Registry
 from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
 
@@ -29,8 +30,8 @@ from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, 
 class RewardConstants:
     """The sparse reward of the operator MDPs (§6.1: +1000 on success, -1 a step)."""
 
-    success: float = 1000.0
-    step: float = -1.0
+    success: float = SUCCESS_REWARD
+    step: float = STEP_REWARD
 
 
 @dataclass(frozen=True)

@@ -19,6 +19,8 @@ from typing import Any, ClassVar
 import gymnasium as gym
 import numpy as np
 
+from surmount.goals import STEP_REWARD, SUCCESS_REWARD
+
 
 class RewardTerm(gym.Wrapper):
     """Adds one named term to the wrapped environment's reward; see the module docstring."""
@@ -88,7 +90,7 @@ class SparseReward(RewardTerm):
 
     key = "task/sparse"
 
-    def __init__(self, env: gym.Env, success: float = 1000.0, step: float = -1.0):
+    def __init__(self, env: gym.Env, success: float = SUCCESS_REWARD, step: float = STEP_REWARD):
         super().__init__(env)
         self.success, self.step_reward = success, step
 

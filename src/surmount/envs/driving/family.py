@@ -32,6 +32,7 @@ from surmount.envs.family import (
     RewardConstants,
     register_family,
 )
+from surmount.goals import STEP_REWARD, SUCCESS_REWARD
 
 NAME = "Driving"
 DESCRIPTION = (
@@ -82,7 +83,9 @@ def _parametrised() -> dict[str, Any]:
     }
 
 
-def goal_encoding(mode: str = "mask", reward_success: float = 1000.0, reward_step: float = -1.0):
+def goal_encoding(
+    mode: str = "mask", reward_success: float = SUCCESS_REWARD, reward_step: float = STEP_REWARD
+):
     """The goal encoding over the detector's table of the last world built (see the module docstring)."""
 
     graph = last_graph()
@@ -103,7 +106,7 @@ def make_family() -> EnvFamily:
         initiation=initiation_from_failure,
         goal_encoding=goal_encoding,
         goal_predicates=("at", "dir", "canturn"),
-        rewards=RewardConstants(1000.0, -1.0),
+        rewards=RewardConstants(),
         novelty_order=NOVELTY_ORDER,
         gym_ids=_gym_ids(),
         cli_options=(

@@ -15,7 +15,7 @@ import numpy as np
 
 from surmount.detection import PredicateRow, PredicateTable, TableDetector
 from surmount.envs.pickplace.gripper import read_fingers
-from surmount.goals import GoalEncoding
+from surmount.goals import STEP_REWARD, SUCCESS_REWARD, GoalEncoding
 from surmount.symbolic.structs import Task
 
 AREA_RADIUS = {"pick": 0.3, "drop": 0.15, "activate": 0.15, "lightswitch": 0.1}
@@ -62,7 +62,7 @@ KEYS = TABLE.keys
 
 
 def goal_encoding(
-    mode: str = "mask", reward_success: float = 1000.0, reward_step: float = -1.0
+    mode: str = "mask", reward_success: float = SUCCESS_REWARD, reward_step: float = STEP_REWARD
 ) -> GoalEncoding:
     """The symbolic goal encoding over the 16 predicates (see :mod:`surmount.goals`)."""
     return TABLE.goal_encoding(mode, reward_success, reward_step)

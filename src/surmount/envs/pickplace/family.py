@@ -16,6 +16,7 @@ from surmount.envs.pickplace.world import (
     PickPlaceWorld,
     initiation_from_failure,
 )
+from surmount.goals import STEP_REWARD, SUCCESS_REWARD
 from surmount.symbolic.structs import Conjunction, GroundOperator, State, Task
 
 NAME = "PickPlaceCan"
@@ -71,7 +72,9 @@ def _make_world(config, seed: int | None = None):
     return PickPlaceWorld(config, seed=seed)
 
 
-def _goal_encoding(mode: str = "mask", reward_success: float = 1000.0, reward_step: float = -1.0):
+def _goal_encoding(
+    mode: str = "mask", reward_success: float = SUCCESS_REWARD, reward_step: float = STEP_REWARD
+):
     return goal_encoding(mode, reward_success, reward_step)
 
 
@@ -120,7 +123,7 @@ def make_family() -> EnvFamily:
         goal_encoding=_goal_encoding,
         goal_predicates=tuple(dict.fromkeys(r.name for r in TABLE.rows if r.goal)),
         held_actions=_held_actions,
-        rewards=RewardConstants(1000.0, -1.0),
+        rewards=RewardConstants(),
         novelty_order=NOVELTY_ORDER,
         gym_ids=_gym_ids(),
         cli_options=CLI_OPTIONS,
