@@ -2,7 +2,8 @@
 import graph, and the rule for imports inside functions.
 
 ``LAYERS`` is where the layer order is declared (the only place; ``docs/architecture.md``'s table is
-checked against it). A module may import its own layer and the layers below it, never one above.
+checked against it). A module may import its own layer and the layers below it, never one above;
+a family's modules (``envs/<family>/``) are imported only by the family and by ``envs/__init__.py``.
 Every ``import`` counts: at the top of a module, under ``if TYPE_CHECKING:`` and inside functions.
 
 An import inside a function is allowed only for an optional or heavy dependency
@@ -11,7 +12,8 @@ imports), or, for a ``surmount`` module whose import at the top would close a cy
 ``# lazy: cycle`` (prefer removing the cycle).
 
 The checker reads source text only (``ast``): it imports nothing, so it runs in the fast default
-``pytest`` run, without torch or a simulator.
+``pytest`` run, without torch or a simulator. ``python tests/test_layers.py`` prints every
+violation with no allowance (what ``ALLOWED_BREAKS`` and ``ALLOWED_LOCAL`` let through).
 """
 
 from __future__ import annotations
@@ -90,7 +92,9 @@ LAZY_MARK = re.compile(r"#\s*lazy:\s*([\w.]+)")
 # exactly: a file with fewer violations than allowed fails too, so the allowance only shrinks.
 ALLOWED_BREAKS: Mapping[tuple[str, str], str] = {
     ("learning/agents/sb3.py", "surmount.experiments.checkpoint"): "removed by i34-switches",
-    ("learning/agents/skill.py", "surmount.experiments.checkpoint"): "removed by i34-switches",
+    # skill.py's saver and loader use checkpoint's helpers too: they go with the one saver/loader
+    # of policy executors (issue 34)
+    ("learning/agents/skill.py", "surmount.experiments.checkpoint"): "removed with sb3.py's",
     ("executors/store.py", "surmount.agent.transitions"): "removed by i34-switches",
 }
 """(file under src/surmount, imported module) -> why it is allowed for now."""
@@ -144,6 +148,7 @@ class Import:
 
 
 def module_name(path: Path, src: Path) -> str:
+    """The dotted name of the module at ``path`` (a package's ``__init__.py``: the package)."""
     parts = list(path.relative_to(src).with_suffix("").parts)
     if parts[-1] == "__init__":
         parts = parts[:-1]
@@ -273,7 +278,7 @@ def check(
     for key, allowed in allowed_local.items():
         if local_counts[key] != allowed:
             errors.append(
-                f"src/{package}/{key}: {local_counts[key]} unmarked imports inside functions, "
+                f"src/{package}/{key}: {local_counts[key]} imports inside functions break the lazy-import rule, "
                 f"ALLOWED_LOCAL says {allowed}: set it to {local_counts[key]} (or remove the entry at 0)"
             )
     for stale in set(allowed_breaks) - seen_breaks:
@@ -281,7 +286,13 @@ def check(
     return errors
 
 
-def _layer_errors(imp: Import, package, layers, allowed_breaks, seen_breaks) -> list[str]:
+def _layer_errors(
+    imp: Import,
+    package: str,
+    layers: tuple[tuple[str, ...], ...],
+    allowed_breaks: Mapping[tuple[str, str], str],
+    seen_breaks: set[tuple[str, str]],
+) -> list[str]:
     """The layer break of one import, unless it is allowed (then it is noted as seen)."""
     mine, theirs = layer_of(imp.importer, layers, package), layer_of(imp.target, layers, package)
     if mine is None or theirs is None:
@@ -461,6 +472,11 @@ def test_an_allowance_must_match_the_violations_exactly(tmp_path):
     layers = (("a", "__init__"),)
     assert check(src, "pkg", layers, frozenset(), {}, {"a.py": 2}) == []
     (message,) = check(src, "pkg", layers, frozenset(), {}, {"a.py": 3})
-    assert "2 unmarked imports inside functions, ALLOWED_LOCAL says 3" in message
+    assert "2 imports inside functions break the lazy-import rule, ALLOWED_LOCAL says 3" in message
     (message,) = check(src, "pkg", layers, frozenset(), {("a.py", "pkg.b"): "gone"}, {"a.py": 2})
     assert "no longer imports pkg.b" in message
+
+
+if __name__ == "__main__":  # every violation, with no allowance: `python tests/test_layers.py`
+    for line in check(SRC, allowed_breaks={}, allowed_local={}):
+        print(line)
