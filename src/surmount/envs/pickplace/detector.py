@@ -14,7 +14,8 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from surmount.detection import PredicateRow, PredicateTable, TableDetector
-from surmount.goals import GoalEncoding
+from surmount.envs.pickplace.gripper import read_fingers
+from surmount.goals import STEP_REWARD, SUCCESS_REWARD, GoalEncoding
 from surmount.symbolic.structs import Task
 
 AREA_RADIUS = {"pick": 0.3, "drop": 0.15, "activate": 0.15, "lightswitch": 0.1}
@@ -61,7 +62,7 @@ KEYS = TABLE.keys
 
 
 def goal_encoding(
-    mode: str = "mask", reward_success: float = 1000.0, reward_step: float = -1.0
+    mode: str = "mask", reward_success: float = SUCCESS_REWARD, reward_step: float = STEP_REWARD
 ) -> GoalEncoding:
     """The symbolic goal encoding over the 16 predicates (see :mod:`surmount.goals`)."""
     return TABLE.goal_encoding(mode, reward_success, reward_step)
@@ -85,7 +86,6 @@ class PickPlaceDetector(TableDetector):
         self.can_geoms = frozenset(env.obj_geom_id["Can"])
         # From robosuite's gripper model (its finger pads and the bodies holding them), so that
         # every arm with a parallel gripper works, not only Kinova3's Robotiq 85.
-        from surmount.envs.pickplace.gripper import read_fingers
 
         fingers = read_fingers(env)
         self.left_pad, self.right_pad = fingers.left_pads, fingers.right_pads
