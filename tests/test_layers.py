@@ -102,7 +102,6 @@ ALLOWED_BREAKS: Mapping[tuple[str, str], str] = {
 ALLOWED_LOCAL: Mapping[str, int] = {
     # files that other parts of issue 34 rewrite (the switches, the stages, the CLI): their
     # owners move these imports to the top or mark them; each count is exact
-    "agent/agent.py": 1,
     "cli/experiments.py": 15,
     "cli/family_options.py": 3,
     "cli/learn_operators.py": 6,
@@ -125,9 +124,6 @@ ALLOWED_LOCAL: Mapping[str, int] = {
     "learning/agents/residual.py": 15,
     "learning/agents/sb3.py": 32,
     "learning/agents/skill.py": 16,
-    "learning/agents/unified.py": 3,
-    "learning/grid_search.py": 2,
-    "learning/skill_search.py": 3,
     "novelties/__init__.py": 2,
 }
 """File under src/surmount -> how many imports inside functions it has now that break the rule."""
