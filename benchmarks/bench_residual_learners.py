@@ -1,5 +1,7 @@
 """Which learner makes the residual (stage 3 of ``unified``) fastest: SAC, RLPD's prior sampling,
-LayerNorm networks at two updates per step, CrossQ, the plan reward machine (issue 11, stage 3).
+LayerNorm networks at two updates per step (issue 11, stage 3). CrossQ and the plan reward
+machine were measured too; they are deleted, and commit 90df918 reruns them
+(``docs/notes/2026-12-24-deleted-switches.md``).
 
 Runs the ``residual`` agent (base: the nominal move) on PointRooms' Mirror, where no plan and no
 via-point helps and only a new control does, once per variant and seed, as ``surmount adapt`` does,
@@ -31,9 +33,6 @@ VARIANTS: dict[str, dict] = {
     "sac_prior": {**FIRST, "prior_steps": 300},
     "sac_layernorm_utd2": {"layer_norm": True, "gradient_steps": 2},
     "rlpd": {"prior_steps": 300, "layer_norm": True, "gradient_steps": 2},
-    "crossq": {**FIRST, "algorithm": "crossq"},
-    "sac_plan": {**FIRST, "shaping": "plan"},
-    "rlpd_plan": {"prior_steps": 300, "layer_norm": True, "gradient_steps": 2, "shaping": "plan"},
 }
 """Each variant names every setting it measures, so that a rerun does not depend on the
 defaults (the residual's default became ``sac_layernorm_utd2`` after this measurement).

@@ -5,8 +5,9 @@ All in one process, on the move operator's MDP under the given novelty, after `l
 the same environment class with the same hyper-parameters; "framework" is the harness's agent
 (slices, callbacks, the goal set). Usage:
     python benchmarks/bench_training_rates.py --steps 1500 [--agents sac,rapid,hygoal,her]
-    python benchmarks/bench_training_rates.py --agents sac,sac_crossq,sac_augmented,icm,prm,prm_icm \
+    python benchmarks/bench_training_rates.py --agents sac,sac_augmented,icm,prm,prm_icm \
         --out benchmarks/results/training_rates_prm_icm.json
+(its ``sac_crossq`` row was measured on a CrossQ switch that is deleted; commit 90df918 reruns it)
 """
 
 from __future__ import annotations
@@ -67,13 +68,10 @@ def main() -> None:
     results = {}
     tmp = Path(tempfile.mkdtemp())
     for name in args.agents.split(","):
-        # hygoal_nogrow: HyGOAL with the goal set frozen (no planner calls), to isolate their cost;
-        # AGENT_crossq: the agent with sb3-contrib's CrossQ in place of SAC
-        base, variant = (
-            (name.rsplit("_", 1) + [""])[:2] if name.endswith(("_nogrow", "_crossq")) else (name, "")
-        )
+        # hygoal_nogrow: HyGOAL with the goal set frozen (no planner calls), to isolate their cost
+        base, variant = (name.rsplit("_", 1) + [""])[:2] if name.endswith("_nogrow") else (name, "")
         cls = AGENTS.get(base)
-        extra = {"nogrow": {"grow_goals": False}, "crossq": {"algorithm": "crossq"}}.get(variant, {})
+        extra = {"nogrow": {"grow_goals": False}}.get(variant, {})
         params = {**PARAMS, **extra}
         agent = cls(from_dict(cls.Config, params), context(args.novelty, 0, tmp / name))
         agent.setup()
@@ -101,13 +99,6 @@ def main() -> None:
         results["hygoal_vs_sac"] = round(
             results["hygoal"]["framework_steps_per_s"] / results["sac"]["framework_steps_per_s"], 3
         )
-    for name in list(results):
-        if name.endswith("_crossq") and name[: -len("_crossq")] in results:
-            results[f"{name}_vs_sac"] = round(
-                results[name]["framework_steps_per_s"]
-                / results[name[: -len("_crossq")]]["framework_steps_per_s"],
-                3,
-            )
     for name in ("icm", "prm", "prm_icm"):
         if name in results and "sac_augmented" in results:
             results[f"{name}_vs_sac_augmented"] = round(

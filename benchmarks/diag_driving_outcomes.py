@@ -2,10 +2,8 @@
 
     python benchmarks/diag_driving_outcomes.py run RUN_DIR [--episodes 20] [--no-executor]
     python benchmarks/diag_driving_outcomes.py oracle-parts --novelty TireRain [--episodes 20]
-    python benchmarks/diag_driving_outcomes.py offsets --novelty TireRain [--episodes 20] [--noise pink]
+    python benchmarks/diag_driving_outcomes.py offsets --novelty TireRain [--episodes 20]
     python benchmarks/diag_driving_outcomes.py setpoints --novelty TireRain [--episodes 20]
-    python benchmarks/diag_driving_outcomes.py explore --novelty Obstacle+Mist [--episodes 20] \
-        [--noise white pink held] [--sigma 0.22] [--at pass_offset=1 cruise_mps=6 ...]
 
 ``run``: the run's evaluation (its config, its eval seeds, with the fallback as configured) with
 its learned executor (``RUN_DIR/executor``: a run directory under ``runs/``, since ``results/``
@@ -22,23 +20,15 @@ turns only; the whole oracle): which part of the oracle breaks the novelty.
 ``offsets``: the pre-novelty turn controller with a fixed throttle correction ``r`` and
 Gaussian exploration noise (σ before tanh) added as the residual adds its action (×2, its
 scale): how large a correction the turns need, and whether the learner's exploration lets the
-turns it would learn from succeed. ``--noise pink``: the noise is pink (a 1/f power spectrum over
-the turn's 150 steps, ``pink-noise-rl``'s process; the residual itself has no such switch)
-instead of white, so that it drifts slowly, as a fixed correction does, instead of changing every step.
+turns it would learn from succeed.
 
 ``setpoints``: the same in the space of the controller's parameters, as
 ``ResidualConfig.correction = "parameters"`` explores it: the turn controller's five numeric
 settings are set every step to the default plus ``r`` (on ``turn_mps`` only) and white noise (σ
 before tanh, on all five), each in units of its range; r = −0.4 is a turn speed of 4 m/s.
 
-``explore``: what the parameter control's first exploration finds, per kind of exploration
-noise (``SACConfig.noise``): every operator's controller gets, every step, its settings as the
-control's untrained policy sets them (the mean at the centre, the defaults or ``--at``, plus the
-noise of its initial σ before tanh, through the control's own ``ParameterMap``: the five speeds
-and gains and ``pass_offset``), with the noise process restarted at each operator as a training
-episode does. Prints the tasks that succeeded and each operator's outcomes: how often the
-exploration alone succeeds where the pre-novelty controller fails (a sparse reward's first
-successes), and how much of the success at a good centre the noise spoils.
+Two diagnostics of exploration noises that are deleted (``offsets --noise pink`` and
+``explore``; ``docs/notes/2026-12-24-deleted-switches.md``) run on commit 90df918.
 """
 
 from __future__ import annotations
@@ -250,7 +240,7 @@ def _setpoints(novelty: str, episodes: int) -> None:
     world.close()
 
 
-def _offsets(novelty: str, episodes: int, noise: str = "white") -> None:
+def _offsets(novelty: str, episodes: int) -> None:
     import numpy as np
 
     from surmount.envs.driving.executors import PRE_NOVELTY, PathPolicy
@@ -261,14 +251,8 @@ def _offsets(novelty: str, episodes: int, noise: str = "white") -> None:
         def __init__(self, r: float, sigma: float, rng):
             super().__init__(PRE_NOVELTY)
             self.r, self.sigma, self.rng = r, sigma, rng
-            if noise == "pink":
-                from pink.cnrl import ColoredNoiseProcess
-
-                self.pink = ColoredNoiseProcess(beta=1.0, size=(2, 150), rng=rng)
 
         def draw(self):
-            if noise == "pink":
-                return self.sigma * self.pink.sample()
             return self.rng.normal(0.0, self.sigma, 2)
 
         def act(self, world):
@@ -282,119 +266,11 @@ def _offsets(novelty: str, episodes: int, noise: str = "white") -> None:
     apply_novelties(world, novelty, seed=0)
     rng = np.random.default_rng(0)
     for r, sigma in OFFSETS:
-        if noise != "white" and not sigma:
-            continue
         ok, turns = _corrected_turns(world, functools.partial(Corrected, r, sigma, rng), episodes)
         print(
-            f"r={r:+.2f} sigma={sigma:.2f} ({noise}): tasks {ok}/{episodes}, turns {turns}",
+            f"r={r:+.2f} sigma={sigma:.2f} (white): tasks {ok}/{episodes}, turns {turns}",
             flush=True,
         )
-    world.close()
-
-
-NOISES = ("white", "pink", "held", "held_control_only", "held_half")
-"""``explore``'s noise kinds: the control's (``SACConfig.noise``), and held draws on
-``pass_offset`` alone (white on the speeds) or in half the episodes (white in the others)."""
-
-
-def _explore(novelty: str, episodes: int, noises: list[str], sigma: float, at: dict[str, float]) -> None:
-    import numpy as np
-
-    from surmount.envs.driving.executors import MAX_STEPS, PRE_NOVELTY, PathPolicy
-    from surmount.envs.family import family
-    from surmount.executors.base import Executor, ExecutorLibrary
-    from surmount.learning.agents.residual import ParameterMap
-    from surmount.learning.agents.sb3 import HeldNoise
-    from surmount.novelties import apply_novelties
-
-    fam = family("Driving")
-    tune = ParameterMap(fam.parametrised["goforward"], {}, 2.0)
-    if set(at) - set(tune.names):
-        print(
-            f"error: --at: unknown {sorted(set(at) - set(tune.names))}; accepted: {', '.join(tune.names)}",
-            file=sys.stderr,
-        )
-        raise SystemExit(2)
-    tune = ParameterMap(fam.parametrised["goforward"], at, 2.0)
-    print(f"{novelty}: sigma {sigma} on {', '.join(tune.names)}; centre {at or 'the defaults'}", flush=True)
-
-    class Explored(PathPolicy):
-        def __init__(self, process):
-            super().__init__(PRE_NOVELTY)
-            self.process = process
-
-        def reset(self, world, operator):
-            self.process.reset()  # a training episode is one operator's execution
-            super().reset(world, operator)
-
-        def act(self, world):
-            self.settings = replace(self.nominal, **tune(np.tanh(sigma * self.process.sample())))
-            return super().act(world)
-
-    class White:
-        def __init__(self, rng):
-            self.rng = rng
-
-        def reset(self):
-            pass
-
-        def sample(self):
-            return self.rng.standard_normal(tune.dim)
-
-    class HeldOnSome:
-        """Held draws on ``which`` components, white on the others."""
-
-        def __init__(self, rng, which):
-            self.held, self.white, self.which = HeldNoise(tune.dim, 10, rng), White(rng), which
-
-        def reset(self):
-            self.held.reset()
-
-        def sample(self):
-            return np.where(self.which, self.held.sample(), self.white.sample())
-
-    class HeldOrWhite:
-        """Each episode held or white, at even odds."""
-
-        def __init__(self, rng):
-            self.rng, self.held, self.white = rng, HeldNoise(tune.dim, 10, rng), White(rng)
-
-        def reset(self):
-            self.held.reset()
-            self.now = self.held if self.rng.random() < 0.5 else self.white
-
-        def sample(self):
-            return self.now.sample()
-
-    def process(kind: str, rng):
-        if kind == "held":
-            return HeldNoise(tune.dim, 10, rng)
-        if kind == "held_control_only":
-            return HeldOnSome(rng, np.array([n == "pass_offset" for n in tune.names]))
-        if kind == "held_half":
-            return HeldOrWhite(rng)
-        if kind == "pink":
-            from pink import ColoredNoiseProcess
-
-            return ColoredNoiseProcess(beta=1.0, size=(tune.dim, 500), rng=rng)
-        return White(rng)
-
-    world = fam.world()
-    apply_novelties(world, novelty, seed=0)
-    for kind in noises:
-        rng = np.random.default_rng(0)
-        library = ExecutorLibrary(
-            [
-                Executor(f"{op}/explored", op, Explored(process(kind, rng)), max_steps=MAX_STEPS[op])
-                for op in ("goforward", "turnleft", "turnright")
-            ]
-        )
-        ok, events = _tasks(world, library, episodes)
-        outcomes: collections.Counter = collections.Counter()
-        for e in events:
-            if e["event"] == "executor":
-                outcomes[f"{e['operator'].split()[0].strip('(')} {e['status']}"] += 1
-        print(f"{kind}: tasks {ok}/{episodes}, operators {dict(sorted(outcomes.items()))}", flush=True)
     world.close()
 
 
@@ -411,16 +287,9 @@ def main(argv: list[str] | None = None) -> int:
     f = sub.add_parser("offsets")
     f.add_argument("--novelty", default="TireRain")
     f.add_argument("--episodes", type=int, default=20)
-    f.add_argument("--noise", choices=("white", "pink"), default="white")
     sp = sub.add_parser("setpoints")
     sp.add_argument("--novelty", default="TireRain")
     sp.add_argument("--episodes", type=int, default=20)
-    ex = sub.add_parser("explore")
-    ex.add_argument("--novelty", default="Obstacle+Mist")
-    ex.add_argument("--episodes", type=int, default=20)
-    ex.add_argument("--noise", nargs="+", choices=NOISES, default=list(NOISES[:3]))
-    ex.add_argument("--sigma", type=float, default=0.22, help="σ before tanh (the control's initial)")
-    ex.add_argument("--at", nargs="*", default=[], metavar="NAME=VALUE", help="the centre over the defaults")
     args = p.parse_args(argv)
     if args.what == "run":
         if not (args.run_dir / "config.yaml").exists():
@@ -433,17 +302,10 @@ def main(argv: list[str] | None = None) -> int:
             )
             return 2
         _run(args.run_dir, args.episodes, not args.no_executor)
-    elif args.what == "explore":
-        try:
-            at = {k: float(v) for k, v in (a.split("=", 1) for a in args.at)}
-        except ValueError:
-            print(f"error: --at takes NAME=NUMBER pairs, got {' '.join(args.at)}", file=sys.stderr)
-            return 2
-        _explore(args.novelty, args.episodes, args.noise, args.sigma, at)
     elif args.what == "setpoints":
         _setpoints(args.novelty, args.episodes)
     elif args.what == "offsets":
-        _offsets(args.novelty, args.episodes, args.noise)
+        _offsets(args.novelty, args.episodes)
     else:
         _oracle_parts(args.novelty, args.episodes)
     return 0

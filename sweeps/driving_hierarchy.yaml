@@ -19,7 +19,8 @@ eval_episodes: 20
 threshold: 0.9
 agent_params:
   locality: label  # the paper's rule, the default when these ran (now parts)
-  control_operators: failed
   control_initiation: failure
-  control_give_up: false
-  control_correction: action
+  control:
+    operators: failed
+    end_on_give_up: false
+    correction: action

@@ -160,38 +160,24 @@ def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
             "escalate_after must be >= 1 skill steps, got 0",
         ),
         (["--agent", "hierarchy", "--set", "escalate_on=there"], "unknown escalate_on 'there'"),
-        (
-            ["--agent", "hierarchy", "--set", "control_rollback=2"],
-            "control_rollback must be a fall in success rate in [0, 1]",
-        ),
         (  # a skill first: the family needs skill options, whatever the control
             ["--agent", "hierarchy", "--set", "locality=escalate"],
             "family PickPlaceCan has no skill options",
         ),
         (["--agent", "sac", "--set", "start=nowhere"], "unknown start 'nowhere'"),
         (["--agent", "sac", "--set", "device=gpu"], "unknown device 'gpu'"),
-        (["--agent", "hierarchy", "--set", "control_operators=all"], "unknown control_operators 'all'"),
-        (["--agent", "hierarchy", "--set", "control_mix=worst"], "unknown control_mix 'worst'"),
-        (["--agent", "hierarchy", "--set", "control_noise=red"], "unknown control_noise 'red'"),
-        (
-            ["--agent", "hierarchy", "--set", "locality=global", "control_noise=held_control_only"],
-            "control_noise=held_control_only takes the parameter control",  # PickPlace's: action
-        ),
-        (["--agent", "sac", "--set", "noise=held", "noise_hold=0"], "noise_hold must be a whole number"),
-        (["--agent", "hierarchy", "--set", "control_smoothing=1.5"], "control_smoothing in [0, 1)"),
-        (["--agent", "hierarchy", "--set", "control_stack=0"], "control_stack must be >= 1, got 0"),
-        (["--agent", "residual", "--set", "obs_stack=0"], "obs_stack must be >= 1, got 0"),
-        (["--agent", "residual", "--set", "mix=worst"], "unknown mix 'worst'"),
+        (["--agent", "hierarchy", "--set", "control.operators=all"], "unknown operators 'all'"),
+        (["--agent", "hierarchy", "--set", "control_learner=ppo"], "unknown control_learner 'ppo'"),
         (["--agent", "residual", "--set", "correction=gains"], "unknown correction 'gains'"),
         (
             ["--agent", "residual", "--set", "correction=parameters"],
             "family PickPlaceCan has none (its parametrised executors: move); use correction=action",
         ),
-        (["--agent", "hierarchy", "--set", "control_correction=gains"], "unknown control_correction 'gains'"),
-        (["--agent", "hierarchy", "--set", "control_gamma=1.5"], "control_gamma must be in (0, 1], got 1.5"),
+        (["--agent", "hierarchy", "--set", "control.correction=gains"], "unknown correction 'gains'"),
+        (["--agent", "hierarchy", "--set", "control.gamma=1.5"], "gamma must be in (0, 1], got 1.5"),
         (["--agent", "sac", "--set", "gamma=0"], "gamma must be in (0, 1], got 0"),
         (
-            ["--agent", "hierarchy", "--set", "locality=global", "control_correction=parameters"],
+            ["--agent", "hierarchy", "--set", "locality=global", "control.correction=parameters"],
             "needs parametrised executors whose policies have retune(params)",
         ),
         pytest.param(
@@ -229,7 +215,7 @@ def test_a_parameter_the_driving_control_cannot_set_is_refused_before_anything_i
             "--agent",
             "hierarchy",
             "--set",
-            "control_tune=[steer]",
+            "control.tune=[steer]",
         ]
         + ["--out", str(out)],
         "tune: family Driving has no numeric parameter 'steer'; accepted: approach_m",

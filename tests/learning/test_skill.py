@@ -16,7 +16,8 @@ import pytest
 from surmount.envs import family
 from surmount.errors import UnknownNameError, ValidationError
 from surmount.executors import Executor, ExecutorStatus, Option
-from surmount.learning.agents.skill import HierarchyAgent, HierarchyConfig, SkillAgent, SkillConfig
+from surmount.learning.agents.hierarchy import HierarchyAgent, HierarchyConfig
+from surmount.learning.agents.skill import SkillAgent, SkillConfig
 from tests.families import pointrooms
 from tests.families.pointrooms import adapt_context, register
 
@@ -187,7 +188,7 @@ def test_the_hierarchy_dispatches_on_the_given_class(tmp_path, novelty, locality
     ctx = _context(tmp_path, novelty=novelty)
     agent = HierarchyAgent(HierarchyConfig(**SMALL, locality="label"), ctx)
     assert (agent.locality, agent.inner.name) == (locality, learner)
-    forced = HierarchyAgent(HierarchyConfig(**SMALL, locality="global", control="sac"), ctx)
+    forced = HierarchyAgent(HierarchyConfig(**SMALL, locality="global", control_learner="sac"), ctx)
     assert (forced.locality, forced.inner.name) == ("global", "sac")
 
 

@@ -6,8 +6,9 @@ A saved executor is a folder with ``executor.json``; its ``type`` says who reads
 - ``sequence``: a skill over options, each option's executor saved in ``options/<i>/``;
 - ``parametrised``: a family's scripted executor with searched parameters (the family's
   ``parametrised`` entry rebuilds it from the saved parameter values);
-- an adaptation agent's executor (the JSON names its ``agent``): the agent's own format (a policy
-  in SB3's format plus the sidecar), read by the loader that ``surmount.learning`` registers.
+- an adaptation agent's executor (the JSON names its ``agent``): a policy in the learning
+  library's own format plus the sidecar (:func:`save_policy_executor`), read by the loader that
+  ``surmount.learning`` registers.
 
 ``surmount run --executor DIR`` loads any of them.
 """
@@ -15,16 +16,15 @@ A saved executor is a folder with ``executor.json``; its ``type`` says who reads
 from __future__ import annotations
 
 import json
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
-from surmount.agent.transitions import state_from_literals
 from surmount.errors import ValidationError
 from surmount.executors.base import Executor
 from surmount.executors.skills import SequencePolicy
 from surmount.io import atomic_write_json
-from surmount.symbolic.structs import Conjunction, Task
+from surmount.symbolic.structs import Conjunction, State, Task
 
 Loader = Callable[[Path, dict, Task, Any], Executor]
 LOADERS: dict[str, Loader] = {}
@@ -82,6 +82,11 @@ def _common(executor: Executor) -> dict[str, Any]:
     }
 
 
+def state_from_literals(literals: Iterable[str], task: Task) -> State:
+    """``["(at can pick)", ...]`` -> a :class:`State` of ``task``."""
+    return State(frozenset(task.atom(*lit.strip("()").split()) for lit in literals))
+
+
 def initiation_from_literals(literals: list[str] | None, task: Task) -> Conjunction | None:
     """An executor's saved initiation condition (literals, ``(not ...)`` for negative ones)."""
     if literals is None:
@@ -89,6 +94,25 @@ def initiation_from_literals(literals: list[str] | None, task: Task) -> Conjunct
     pos = [lit for lit in literals if not lit.startswith("(not ")]
     neg = [lit[5:-1] for lit in literals if lit.startswith("(not ")]
     return Conjunction(state_from_literals(pos, task).atoms, state_from_literals(neg, task).atoms)
+
+
+def save_policy_executor(path: Path, policy: Any, sidecar: dict[str, Any]) -> None:
+    """A learned executor's folder: its network in the learning library's own format
+    (``policy.pth``, written by ``policy.save``: SB3's) and the JSON sidecar of what it was
+    trained for (STYLE habit 7)."""
+    path = Path(path)
+    path.mkdir(parents=True, exist_ok=True)
+    policy.save(str(path / "policy.pth"))
+    atomic_write_json(path / "executor.json", sidecar)
+
+
+def load_policy_executor(
+    path: Path, policy_class: Callable[[dict[str, Any]], Any]
+) -> tuple[dict[str, Any], Any]:
+    """What :func:`save_policy_executor` wrote: the sidecar and the network, read on the CPU by
+    the class that ``policy_class(sidecar)`` names (its ``load``)."""
+    meta = json.loads((Path(path) / "executor.json").read_text())
+    return meta, policy_class(meta).load(str(Path(path) / "policy.pth"), device="cpu")
 
 
 def _save_scripted(executor: Executor, path: Path) -> None:

@@ -6,13 +6,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from surmount.config import to_dict
 from surmount.envs import family
 from surmount.envs.driving.novelties import make_driving_novelties
 from surmount.errors import ValidationError
 from surmount.executors.base import ExecutorLibrary
 from surmount.experiments.harness import _LentWorld
 from surmount.learning.agents import AdaptContext
-from surmount.learning.agents.residual import ResidualAgent, ResidualConfig
+from surmount.learning.agents.residual import ResidualAgent, ResidualConfig, resolve_correction
 from surmount.planning import make_planner
 
 SMALL = {"net_arch": (32, 32), "buffer_size": 2000, "batch_size": 32}
@@ -64,53 +65,6 @@ def test_one_control_for_every_operator(clean_world, tmp_path):
     np.testing.assert_allclose(x.policy.act(clean_world), again.policy.act(clean_world), atol=1e-6)
 
 
-def test_a_places_mix_starts_episodes_at_the_impasses_ground_operator(clean_world, tmp_path):
-    """``mix="places"``: the impasse's own ground operator is the first failed place, so
-    episodes start there (the failed turn of a drawn task, not the first turn of any plan);
-    the places travel with the agent's checkpoint."""
-    agent = _agent(clean_world, tmp_path, operators="family", mix="places", end_on_give_up=True)
-    mix, failed = agent._mix(), agent.context.operator
-    mix.place_share = 1.0
-    assert list(mix.places) == [str(failed)]
-    at = []
-    # Seeds 8-11: their drawn training tasks reach the failed turn within the prefix's limits.
-    # Since issue 32 training tasks are drawn from other seeds, and under seeds 0-3 (or 4-7) a
-    # prefix ends at the goal three times, so the mix gives the place up (by design, with a
-    # warning) and the assertion below cannot hold.
-    for seed in range(8, 12):  # (a reset also records the unfinished episode before it as failed)
-        agent.wrappers[-1].reset(seed=seed)
-        assert mix.place == str(agent.core._op)
-        at.append(agent.core._op == failed)
-    assert at[0] or at[1]
-    agent.learn(60)
-    agent.save(tmp_path / "ckpt")
-    state = mix.state_dict()
-    assert str(failed) in state["places"]
-    agent.load(tmp_path / "ckpt")
-    assert agent._mix().state_dict() == state
-
-
-@pytest.mark.parametrize("noise", ["pink", "held"])
-def test_colored_noise_on_the_control_only_parameters_alone(clean_world, tmp_path, noise):
-    """``noise_on="control_only"``: pass_offset explores with pink (or held) noise, the speeds
-    and gains with white; the run learns and its checkpoint has the noise's generator."""
-    agent = _agent(
-        clean_world,
-        tmp_path,
-        operators="family",
-        correction="parameters",
-        noise=noise,
-        noise_on="control_only",
-    )
-    names = agent.parameter_map().names
-    assert agent.colored_components().tolist() == [n == "pass_offset" for n in names]
-    agent.learn(40)
-    agent.save(tmp_path / "ckpt")
-    assert (tmp_path / "ckpt" / "noise.json").exists()
-    with pytest.raises(ValidationError, match="noise_on=control_only takes noise=pink or held"):
-        ResidualConfig(noise_on="control_only", correction="parameters")
-
-
 def test_an_episode_ends_as_a_failure_when_the_base_gives_up(clean_world, tmp_path):
     for n in make_driving_novelties("Ice", seed=0):
         n.apply(clean_world)
@@ -130,7 +84,7 @@ def test_an_episode_ends_as_a_failure_when_the_base_gives_up(clean_world, tmp_pa
 def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_version(clean_world, tmp_path):
     from dataclasses import replace
 
-    from surmount.learning.agents.skill import HierarchyAgent, HierarchyConfig
+    from surmount.learning.agents.hierarchy import ControlConfig, HierarchyAgent, HierarchyConfig
 
     fam = family("Driving")
     clean_world.reset(0)
@@ -152,57 +106,33 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
     assert now.config.operators == "family" and now.config.end_on_give_up
     assert now.config.correction == "parameters"  # auto: Driving's controller can be retuned
     first = HierarchyConfig(
-        control_operators="failed",
+        control=ControlConfig(operators="failed", end_on_give_up=False, correction="action"),
         control_initiation="failure",
-        control_give_up=False,
-        control_correction="action",
     )
     old = HierarchyAgent(first, ctx).inner
-    assert old.context.initiation == ctx.initiation and old.config == replace(ResidualConfig())
-    switches = HierarchyConfig(
-        control_mix="failures",
-        control_progress=100.0,
-        control_smoothing=0.7,
-        control_observe_base=False,
-        control_log_std=-2.3,
-        control_stack=3,
-        control_correction="parameters",
-        control_gamma=0.999,
-        control_tune=("turn_mps", "pass_offset"),
-        control_noise="held",
-    )  # each maps to its residual setting
-    assert HierarchyAgent(switches, ctx).inner.config == replace(
-        ResidualConfig(),
-        operators="family",
-        end_on_give_up=True,
-        mix="failures",
-        progress_reward=100.0,
-        obs_smoothing=0.7,
-        observe_base=False,
-        initial_log_std=-2.3,
-        obs_stack=3,
-        correction="parameters",
-        gamma=0.999,
-        tune=("turn_mps", "pass_offset"),
-        noise="held",
-    )
-    for control_noise, noise, noise_on in (
-        ("pink", "pink", "all"),
-        ("pink_control_only", "pink", "control_only"),
-        ("held_control_only", "held", "control_only"),
-        ("bandit", "bandit", "all"),
-        ("bandit_impasse", "bandit", "all"),
-    ):
-        c = HierarchyAgent(HierarchyConfig(control_noise=control_noise), ctx).inner.config
-        assert (c.noise, c.noise_on) == (noise, noise_on)
-        assert c.bandit_counts == ("impasse" if control_noise == "bandit_impasse" else "all")
+    assert old.context.initiation == ctx.initiation
+    assert to_dict(old.config) == to_dict(ResidualConfig())  # the residual agent's defaults
+    tuned = ControlConfig(initial_log_std=-2.3, gamma=0.999, tune=("turn_mps", "pass_offset"))
+    assert HierarchyAgent(HierarchyConfig(control=tuned), ctx).inner.config == replace(
+        tuned, correction="parameters"
+    )  # the control's own config, auto resolved
     assert HierarchyAgent(HierarchyConfig(), replace(ctx, novelty_label="Obstacle")).locality == "local"
-    from surmount.learning.agents.skill import _correction
     from tests.families.pointrooms import register
 
     register()
-    assert _correction("auto", family("PointRooms")) == "action"  # its executor has no retune
-    assert _correction("action", fam) == "action"
+    assert resolve_correction("auto", family("PointRooms")) == "action"  # its executor has no retune
+    assert resolve_correction("action", fam) == "action"
+
+
+def test_a_setting_of_the_control_keeps_the_hierarchys_other_defaults():
+    """``--set control.gamma=0.999`` (``{control: {gamma: 0.999}}``): one field of the nested
+    control config; the others keep the hierarchy's defaults, not the residual agent's."""
+    from surmount.config import from_dict
+    from surmount.learning.agents.hierarchy import ControlConfig, HierarchyConfig
+
+    c = from_dict(HierarchyConfig, {"control": {"gamma": 0.999, "tune": ["turn_mps"]}})
+    assert c.control == ControlConfig(gamma=0.999, tune=("turn_mps",))
+    assert c.control.operators == "family" and c.control.end_on_give_up and c.control.correction == "auto"
 
 
 def test_the_parameter_map_tunes_the_numeric_parameters_active_at_the_base():

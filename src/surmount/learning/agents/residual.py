@@ -14,17 +14,16 @@ parametrised executor of the operator at the best searched parameters, or its no
 - ``prior_steps > 0`` (RLPD, :mod:`surmount.learning.prior_buffer`): the first ``prior_steps``
   environment steps are the base executor alone (a zero correction, stored as such), and every
   batch then draws ``prior_ratio`` of its transitions from them. They count in T_adapt like every
-  other step. 0 (the default) is the first version: one buffer, sampled uniformly.
-- ``shaping = "plan"``: the reward is shaped by the plan reward machine of PRM&ICM (the agent
-  learns operators from its abstract transitions and rewards progress along the plan it imagines
-  in them, :func:`~surmount.learning.agents.prm_icm.attach_plan_machine`); ``none``: β alone.
+  other step. 0 (the default) is the first version: one buffer, sampled uniformly. No gain on
+  PointRooms' Mirror, whose base is wrong; kept for issue 33 to measure on a base that is nearly
+  right (``docs/notes/2026-12-24-deleted-switches.md``).
 - The policy acts on the components the operator does not hold (``free_actions = True``): an
   output the environment overwrites stops SAC learning on this code base's measurements.
 - ``residual_scale = 2`` lets the correction reach every action from every base action: the base is
   a prior, not a constraint (a mirrored motor needs the opposite of the base's action).
 - ``operators = "family"``: one residual for every operator that has a parametrised executor,
   not only the failed one (a global novelty changes the dynamics under each: Driving's ice
-  breaks every turn). Each training episode draws one of them
+  breaks every turn). Each training episode draws one of them uniformly
   (:class:`~surmount.envs.operator_mdp.OperatorMix`); the observation gets a one-hot of the
   operator; the executor serves all of them (:attr:`Executor.also`).
 - ``end_on_give_up``: an episode ends as a failure when the base executor gives up (a crash, the
@@ -48,6 +47,8 @@ parametrised executor of the operator at the best searched parameters, or its no
   steady throttle correction gets 10 at best and none with that noise
   (``benchmarks/diag_driving_outcomes.py setpoints``). ``action`` (the default) is the first
   version. The policy then reads no base action (there is none before it has chosen).
+  ``auto``: ``parameters`` where the family's parametrised executors can be retuned every step
+  (Driving's controller), ``action`` elsewhere (the hierarchy's global control).
 
 ``residual`` is also an agent of its own (base: the nominal motion); the ``unified`` agent runs it
 as its stage 3 on the best executor its search found.
@@ -57,22 +58,32 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
+import torch
+from stable_baselines3.sac.policies import SACPolicy
 
-from surmount.envs.operator_mdp import ActionMap, ObservationBuilder, ObservationSpec
-from surmount.errors import ValidationError
-from surmount.learning.agents.base import register_agent
+from surmount.config import from_dict
+from surmount.envs.operator_mdp import ActionMap, ObservationBuilder, ObservationSpec, OperatorMix
+from surmount.errors import UnknownNameError, ValidationError
+from surmount.executors import Executor
+from surmount.executors.store import (
+    initiation_from_literals,
+    load_policy_executor,
+    register_executor_type,
+    save_policy_executor,
+)
+from surmount.io import atomic_write_json
+from surmount.learning.agents.base import AdaptContext, register_agent
 from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent
+from surmount.learning.prior_buffer import PriorReplayBuffer
 
-SHAPINGS = ("none", "plan")
-CORRECTIONS = ("action", "parameters")
+CORRECTIONS = ("action", "parameters", "auto")
 OPERATOR_SCOPES = ("failed", "family")
-NOISE_ON = ("all", "control_only")
 
 
 @dataclass(frozen=True)
@@ -95,40 +106,15 @@ class ResidualConfig(SACConfig):
     """RLPD: the first steps act with the base executor alone; they are the prior data."""
     prior_ratio: float = 0.5
     """RLPD: the share of every batch drawn from the prior data (with ``prior_steps > 0``)."""
-    shaping: str = "none"
-    """``none``: the sparse β reward; ``plan``: shaped by the plan reward machine (PRM&ICM)."""
     operators: str = "failed"
     """``failed``: a residual for the failed operator; ``family``: one for every operator of
     the family with a parametrised executor (see the module docstring)."""
     end_on_give_up: bool = False
     """End an episode as a failure when the base executor gives up (see the module docstring)."""
-    progress_reward: float = 0.0
-    """Reward per unit of the base executor's progress along its own reference, added to every
-    step (0: none, the first version; see :class:`ResidualAction`)."""
-    obs_smoothing: float = 0.0
-    """α of an exponential moving average over what the policy reads (the MDP's observation and
-    the base action), ``f = α f + (1 − α) x``, restarted every episode, in training and in the
-    executor alike: the robot's own filter of a noisy sensor (TireRain's pose noise). 0: none."""
-    observe_base: bool = True
-    """The policy reads the base executor's action (the first version); False: not (it is
-    computed from the perceived pose, and carries its noise)."""
-    obs_stack: int = 1
-    """The policy reads its last ``obs_stack`` readings (after the smoothing), newest first; an
-    episode starts with its first reading repeated. A stack lets the network average a noisy
-    sensor without the moving average's lag. 1: the current reading alone (the first version)."""
-    mix: str = "uniform"
-    """With ``operators=family``: how each episode's operator is drawn, ``uniform``,
-    ``failures`` (weighted by its recent failure rate) or ``places`` (half the episodes start at
-    a ground operator where the agent's own episodes, or the impasse, failed;
-    :class:`~surmount.envs.operator_mdp.OperatorMix`)."""
     correction: str = "action"
     """``action``: the policy corrects the base's action (the first version); ``parameters``: it
-    sets the base executor's parameters every step (see the module docstring)."""
-    noise_on: str = "all"
-    """With ``noise = "pink"``, ``"held"`` or ``"bandit"``: ``all`` (every output explores with that noise) or
-    ``control_only`` (with ``correction = "parameters"``: the executor's control-only
-    parameters, Driving's ``pass_offset``, explore with it, and the others with SAC's white
-    noise)."""
+    sets the base executor's parameters every step; ``auto``: ``parameters`` where the family
+    retunes (see the module docstring)."""
     tune: tuple[str, ...] = ()
     """With ``correction = "parameters"``: the names of the parameters the policy sets; empty:
     every numeric one active at the base, its control-only ones included (Driving's
@@ -139,37 +125,14 @@ class ResidualConfig(SACConfig):
         super().__post_init__()
         if self.residual_scale <= 0:
             raise ValidationError(f"residual_scale must be > 0, got {self.residual_scale}")
-        if self.progress_reward < 0:
-            raise ValidationError(f"progress_reward must be >= 0, got {self.progress_reward}")
-        if not 0.0 <= self.obs_smoothing < 1.0:
-            raise ValidationError(f"obs_smoothing must be in [0, 1), got {self.obs_smoothing}")
-        if self.obs_stack < 1:
-            raise ValidationError(f"obs_stack must be >= 1, got {self.obs_stack}")
         if self.prior_steps < 0 or not 0.0 <= self.prior_ratio <= 1.0:
             raise ValidationError(
                 f"prior_steps must be >= 0 and prior_ratio in [0, 1], got {self.prior_steps} and {self.prior_ratio}"
             )
-        from surmount.errors import UnknownNameError
-
-        if self.shaping not in SHAPINGS:
-            raise UnknownNameError("shaping", self.shaping, SHAPINGS)
         if self.operators not in OPERATOR_SCOPES:
             raise UnknownNameError("operators", self.operators, OPERATOR_SCOPES)
-        from surmount.envs.operator_mdp import MIX_DRAWS
-
-        if self.mix not in MIX_DRAWS:
-            raise UnknownNameError("mix", self.mix, MIX_DRAWS)
         if self.correction not in CORRECTIONS:
             raise UnknownNameError("correction", self.correction, CORRECTIONS)
-        if self.noise_on not in NOISE_ON:
-            raise UnknownNameError("noise_on", self.noise_on, NOISE_ON)
-        if self.noise_on != "all" and (self.noise == "white" or self.correction != "parameters"):
-            raise ValidationError(
-                f"noise_on={self.noise_on} takes noise=pink or held and correction=parameters, got "
-                f"noise={self.noise} and correction={self.correction}"
-            )
-        if self.operators == "family" and self.shaping != "none":
-            raise ValidationError("operators=family takes shaping=none (a plan machine is of one operator)")
         if self.prior_steps >= self.buffer_size:
             raise ValidationError(
                 f"prior_steps ({self.prior_steps}) must be below buffer_size ({self.buffer_size})"
@@ -219,17 +182,6 @@ class ParameterMap:
         return dict(zip(self.names, map(float, x), strict=True))
 
 
-def saved_config(data: dict[str, Any]) -> ResidualConfig:
-    """The :class:`ResidualConfig` of a saved executor's ``meta.json``; an executor saved while
-    ``noise_on`` was named ``pink_on`` reads back too."""
-    from surmount.config import from_dict
-
-    data = dict(data)
-    if "pink_on" in data:
-        data["noise_on"] = data.pop("pink_on")
-    return from_dict(ResidualConfig, data)
-
-
 def parameter_map(
     family: Any,
     operators: tuple[str, ...],
@@ -269,6 +221,14 @@ def retunable(family: Any) -> bool:
     return bool(ops) and all(
         hasattr(family.parametrised[o].make(f"{o}/check", {}).policy, "retune") for o in ops
     )
+
+
+def resolve_correction(setting: str, family: Any) -> str:
+    """The ``correction`` a residual on ``family`` makes of ``setting`` (``auto``: ``parameters``
+    where the family retunes, :func:`retunable`, else ``action``)."""
+    if setting != "auto":
+        return setting
+    return "parameters" if retunable(family) else "action"
 
 
 def require_retune(family: Any) -> None:
@@ -331,51 +291,6 @@ def one_hot(names: tuple[str, ...], name: str) -> np.ndarray:
     return v
 
 
-class Smoother:
-    """An exponential moving average ``f = α f + (1 − α) x`` that starts at the episode's first
-    reading (α = 0: the reading itself)."""
-
-    def __init__(self, alpha: float = 0.0):
-        self.alpha = alpha
-        self.value: np.ndarray | None = None
-
-    def reset(self) -> None:
-        self.value = None
-
-    def __call__(self, x: np.ndarray) -> np.ndarray:
-        if self.alpha == 0.0:
-            return x
-        x = np.asarray(x, dtype=np.float64)
-        self.value = x if self.value is None else self.alpha * self.value + (1.0 - self.alpha) * x
-        return self.value
-
-
-class Reader:
-    """What the policy reads of its readings: their moving average (:class:`Smoother`, α) and the
-    last ``stack`` of those, newest first, concatenated; an episode starts with its first reading
-    repeated."""
-
-    def __init__(self, alpha: float = 0.0, stack: int = 1):
-        self.smooth = Smoother(alpha)
-        self.stack = stack
-        self.recent: list[np.ndarray] = []
-
-    @property
-    def alpha(self) -> float:
-        return self.smooth.alpha
-
-    def reset(self) -> None:
-        self.smooth.reset()
-        self.recent = []
-
-    def __call__(self, x: np.ndarray) -> np.ndarray:
-        x = self.smooth(x)
-        if self.stack == 1:
-            return x
-        self.recent = [x, *(self.recent or [x] * (self.stack - 1))][: self.stack]
-        return np.concatenate(self.recent)
-
-
 def combine(base: np.ndarray, residual: np.ndarray, scale: float) -> np.ndarray:
     return np.clip(base + scale * np.asarray(residual, dtype=np.float64), -1.0, 1.0)
 
@@ -388,11 +303,6 @@ class ResidualAction(gym.Wrapper):
     ``give_up_step`` (not None): the episode ends as a failure when the base gives up, with the
     step reward of each remaining step of the episode added.
 
-    ``progress_reward`` (> 0): each step also earns that much per unit of progress the base
-    executor reports along its own reference (its policy's ``progress(world)`` in [0, 1]: the
-    Driving controller's arc length along the operator's path), a dense term where the task
-    reward is sparse. A base without ``progress`` adds nothing.
-
     ``tune`` (a :class:`ParameterMap`, ``correction = "parameters"``): the learner's action sets the
     base's parameters instead, and the world takes the base's action under them; the policy reads
     no base action. A base that gives up before its action ends the episode in that step, and the
@@ -404,17 +314,10 @@ class ResidualAction(gym.Wrapper):
         make_base: BaseFactory,
         scale: float,
         give_up_step: float | None = None,
-        progress_reward: float = 0.0,
-        smoothing: float = 0.0,
-        observe_base: bool = True,
-        stack: int = 1,
         tune: ParameterMap | None = None,
     ):
         super().__init__(env)
-        self.progress_reward = progress_reward
-        self.smooth = Reader(smoothing, stack)
         self.tune = tune
-        self.observe_base = observe_base and tune is None
         self.core = env.unwrapped
         self.names: tuple[str, ...] = getattr(self.core, "operator_names", ())
         world = self.core.world
@@ -428,33 +331,26 @@ class ResidualAction(gym.Wrapper):
         if not isinstance(obs, gym.spaces.Box):
             raise ValidationError("a residual policy takes flat (Box) observations, not goal dictionaries")
         k = len(self.names) if len(self.names) > 1 else 0  # the one-hot's length
-        n = n if self.observe_base else 0
+        n = n if tune is None else 0  # the base action, read by an action correction
         self.observation_space = gym.spaces.Box(
-            np.tile(np.concatenate([obs.low, np.zeros(k), -np.ones(n)]), stack).astype(np.float32),
-            np.tile(np.concatenate([obs.high, np.ones(k), np.ones(n)]), stack).astype(np.float32),
+            np.concatenate([obs.low, np.zeros(k), -np.ones(n)]).astype(np.float32),
+            np.concatenate([obs.high, np.ones(k), np.ones(n)]).astype(np.float32),
             dtype=np.float32,
         )
         self.scale = scale
 
     def _obs(self, obs) -> np.ndarray:
-        seen = self._b if self.observe_base else ()
-        return self.smooth(np.concatenate([obs, self._hot, seen])).astype(np.float32)
+        return np.concatenate([obs, self._hot, self._b]).astype(np.float32)
 
     def reset(self, **kwargs):
         obs, info = self.env.reset(**kwargs)
-        self.smooth.reset()
         op = self.core._op
         self._hot = one_hot(self.names, op.name)
         self.base.reset(self.core.world, op)
         self._b = self.base(self.core.world) if self.tune is None else np.zeros(0)
         self._t = 0
-        self._progress = self._base_progress()
         self._last = self._obs(obs)
         return self._last, info
-
-    def _base_progress(self) -> float:
-        progress = getattr(self.base.policy, "progress", None)
-        return float(progress(self.core.world)) if progress is not None and self.progress_reward else 0.0
 
     def step(self, action):
         if self.tune is not None:
@@ -469,10 +365,6 @@ class ResidualAction(gym.Wrapper):
         self._t += 1
         if self.tune is None:
             self._b = self.base(self.core.world)
-        if self.progress_reward:
-            now = self._base_progress() if not self.base.done else self._progress
-            reward += self.progress_reward * (now - self._progress)
-            self._progress = now
         if self.give_up_step is not None and self.base.done and not terminated:
             # the base gave up: a failure, which costs the rest of the episode's step rewards
             reward += self.give_up_step * max(0, self.core.max_episode_steps - self._t)
@@ -497,20 +389,14 @@ class ResidualPolicy:
         scale: float,
         operators: tuple[str, ...] = (),
         give_up: bool = False,
-        smoothing: float = 0.0,
-        observe_base: bool = True,
-        stack: int = 1,
         tune: ParameterMap | None = None,
     ):
         self.model, self.observe, self.actions, self.scale = model, observe, actions, scale
         self.make_base, self.operators, self.give_up = make_base, operators, give_up
-        self.smooth = Reader(smoothing, stack)
         self.tune = tune
-        self.observe_base = observe_base and tune is None
 
     def reset(self, world, operator) -> None:
         self._operator = operator
-        self.smooth.reset()
         self._hot = one_hot(self.operators, operator.name)
         self.base = BaseAction(
             self.make_base, self.actions, world.action_dim, cap=self.give_up, tune=self.tune
@@ -519,16 +405,14 @@ class ResidualPolicy:
 
     def act(self, world):
         if self.tune is not None:
-            obs = self.smooth(np.concatenate([self.observe(world, self._operator, None), self._hot]))
+            obs = np.concatenate([self.observe(world, self._operator, None), self._hot])
             r, _ = self.model.predict(obs.astype(np.float32), deterministic=True)
             b = self.base(world, r)
             return None if self.give_up and self.base.done else self.actions.to_world(b)
         b = self.base(world)
         if self.give_up and self.base.done:
             return None
-        seen = b if self.observe_base else ()
-        obs = self.smooth(np.concatenate([self.observe(world, self._operator, None), self._hot, seen]))
-        obs = obs.astype(np.float32)
+        obs = np.concatenate([self.observe(world, self._operator, None), self._hot, b]).astype(np.float32)
         r, _ = self.model.predict(obs, deterministic=True)
         return self.actions.to_world(combine(b, r, self.scale))
 
@@ -544,20 +428,8 @@ def _residual_wrap(env, agent: SB3Agent):
         agent.make_base,
         c.residual_scale,
         give_up_step=step,
-        progress_reward=c.progress_reward,
-        smoothing=c.obs_smoothing,
-        observe_base=c.observe_base,
-        stack=c.obs_stack,
         tune=agent.parameter_map(),
     )
-
-
-def _shaping(env, agent: SB3Agent):
-    if agent.config.shaping == "plan":  # type: ignore[attr-defined]
-        from surmount.learning.agents.prm_icm import attach_plan_machine
-
-        return attach_plan_machine(env, agent)
-    return env
 
 
 @register_agent("residual", "SAC residual on the operator's parametrised executor (stage 3 of unified)")
@@ -568,10 +440,12 @@ class ResidualAgent(SB3Agent):
     name = "residual"
     Config = ResidualConfig
     config: ResidualConfig
-    recipe = Recipe(success="beta", wrappers=(_residual_wrap, _shaping))
+    recipe = Recipe(success="beta", wrappers=(_residual_wrap,))
     base_params: dict[str, Any] = {}
-    imagination: Any = None
-    machine: Any = None
+
+    def __init__(self, config: ResidualConfig, context: AdaptContext):
+        correction = resolve_correction(config.correction, context.family)
+        super().__init__(replace(config, correction=correction), context)
 
     def _spec(self):
         ctx = self.context
@@ -582,17 +456,6 @@ class ResidualAgent(SB3Agent):
                 f"family {ctx.family.name} has them for: {', '.join(sorted(ctx.family.parametrised)) or 'none'}"
             )
         return spec
-
-    def colored_components(self) -> np.ndarray:
-        """``noise_on = "control_only"``: the tuned parameters that are control-only (see
-        :attr:`ResidualConfig.noise_on`)."""
-        tune = self.parameter_map()
-        if self.config.noise_on == "all" or tune is None:
-            return super().colored_components()
-        only = {
-            p.name for p in self.context.family.parametrised[self.context.operator.name].control_parameters
-        }
-        return np.array([n in only for n in tune.names], dtype=bool)
 
     def parameter_map(self) -> ParameterMap | None:
         """What the policy's action sets with ``correction = "parameters"`` (else None)."""
@@ -611,6 +474,7 @@ class ResidualAgent(SB3Agent):
         super().check(config, family, novelty)
         if config.correction == "parameters":
             require_retune(family)
+        if resolve_correction(config.correction, family) == "parameters":
             check_tune(family, tuple(config.tune))
 
     def make_base(self, operator: str | None = None):
@@ -632,23 +496,15 @@ class ResidualAgent(SB3Agent):
         on one world."""
         if self.config.operators == "failed":
             return super().base_env()
-        from surmount.envs.operator_mdp import OperatorMix
-
         world = self.context.make_world()
         failed = self.context.operator.name
-        mix = OperatorMix(
-            [self.operator_env(name, world, where=name == failed) for name in self.operator_names],
-            draw=self.config.mix,
+        return OperatorMix(
+            [self.operator_env(name, world, where=name == failed) for name in self.operator_names]
         )
-        if self.config.mix == "places":  # the impasse is the first failure the agent saw
-            mix.add_failure(self.context.operator)
-        return mix
 
     def model_kwargs(self) -> dict[str, Any]:
         kw = super().model_kwargs()
         if self.config.prior_steps > 0:
-            from surmount.learning.prior_buffer import PriorReplayBuffer
-
             kw["replay_buffer_class"] = PriorReplayBuffer
             kw["replay_buffer_kwargs"] = {
                 "prior_steps": self.config.prior_steps,
@@ -657,8 +513,6 @@ class ResidualAgent(SB3Agent):
         return kw
 
     def setup(self) -> None:
-        import torch
-
         self._spec()
         super().setup()
         actor = self.model.policy.actor
@@ -670,12 +524,7 @@ class ResidualAgent(SB3Agent):
         self._base_first()
 
     def save(self, path: Path) -> None:
-        from surmount.io import atomic_write_json
-
         super().save(path)  # (without the prior phase's sampler: it holds the env)
-        if self.machine is not None:
-            self.imagination.save(path / "imagination.json")
-            atomic_write_json(path / "machine.json", self.machine.to_json())
         mix = self._mix()
         if mix is not None:
             atomic_write_json(path / "operator_mix.json", mix.state_dict())
@@ -686,14 +535,9 @@ class ResidualAgent(SB3Agent):
         mix = self._mix()
         if mix is not None and (path / "operator_mix.json").exists():
             mix.load_state_dict(json.loads((path / "operator_mix.json").read_text()))
-        if self.machine is not None:
-            self.imagination.load(path / "imagination.json")
-            self.machine.load_json(json.loads((path / "machine.json").read_text()), self.context.task)
 
     def _mix(self) -> Any:
         """The operator mix under the wrappers (``operators=family``), else None."""
-        from surmount.envs.operator_mdp import OperatorMix
-
         env = self.env
         while env is not None and not isinstance(env, OperatorMix):
             env = getattr(env, "env", None)
@@ -710,9 +554,9 @@ class ResidualAgent(SB3Agent):
             if model.num_timesteps < n:
                 zero = np.zeros((n_envs, *model.action_space.shape), dtype=np.float32)
                 return zero, zero
-            return None  # the other hooks (exploration noise), then SB3's own
+            return None  # SB3's own
 
-        model.add_action_hook(sample_action, first=True)
+        model.add_action_hook(sample_action)
 
     def executor(self, name: str):
         ctx = self.context
@@ -741,19 +585,9 @@ class ResidualAgent(SB3Agent):
 
     @classmethod
     def load_executor(cls, path: Path, task, family, name: str | None = None):
-        from stable_baselines3.sac.policies import SACPolicy
-
-        from surmount.executors.store import initiation_from_literals
-
-        meta = json.loads((Path(path) / "executor.json").read_text())
+        meta, model = load_policy_executor(path, lambda meta: SACPolicy)
         op = task.ground_operator(*meta["operator"].strip("()").split())
-        c = saved_config(meta["config"])
-        policy_cls: Any = SACPolicy
-        if c.algorithm == "crossq":
-            from sb3_contrib.crossq.policies import CrossQPolicy
-
-            policy_cls = CrossQPolicy
-        model = policy_cls.load(str(Path(path) / "policy.pth"), device="cpu")
+        c = from_dict(ResidualConfig, meta["config"])
         base_params = meta.get("base_params") or {}
         make_base = base_factory(family, op.name, base_params)
         operators = tuple(meta.get("operators") or (op.name,))
@@ -798,8 +632,6 @@ def _executor(
     name, model, family, operator, operators, c, make_base, initiation, novelty_pattern, meta, tune=None
 ):
     """The residual executor of ``operator`` (and of ``operators[1:]`` when it serves several)."""
-    from surmount.executors import Executor
-
     several = tuple(operators) if len(operators) > 1 else ()
     # with end_on_give_up the policy gives up at its base's cap: the executor's is the largest
     max_steps = c.max_episode_steps
@@ -816,9 +648,6 @@ def _executor(
             c.residual_scale,
             operators=several,
             give_up=c.end_on_give_up,
-            smoothing=c.obs_smoothing,
-            observe_base=c.observe_base,
-            stack=c.obs_stack,
             tune=tune,
         ),
         max_steps=max_steps,
@@ -830,25 +659,15 @@ def _executor(
 
 
 def _save_residual(executor, path: Path) -> None:
-    """The store's saver of a residual executor: the policy in SB3's format and its sidecar."""
-    from surmount.io import atomic_write_json
-
-    path.mkdir(parents=True, exist_ok=True)
-    executor.policy.model.policy.save(str(path / "policy.pth"))
+    """The store's saver of a residual executor (the unified agent's stage 3)."""
     sidecar = {
         k: v for k, v in executor.meta.items() if k != "path"
     }  # where it was read from, not what it is
-    atomic_write_json(path / "executor.json", sidecar)
+    save_policy_executor(path, executor.policy.model.policy, sidecar)
 
 
 def _load_residual(path: Path, meta: dict, task, family):
     return ResidualAgent.load_executor(path, task, family)
 
 
-def _register_store() -> None:
-    from surmount.executors.store import register_executor_type
-
-    register_executor_type("residual", _load_residual, _save_residual)
-
-
-_register_store()
+register_executor_type("residual", _load_residual, _save_residual)

@@ -1,8 +1,10 @@
-"""Checkpoint helpers: replay buffers and random-number states as data (``.npz``), not pickles.
+"""Checkpoints of SB3 learners: replay buffers and random-number states as data (``.npz``), not
+pickles, and the model read back so that the run goes on exactly.
 
 A replay buffer is saved as its numpy arrays (only the filled rows) and its counters; it is loaded
 into a freshly built buffer of the same configuration. Object arrays (HER's per-step ``infos``) are
-not saved: Surmount's rewards do not read them.
+not saved: Surmount's rewards do not read them. (SB3's own ``save_replay_buffer`` pickles the
+buffer, which STYLE habit 7 rules out.)
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import torch
 
 _SCALARS = ("pos", "full")
 
@@ -55,13 +58,12 @@ def load_buffer(buffer, path: Path) -> None:
                 target[: value.shape[0]] = value
             else:
                 target[...] = value
+        # SB3 has no public setter of a buffer's counters but its pickle (load_replay_buffer)
         buffer.pos, buffer.full = meta["pos"], bool(meta["full"])
 
 
 def save_rng(path: Path, extra: dict[str, Any]) -> None:
     """Save the python, numpy and torch generators, and those of ``extra`` objects' ``np_random``."""
-    import torch
-
     states: dict[str, Any] = {
         "python": _jsonable(random.getstate()),
         "numpy": _jsonable(np.random.get_state()),
@@ -75,8 +77,7 @@ def save_rng(path: Path, extra: dict[str, Any]) -> None:
 
 
 def load_rng(path: Path, extra: dict[str, Any]) -> None:
-    import torch
-
+    """Restore what :func:`save_rng` wrote (``extra``: the same names, the objects to restore)."""
     with np.load(path, allow_pickle=False) as data:
         states = json.loads(bytes(data["__json__"]).decode())
         torch.set_rng_state(torch.from_numpy(data["torch"].copy()))
@@ -113,3 +114,19 @@ def _savez_atomic(path: Path, arrays: dict[str, np.ndarray]) -> None:
     tmp = path.with_name(f".{path.name}.tmp.npz")
     np.savez(tmp, **arrays)
     os.replace(tmp, path)
+
+
+def load_model(cls: Any, path: Path, env: Any, **kwargs: Any) -> Any:
+    """``cls.load(path, env=env, **kwargs)`` (an SB3 algorithm) for a run that goes on: SB3's load
+    seeds ``env`` again for its next reset, which an uninterrupted run has no pending seed for
+    (the generators' states are restored from :func:`save_rng`'s file instead)."""
+    model = cls.load(path, env=env, **kwargs)
+    vec = model.get_env()
+    # SB3 has no public way to drop the seed its load leaves pending for the VecEnv's next reset
+    vec._seeds = [None] * vec.num_envs
+    return model
+
+
+def new_episode(model: Any) -> None:
+    """The next ``model.learn`` starts with a fresh episode (``set_env``'s ``force_reset``)."""
+    model.set_env(model.get_env(), force_reset=True)
