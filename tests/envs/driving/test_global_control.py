@@ -13,7 +13,8 @@ from surmount.errors import ValidationError
 from surmount.executors.base import ExecutorLibrary
 from surmount.experiments.harness import _LentWorld
 from surmount.learning.agents import AdaptContext
-from surmount.learning.agents.residual import ResidualAgent, ResidualConfig, resolve_correction
+from surmount.learning.agents.corrections import resolve_correction
+from surmount.learning.agents.residual import ResidualAgent, ResidualConfig
 from surmount.planning import make_planner
 
 SMALL = {"net_arch": (32, 32), "buffer_size": 2000, "batch_size": 32}
@@ -137,7 +138,7 @@ def test_a_setting_of_the_control_keeps_the_hierarchys_other_defaults():
 
 def test_the_parameter_map_tunes_the_numeric_parameters_active_at_the_base():
     from surmount.envs.driving.executors import PRE_NOVELTY
-    from surmount.learning.agents.residual import ParameterMap
+    from surmount.learning.agents.corrections import ParameterMap
 
     spec = family("Driving").parametrised["turnleft"]
     m = ParameterMap(spec, {}, scale=2.0)
