@@ -8,7 +8,7 @@ local) gets a new skill, a global one (one labelled global, or several together:
 single novelty the same way and gives a composite with a local part a skill first (below). The
 control executor is the residual SAC on the operator's pre-novelty executor (:mod:`.residual`):
 it starts as that executor, which is what "warm-started from the closest one" gives when the
-pre-novelty executors are scripted; ``control=sac`` trains plain SAC from scratch instead.
+pre-novelty executors are scripted; ``control_learner=sac`` trains plain SAC from scratch instead.
 ``locality=local|global`` overrides the label; the ``unified`` agent finds the class by itself.
 
 **Escalation** (``locality=escalate``, or ``parts`` for a label of several novelties with a local
@@ -71,7 +71,7 @@ class HierarchyConfig(SkillConfig):
     each part of the label, a single novelty by its class, several of them with a local part
     ``escalate`` (the local part may be all that breaks the plan: under Obstacle+Mist the skill
     alone converges), several global ones ``global``; on a family without skill options a
-    composite is ``global``, as under ``label``. ``parts`` is the default; the paper's rule is
+    composite is ``global``, as under ``label``. ``parts`` is the default; the paper's faithful setting is
     ``label``."""
     escalate_after: int = 5000
     """With ``escalate`` and ``escalate_on=steps``: the skill steps before an evaluation below
