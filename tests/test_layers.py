@@ -90,13 +90,7 @@ LAZY_MARK = re.compile(r"#\s*lazy:\s*([\w.]+)")
 
 # The current violations in files whose owners are cleaning them (issue 34). Each count must match
 # exactly: a file with fewer violations than allowed fails too, so the allowance only shrinks.
-ALLOWED_BREAKS: Mapping[tuple[str, str], str] = {
-    ("learning/agents/sb3.py", "surmount.experiments.checkpoint"): "removed by i34-switches",
-    # skill.py's saver and loader use checkpoint's helpers too: they go with the one saver/loader
-    # of policy executors (issue 34)
-    ("learning/agents/skill.py", "surmount.experiments.checkpoint"): "removed with sb3.py's",
-    ("executors/store.py", "surmount.agent.transitions"): "removed by i34-switches",
-}
+ALLOWED_BREAKS: Mapping[tuple[str, str], str] = {}
 """(file under src/surmount, imported module) -> why it is allowed for now."""
 
 ALLOWED_LOCAL: Mapping[str, int] = {
@@ -110,7 +104,6 @@ ALLOWED_LOCAL: Mapping[str, int] = {
     "cli/render.py": 10,
     "cli/run.py": 11,
     "config.py": 3,
-    "experiments/checkpoint.py": 2,
     "experiments/evaluator.py": 5,
     "experiments/library.py": 5,
     "experiments/parallel.py": 5,
@@ -120,10 +113,6 @@ ALLOWED_LOCAL: Mapping[str, int] = {
     "experiments/rundir.py": 6,
     "experiments/sequence.py": 1,
     "experiments/sweep.py": 6,
-    "learning/agents/__init__.py": 1,
-    "learning/agents/residual.py": 15,
-    "learning/agents/sb3.py": 32,
-    "learning/agents/skill.py": 16,
     "novelties/__init__.py": 2,
 }
 """File under src/surmount -> how many imports inside functions it has now that break the rule."""
