@@ -113,7 +113,6 @@ ALLOWED_LOCAL: Mapping[str, int] = {
     "experiments/rundir.py": 6,
     "experiments/sequence.py": 1,
     "experiments/sweep.py": 6,
-    "novelties/__init__.py": 2,
 }
 """File under src/surmount -> how many imports inside functions it has now that break the rule."""
 

@@ -9,22 +9,23 @@ to :mod:`surmount.envs.pickplace.novelties`; the old names still resolve, with a
 :class:`DeprecationWarning`, and import the family only when asked for.
 """
 
+import importlib
+import warnings
 from typing import TYPE_CHECKING
 
-from surmount.novelties.base import (
-    NOVELTIES,
-    Novelty,
+from surmount.novelties.base import NOVELTIES, Novelty, family_novelties, register_novelty
+from surmount.novelties.spec import (
+    NoveltySpec,
     apply_novelties,
-    family_novelties,
     make_novelties,
     parse_novelty_spec,
-    register_novelty,
     revert_novelties,
 )
 
 __all__ = [
     "NOVELTIES",
     "Novelty",
+    "NoveltySpec",
     "apply_novelties",
     "family_novelties",
     "make_novelties",
@@ -46,9 +47,6 @@ if not TYPE_CHECKING:  # mypy keeps checking this module's names; a plug-in gets
         imports this package), with a warning, the first time, that says where they are now."""
         if name not in _MOVED:
             raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-        import importlib
-        import warnings
-
         warnings.warn(
             f"surmount.novelties.{name} has moved: import it from {_MOVED[name]} "
             "(the old name will be removed in a later release)",

@@ -19,8 +19,10 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from surmount.envs.driving.novelties import FAMILY
 from surmount.envs.family import SkillParameter
 from surmount.executors.base import Executor, ExecutorLibrary
+from surmount.novelties.spec import NoveltySpec
 from surmount.symbolic.structs import GroundOperator
 
 WHEELBASE_M = 2.47
@@ -217,10 +219,12 @@ ORACLE_SETTINGS: dict[str, DriveSettings] = {
 }
 
 
-def oracle_settings(spec: str) -> DriveSettings:
-    """The oracle's settings for a novelty spec such as ``Obstacle+Ice``: the most careful of the
-    parts (lowest speeds), avoiding obstacles if any part needs it."""
-    parts = [ORACLE_SETTINGS[n] for n in spec.split("+") if n in ORACLE_SETTINGS] or [PRE_NOVELTY]
+def oracle_settings(spec: NoveltySpec | str) -> DriveSettings:
+    """The oracle's settings for a novelty spec such as ``Obstacle+Ice`` (text is parsed in this
+    family's registry): the most careful of the parts (lowest speeds), avoiding obstacles if any
+    part needs it."""
+    names = spec.names if isinstance(spec, NoveltySpec) else NoveltySpec.parse(spec, FAMILY).names
+    parts = [ORACLE_SETTINGS[n] for n in names if n in ORACLE_SETTINGS] or [PRE_NOVELTY]
     out = parts[0]
     for p in parts[1:]:
         out = replace(
@@ -236,7 +240,7 @@ def oracle_settings(spec: str) -> DriveSettings:
     return out
 
 
-def oracle_library(spec: str) -> ExecutorLibrary:
+def oracle_library(spec: NoveltySpec | str) -> ExecutorLibrary:
     """A scripted oracle for a novelty spec: shows the novelty solvable by control alone."""
     return scripted_library(oracle_settings(spec), tag="oracle")
 

@@ -12,16 +12,14 @@ operator's dynamics change: a new control executor).
 
 from __future__ import annotations
 
-import numpy as np
-
 from surmount.envs.driving.sim import ObstacleSpec
-from surmount.errors import UnknownNameError, ValidationError
 from surmount.novelties.base import Novelty, register_novelty
+from surmount.novelties.spec import NoveltySpec, make_novelties
 
 FAMILY = "Driving"
 DRIVING_NOVELTIES: dict[str, type[Novelty]] = {}
-"""The family's novelties by name; :func:`make_driving_novelties` resolves specs here, so a name
-another family also uses (Pick&Place's Obstacle) cannot be confused with this one."""
+"""The family's novelties by name. Specs are resolved in the registry under :data:`FAMILY`, so a
+name another family also uses (Pick&Place's Obstacle) cannot be confused with this one."""
 
 
 def _register(name: str, description: str):
@@ -138,21 +136,10 @@ class Mist(Novelty):
         world.perception.range_m, world.perception.dropout = self._saved
 
 
-def make_driving_novelties(spec: str, seed: int | None = None) -> list[Novelty]:
-    """The novelties of a spec such as ``Obstacle+Ice``, each with its own seeded generator."""
-
-    names = [n.strip() for n in spec.split("+")]
-    if not spec.strip() or len(set(names)) != len(names):
-        raise ValidationError(f"bad driving novelty spec {spec!r}: distinct names joined with '+'")
-    by_key = {k.lower(): v for k, v in DRIVING_NOVELTIES.items()}
-    for n in names:
-        if n.lower() not in by_key:
-            raise UnknownNameError("driving novelty", n, DRIVING_NOVELTIES)
-    seeds = np.random.SeedSequence(seed).spawn(len(names)) if seed is not None else [None] * len(names)
-    return [
-        by_key[n.lower()](None if s is None else int(s.generate_state(1)[0]))
-        for n, s in zip(names, seeds, strict=True)
-    ]
+def make_driving_novelties(spec: NoveltySpec | str, seed: int | None = None) -> list[Novelty]:
+    """The novelties of a spec such as ``Obstacle+Ice`` (text is parsed in this family's registry),
+    each with its own seeded generator."""
+    return make_novelties(spec, seed, family=FAMILY)
 
 
 NOVELTY_ORDER = ("Ice", "TireRain", "Obstacle", "Obstacle+Ice", "Obstacle+Mist")
