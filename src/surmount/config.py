@@ -13,7 +13,10 @@ import typing
 from pathlib import Path
 from typing import Any, TypeVar
 
+import yaml
+
 from surmount.errors import ConfigError, SurmountError, did_you_mean
+from surmount.io import atomic_write_text
 
 C = TypeVar("C")
 
@@ -104,9 +107,12 @@ def _coerce(hint: Any, value: Any, path: str) -> Any:
 
 
 def to_dict(config: Any) -> dict[str, Any]:
-    """A plain, YAML-safe dict of a (nested) config dataclass."""
+    """A plain, YAML-safe dict of a (nested) config dataclass. A value type that says how it is
+    saved (a ``to_config()`` method, as :class:`~surmount.novelties.NoveltySpec` has) is saved so."""
 
     def plain(v):
+        if hasattr(v, "to_config"):
+            return v.to_config()
         if dataclasses.is_dataclass(v):
             return {f.name: plain(getattr(v, f.name)) for f in dataclasses.fields(v)}
         if isinstance(v, tuple | list):
@@ -120,8 +126,6 @@ def to_dict(config: Any) -> dict[str, Any]:
 
 def load_yaml(path: str | Path) -> dict[str, Any]:
     """Read a YAML mapping; a missing file or a non-mapping is a :class:`ConfigError`."""
-    import yaml
-
     p = Path(path)
     if p.is_dir():
         raise ConfigError(f"config file {path} is a directory; give a YAML file")
@@ -142,9 +146,5 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
 
 def dump_yaml(config: Any, path: str | Path) -> None:
     """Write a config (dataclass or dict) as YAML, atomically."""
-    import yaml
-
-    from surmount.io import atomic_write_text
-
     data = to_dict(config) if dataclasses.is_dataclass(config) else config
     atomic_write_text(path, yaml.safe_dump(data, sort_keys=False))

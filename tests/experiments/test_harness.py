@@ -227,7 +227,7 @@ def test_a_sequence_follows_the_family_novelty_order_and_resumes_across_added_fi
     from surmount.experiments.sequence import SequenceConfig
 
     cfg = SequenceConfig()
-    assert cfg.novelties == tuple(family(cfg.env).novelty_order) and cfg.novelties
+    assert tuple(map(str, cfg.novelties)) == tuple(family(cfg.env).novelty_order) and cfg.novelties
     saved = to_dict(cfg)
     del saved["world"], saved["eval_seed"]  # fields a sequence started before them lacks
     (tmp_path / "sequence.yaml").write_text(yaml.safe_dump(saved))

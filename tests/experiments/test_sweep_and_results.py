@@ -44,7 +44,7 @@ def test_the_grid_runs_seed_by_seed_with_per_agent_overrides():
         agent_overrides={"sac": {"learning_starts": 20}},
     )
     runs = cfg.runs()
-    assert [(r.seed, r.novelty, r.agent) for r in runs[:4]] == [
+    assert [(r.seed, str(r.novelty), r.agent) for r in runs[:4]] == [
         (0, "Door", "hygoal"),
         (0, "Door", "sac"),
         (0, "Elevated", "hygoal"),

@@ -2,6 +2,8 @@
 
 import pytest
 
+from surmount.config import from_dict, to_dict
+from surmount.envs import DEFAULT_FAMILY
 from surmount.errors import ConfigError, UnknownNameError, ValidationError
 from surmount.novelties import NoveltySpec, make_novelties
 
@@ -43,3 +45,38 @@ def test_a_spec_built_directly_is_still_well_formed():
         NoveltySpec(("Door+Hole",))
     with pytest.raises(ConfigError, match="novelty"):
         NoveltySpec.coerce(3, "PickPlaceCan")
+
+
+def test_configs_parse_it_once_and_save_the_same_text():
+    from surmount.cli.run import RunConfig
+    from surmount.experiments.harness import AdaptConfig, run_dir_name
+    from surmount.experiments.sweep import SweepConfig
+
+    cfg = from_dict(AdaptConfig, {"novelty": "elevated+lightoff", "agent": "sac"})
+    assert cfg.novelty == NoveltySpec(("Elevated", "Lightoff")) and cfg.env == DEFAULT_FAMILY
+    assert to_dict(cfg)["novelty"] == "Elevated+Lightoff"
+    assert from_dict(AdaptConfig, to_dict(cfg)) == cfg
+    assert run_dir_name(cfg) == "sac__Elevated-Lightoff__seed0"
+    assert to_dict(RunConfig())["novelty"] is None  # config.yaml keeps writing null for none
+    assert from_dict(RunConfig, {"novelty": None}).novelty == NoveltySpec()
+    assert to_dict(SweepConfig(novelties=("Door", "Obstacle+Lightoff")))["novelties"] == [
+        "Door",
+        "Obstacle+Lightoff",
+    ]
+
+
+def test_a_config_names_an_unknown_family_before_the_novelty():
+    from surmount.experiments.harness import AdaptConfig
+
+    with pytest.raises(UnknownNameError, match="unknown environment 'PickPlace'"):
+        AdaptConfig(env="PickPlace", novelty="Door")
+    with pytest.raises(UnknownNameError, match="Driving novelty 'Door'"):
+        AdaptConfig(env="Driving", novelty="Door")
+
+
+def test_a_default_spec_of_another_family_is_refused_when_the_config_is_made():
+    from surmount.experiments.sweep import SweepConfig
+
+    with pytest.raises(UnknownNameError, match="Driving novelty 'Door'"):
+        SweepConfig(env="Driving")  # the default grid is Pick&Place's Door
+    assert str(SweepConfig(env="Driving", novelties=("Obstacle+Ice",)).runs()[0].novelty) == "Obstacle+Ice"

@@ -3,19 +3,33 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from pathlib import Path
 
+import yaml
+
 from surmount.cli.family_options import add_family_options, world_overrides
 from surmount.config import from_dict, load_yaml
+from surmount.envs import DEFAULT_FAMILY
+from surmount.errors import ConfigError, ValidationError
+from surmount.experiments import report as page
+from surmount.experiments.harness import AdaptConfig, run_adaptation, run_dir_name, status
+from surmount.experiments.protocol import ProtocolConfig as P
+from surmount.experiments.results import plot as make_plot
+from surmount.experiments.results import table as make_table
+from surmount.experiments.sequence import SequenceConfig, run_sequence
+from surmount.experiments.sweep import load_sweep, run_sweep
 
 
 def _add_protocol_args(p: argparse.ArgumentParser, transfer_help: str) -> None:
     """The protocol's options, shared by ``adapt`` and ``sequence`` (defaults: the paper's, from
     :class:`~surmount.experiments.protocol.ProtocolConfig`), and the family's world options."""
-    from surmount.experiments.protocol import ProtocolConfig as P
-
-    p.add_argument("--env", default="PickPlaceCan", help="environment family (see `surmount envs`)")
+    p.add_argument(
+        "--env",
+        default=DEFAULT_FAMILY,
+        help=f"environment family (see `surmount envs`; default {DEFAULT_FAMILY})",
+    )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument(
         "--max-steps", type=int, default=P.max_steps, help=f"training-step cap (default {P.max_steps})"
@@ -110,9 +124,6 @@ def add_adapt_parser(sub) -> None:
 def _overrides(pairs: list[str]) -> dict:
     """``--set`` pairs as a dict; a dotted key sets a key of a nested mapping
     (``residual_sac.gamma=0.9`` is ``residual_sac={gamma: 0.9}``), merged with the others."""
-    import yaml
-
-    from surmount.errors import ConfigError
 
     out: dict = {}
     for pair in pairs:
@@ -130,7 +141,6 @@ def _overrides(pairs: list[str]) -> dict:
 def merge_settings(base: dict, extra: dict, where: str = "") -> dict:
     """Merge ``extra`` into ``base`` (in place): nested mappings key by key, any other value
     replaced. A key set both as a value and as a mapping (``a=1 a.b=2``) is a :class:`ConfigError`."""
-    from surmount.errors import ConfigError
 
     for key, value in extra.items():
         old = base.get(key)
@@ -146,7 +156,6 @@ def merge_settings(base: dict, extra: dict, where: str = "") -> dict:
 
 
 def adapt(args: argparse.Namespace) -> int:
-    from surmount.experiments.harness import AdaptConfig, run_adaptation, run_dir_name
 
     params = load_yaml(args.agent_config) if args.agent_config else {}
     merge_settings(params, _overrides(args.set), where="--set ")
@@ -212,14 +221,11 @@ def add_sweep_parser(sub) -> None:
 
 
 def sweep(args: argparse.Namespace) -> int:
-    from surmount.experiments.sweep import load_sweep, run_sweep
 
     cfg = load_sweep(args.config)
     total = len(cfg.runs())
     _out_dir(args.out)
     if args.workers < 1:
-        from surmount.errors import ValidationError
-
         raise ValidationError(f"--workers must be >= 1, got {args.workers}")
     summaries = run_sweep(
         cfg,
@@ -228,7 +234,6 @@ def sweep(args: argparse.Namespace) -> int:
         ray_address=args.ray_address,
         plugins=getattr(args, "plugin", ()),
     )
-    from surmount.experiments.harness import status
 
     finished = sum(
         status(Path(args.out) / d.name) == "finished" for d in Path(args.out).iterdir() if d.is_dir()
@@ -241,7 +246,6 @@ def sweep(args: argparse.Namespace) -> int:
 
 def _out_dir(path: str) -> Path:
     """``--out`` as a directory: one that exists must be a directory (checked before anything runs)."""
-    from surmount.errors import ValidationError
 
     out = Path(path)
     if out.exists() and not out.is_dir():
@@ -274,7 +278,6 @@ def add_table_parser(sub) -> None:
 
 
 def table(args: argparse.Namespace) -> int:
-    from surmount.experiments.results import table as make_table
 
     print(make_table(args.dir, allow_mixed=args.allow_mixed))
     return 0
@@ -294,7 +297,6 @@ def add_plot_parser(sub) -> None:
 
 
 def plot(args: argparse.Namespace) -> int:
-    from surmount.experiments.results import plot as make_plot
 
     print(f"wrote {make_plot(args.dir, args.out)}")
     return 0
@@ -315,9 +317,7 @@ def add_agents_parser(sub) -> None:
 
 
 def agents(args: argparse.Namespace) -> int:
-    import dataclasses
-
-    from surmount.learning.agents import AGENTS
+    from surmount.learning.agents import AGENTS  # lazy: torch, stable_baselines3 (the agents)
 
     for name in AGENTS.names():
         cls = AGENTS.get(name)
@@ -352,7 +352,6 @@ def add_sequence_parser(sub) -> None:
 
 
 def sequence(args: argparse.Namespace) -> int:
-    from surmount.experiments.sequence import SequenceConfig, run_sequence
 
     cfg = from_dict(
         SequenceConfig,
@@ -392,7 +391,6 @@ def add_report_parser(sub) -> None:
 
 
 def report(args: argparse.Namespace) -> int:
-    from surmount.experiments import report as page
 
     if args.check:
         problem = page.check(args.config, args.out)

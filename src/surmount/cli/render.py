@@ -6,7 +6,15 @@ import argparse
 import dataclasses
 import os
 
+from surmount.agent import PlanningAgent
 from surmount.cli.family_options import add_family_options, world_overrides
+from surmount.envs import DEFAULT_FAMILY
+from surmount.envs.family import family
+from surmount.errors import ValidationError
+from surmount.io import atomic_output, check_output_file
+from surmount.novelties import NoveltySpec, apply_novelties
+from surmount.planning import make_planner
+from surmount.world import StepBudget
 
 
 def add_parser(sub) -> None:
@@ -15,7 +23,7 @@ def add_parser(sub) -> None:
         help="render a scene to a PNG",
         description="Render the scene offscreen on the CPU (MUJOCO_GL=osmesa; Debian's libosmesa6).",
     )
-    p.add_argument("--env", default="PickPlaceCan", help="environment (default PickPlaceCan)")
+    p.add_argument("--env", default=DEFAULT_FAMILY, help=f"environment (default {DEFAULT_FAMILY})")
     p.add_argument("--novelty", default=None, help="novelty name(s) joined with +")
     p.add_argument("--seed", type=int, default=0, help="scene seed (default 0)")
     add_family_options(p)
@@ -38,38 +46,29 @@ def add_parser(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    os.environ.setdefault("MUJOCO_GL", "osmesa")
-    from surmount.envs.family import family
-    from surmount.errors import ValidationError
-    from surmount.io import atomic_output, check_output_file
-
+    os.environ.setdefault("MUJOCO_GL", "osmesa")  # before the family's simulator is imported
     width, height = args.size
     if width < 1 or height < 1:
         raise ValidationError(f"--size takes a width and a height of at least 1 pixel, got {width} {height}")
     out = check_output_file(args.out, suffix=".png")  # before the scene is built and rendered
     fam = family(args.env)
-    if args.novelty is not None:  # '' is refused, not read as no novelty
-        from surmount.novelties import parse_novelty_spec
-
-        parse_novelty_spec(args.novelty, family=fam.name)
+    # '' is refused, not read as no novelty
+    novelty = NoveltySpec.parse(args.novelty, fam.name) if args.novelty is not None else NoveltySpec()
     settings = {**_image_settings(fam.config_cls, args.size), **world_overrides(args, fam.name)}
     world = fam.world(settings)
-    if args.novelty is not None:
-        from surmount.novelties import apply_novelties
-
-        apply_novelties(world, args.novelty, seed=args.seed)
+    apply_novelties(world, novelty, seed=args.seed)
     _act(world, fam, args.seed, args.steps)
     image = world.render()
-    import matplotlib
+    import matplotlib  # lazy: matplotlib
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: matplotlib
 
     with atomic_output(out) as tmp:
         plt.imsave(tmp, image)
     shown = ", ".join(f"{k} {v}" for k, v in world_overrides(args, fam.name).items())
     print(
-        f"wrote {out} ({image.shape[1]}x{image.shape[0]}{', ' + shown if shown else ''}, novelty {args.novelty or 'none'})"
+        f"wrote {out} ({image.shape[1]}x{image.shape[0]}{', ' + shown if shown else ''}, novelty {novelty or 'none'})"
     )
     return 0
 
@@ -87,8 +86,4 @@ def _act(world, fam, seed: int, steps: int) -> None:
     if steps <= 0:
         world.reset(seed)
         return
-    from surmount.agent import PlanningAgent
-    from surmount.planning import make_planner
-    from surmount.world import StepBudget
-
     PlanningAgent(StepBudget(world, steps), fam.make_library(), make_planner()).run_episode(0, seed=seed)

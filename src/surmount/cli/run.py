@@ -8,7 +8,6 @@ command on a killed run resumes after its last finished episode; a finished run 
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import time
 from collections import Counter
@@ -16,22 +15,31 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from tqdm import tqdm
+
 from surmount.agent import AgentConfig, EventLog, PlanningAgent
 from surmount.cli.family_options import add_family_options, world_overrides
 from surmount.config import dump_yaml, from_dict, load_yaml, to_dict
+from surmount.envs import DEFAULT_FAMILY
+from surmount.envs.family import family
 from surmount.errors import ConfigError, ValidationError
+from surmount.executors.store import load_executor
+from surmount.experiments.evaluator import novelty_field
 from surmount.io import JsonLines, atomic_write_json, read_jsonl
+from surmount.novelties import NoveltySpec, apply_novelties
+from surmount.planning import PLANNERS, make_planner
 
 
 @dataclass(frozen=True)
 class RunConfig:
     """Everything that determines a ``surmount run``."""
 
-    env: str = "PickPlaceCan"
+    env: str = DEFAULT_FAMILY
     episodes: int = 50
     seed: int = 0
     """Episode ``i`` is seeded with ``seed + i``."""
-    novelty: str | None = None
+    novelty: NoveltySpec = NoveltySpec()
+    """The novelty injected (its text parsed once, here; none by default, null in config.yaml)."""
     inject_at: int = 0
     """Episode index at which the novelty is injected (0: from the start)."""
     agent: AgentConfig = field(default_factory=AgentConfig)
@@ -43,11 +51,12 @@ class RunConfig:
     def __post_init__(self) -> None:
         if self.episodes <= 0:
             raise ValidationError(f"--episodes must be > 0, got {self.episodes}")
-        if self.novelty is not None and not self.novelty.strip():
+        if isinstance(self.novelty, str) and not self.novelty.strip():
             raise ValidationError(
                 f"--novelty {self.novelty!r} names no novelty: give one or more names joined with '+' "
                 "(see `surmount novelties`), or leave --novelty out for none"
             )
+        object.__setattr__(self, "novelty", novelty_field(self.novelty, self.env))
         if self.inject_at < 0:
             raise ValidationError(f"--inject-at must be >= 0, got {self.inject_at}")
         if self.inject_at and not self.novelty:
@@ -66,7 +75,7 @@ def add_parser(sub) -> None:
         description="Run the plan-execute-monitor agent; writes summary.json, events.jsonl and the resolved config to --out. Rerun to resume.",
     )
     p.add_argument(
-        "--env", default="PickPlaceCan", help="environment (see `surmount envs`; default PickPlaceCan)"
+        "--env", default=DEFAULT_FAMILY, help=f"environment (see `surmount envs`; default {DEFAULT_FAMILY})"
     )
     p.add_argument("--episodes", type=int, default=50, help="number of episodes (default 50)")
     p.add_argument("--seed", type=int, default=0, help="base seed; episode i uses seed+i (default 0)")
@@ -99,9 +108,9 @@ def resolve_config(args: argparse.Namespace) -> RunConfig:
         "novelty": args.novelty,
         "inject_at": args.inject_at,
     }
+    defaults = to_dict(RunConfig())
     for key, value in flags.items():
-        default = next(f.default for f in dataclasses.fields(RunConfig) if f.name == key)
-        if value != default or key not in data:
+        if value != defaults[key] or key not in data:
             data[key] = value
     if args.planner:
         data.setdefault("agent", {})["planner"] = args.planner
@@ -114,16 +123,9 @@ def resolve_config(args: argparse.Namespace) -> RunConfig:
 
 
 def _validate_names(cfg: RunConfig) -> None:
-    from surmount.envs.family import family
-    from surmount.planning import PLANNERS
-
-    fam = family(cfg.env)
-    from_dict(fam.config_cls, cfg.world, where="world")
+    """The names the config holds (its novelty's were checked when it was made)."""
+    from_dict(family(cfg.env).config_cls, cfg.world, where="world")
     PLANNERS.get(cfg.agent.planner)
-    if cfg.novelty:
-        from surmount.novelties import parse_novelty_spec
-
-        parse_novelty_spec(cfg.novelty, family=fam.name)
     for d in cfg.executors:
         if not (Path(d) / "executor.json").exists():
             raise ValidationError(
@@ -132,7 +134,7 @@ def _validate_names(cfg: RunConfig) -> None:
 
 
 def default_out(cfg: RunConfig) -> Path:
-    return Path("runs") / f"run__{cfg.env}__{(cfg.novelty or 'none').replace('+', '-')}__seed{cfg.seed}"
+    return Path("runs") / f"run__{cfg.env}__{'-'.join(cfg.novelty.names) or 'none'}__seed{cfg.seed}"
 
 
 def run(args: argparse.Namespace) -> int:
@@ -157,8 +159,6 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _make_world(cfg: RunConfig):
-    from surmount.envs.family import family
-
     return family(cfg.env).world(cfg.world)
 
 
@@ -207,20 +207,16 @@ def _first_difference(old: Any, new: Any, ignore: set[str], path: str = "") -> s
 def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True, world=None) -> dict:
     """Run the remaining episodes of ``cfg`` into ``out`` (in ``world``, else a new one) and write
     the summary."""
-    import torch  # noqa: F401  (learned executors run in-process; keep one thread)
+    import torch  # lazy: torch (learned executors run in-process; keep one thread)
 
     torch.set_num_threads(1)
-    from surmount.envs.family import family
-    from surmount.planning import make_planner
-
     fam = family(cfg.env)
     world = world if world is not None else _make_world(cfg)
     events = EventLog(out / "events.jsonl", run=out.name)
     planner = make_planner(cfg.agent.planner, timeout_s=cfg.agent.planner_timeout_s)
     library = fam.make_library()
     if cfg.executors:
-        import surmount.learning.agents  # noqa: F401  (registers the loader of learned executors)
-        from surmount.executors.store import load_executor
+        import surmount.learning.agents  # noqa: F401  # lazy: torch (registers the loaders of learned executors)
 
         for d in cfg.executors:
             library.add(load_executor(d, world.task, fam))
@@ -236,8 +232,6 @@ def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True, 
     try:
         for ep in range(len(done), cfg.episodes):
             if cfg.novelty and not novelty_on and ep >= cfg.inject_at:
-                from surmount.novelties import apply_novelties
-
                 applied = apply_novelties(world, cfg.novelty, seed=cfg.seed)
                 # Without learned executors the agent is not told (it meets the impasse); with them it
                 # is told the novelty's name, as in the harness's evaluations (Q7: a supplied label),
@@ -252,7 +246,7 @@ def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True, 
                 "success": result.success,
                 "steps": result.steps,
                 "wall_s": round(result.wall_s, 4),
-                "novelty": cfg.novelty if novelty_on else None,
+                "novelty": cfg.novelty.to_config() if novelty_on else None,
                 "impasses": [i.operator.name for i in result.impasses],
                 "reason": result.reason,
             }
@@ -283,12 +277,10 @@ def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True, 
 def _progress(total: int, initial: int, enabled: bool, cfg: RunConfig):
     if not enabled:
         return None
-    from tqdm import tqdm
-
     return tqdm(
         total=total,
         initial=initial,
-        desc=f"{cfg.env}{'/' + cfg.novelty if cfg.novelty else ''}",
+        desc=f"{cfg.env}{'/' + str(cfg.novelty) if cfg.novelty else ''}",
         unit="ep",
         dynamic_ncols=True,
     )
@@ -301,7 +293,7 @@ def summarise(cfg: RunConfig, episodes: list[dict], wall_s: float, planner=None)
     steps = sum(e["steps"] for e in episodes)
     summary = {
         "env": cfg.env,
-        "novelty": cfg.novelty,
+        "novelty": cfg.novelty.to_config(),
         "inject_at": cfg.inject_at,
         "seed": cfg.seed,
         "episodes": n,

@@ -11,16 +11,20 @@ import gymnasium as gym
 from surmount.envs.driving.family import register as _register_driving
 from surmount.envs.family import EnvFamily, family, family_names, register_family
 from surmount.envs.pickplace import novelties as _pickplace_novelties  # noqa: F401  (registers the five)
-from surmount.envs.pickplace.family import CLI_OPTIONS, make_family
+from surmount.envs.pickplace.family import CLI_OPTIONS as _PICKPLACE_OPTIONS
+from surmount.envs.pickplace.family import NAME as _PICKPLACE
+from surmount.envs.pickplace.family import make_family as _make_pickplace
 
 ENTRY = "surmount.envs.operator_mdp:make_env"
 
+DEFAULT_FAMILY = _PICKPLACE
+"""The family a command or a config uses when it names none: Pick&Place, the paper's domain."""
 
 register_family(
-    "PickPlaceCan",
-    make_family,
+    _PICKPLACE,
+    _make_pickplace,
     "RoboSuite Pick&Place Can, Kinova3 + OSC_POSITION, scripted pick/move/drop executors",
-    CLI_OPTIONS,
+    _PICKPLACE_OPTIONS,
 )
 _register_driving()  # cheap: MetaDrive is imported when a driving world is built (the `driving` extra)
 
@@ -35,7 +39,6 @@ def environments() -> dict[str, tuple[dict, str]]:
 
 def register_envs() -> None:
     """Register every family's ``surmount/...`` Gymnasium environments (idempotent)."""
-
     for env_id, (kwargs, _) in environments().items():
         if env_id not in gym.registry:
             gym.register(env_id, entry_point=ENTRY, kwargs=kwargs, disable_env_checker=True)
@@ -46,6 +49,7 @@ def environment_ids() -> list[str]:
 
 
 __all__ = [
+    "DEFAULT_FAMILY",
     "EnvFamily",
     "environment_ids",
     "environments",

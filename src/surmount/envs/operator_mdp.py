@@ -28,6 +28,7 @@ from gymnasium import spaces
 
 from surmount.agent import AgentConfig, PlanningAgent
 from surmount.agent.agent import NOT_ON_PLAN
+from surmount.envs import DEFAULT_FAMILY
 from surmount.envs.family import family as get_family
 from surmount.envs.rewards import SparseReward
 from surmount.errors import UnknownNameError, ValidationError
@@ -657,7 +658,7 @@ def _failure_reason(result) -> str:
 
 
 def make_env(
-    env: str = "PickPlaceCan",
+    env: str = DEFAULT_FAMILY,
     operator: str | None = None,
     *,
     novelty: str | None = None,

@@ -20,8 +20,12 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 from surmount.agent import EventLog, PlanningAgent
+from surmount.config import from_dict
+from surmount.envs.family import FAMILIES, family
 from surmount.executors.base import Executor, ExecutorLibrary
 from surmount.experiments.library import PriorExecutors
+from surmount.novelties import NoveltySpec, apply_novelties
+from surmount.planning import make_planner
 from surmount.symbolic.structs import State
 
 CSV_COLUMNS = (
@@ -113,6 +117,13 @@ class Evaluation:
         return {k: getattr(self, k) for k in CSV_COLUMNS}
 
 
+def novelty_field(value: Any, env: str, where: str = "novelty") -> NoveltySpec:
+    """A config's novelty field (a spec, its text or None) as the spec of family ``env``: the one
+    place a config parses it (an unknown family is named as such, before the novelty's names)."""
+    FAMILIES.get(env)
+    return NoveltySpec.coerce(value, env, where)
+
+
 @dataclass(frozen=True)
 class WorldSpec:
     """A world as data: the family, its simulator settings, and the novelty applied (or none)."""
@@ -120,15 +131,15 @@ class WorldSpec:
     env: str
     world: dict[str, Any] = field(default_factory=dict)
     """Settings of the family's config dataclass (defaults where absent)."""
-    novelty: str | None = None
+    novelty: NoveltySpec = NoveltySpec()
+    """The novelty applied (text is parsed; None or the empty spec: none)."""
     novelty_seed: int = 0
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "novelty", novelty_field(self.novelty, self.env))
 
     def build(self) -> Any:
         """The family's world with the novelty applied."""
-        from surmount.config import from_dict
-        from surmount.envs.family import family
-        from surmount.novelties import apply_novelties
-
         fam = family(self.env)
         world = fam.make_world(from_dict(fam.config_cls, self.world, where="world"), None)
         if self.novelty:
@@ -172,9 +183,6 @@ class Evaluator:
     """
 
     def __init__(self, spec: EvaluationSpec):
-        from surmount.envs.family import family
-        from surmount.planning import make_planner
-
         self.spec = spec
         self._family = family(spec.world.env)
         self.world = spec.world.build()

@@ -25,16 +25,24 @@ from typing import Any
 from surmount.agent import AgentConfig, EventLog, Impasse, PlanningAgent
 from surmount.agent.transitions import TransitionLog
 from surmount.config import from_dict
+from surmount.envs import DEFAULT_FAMILY
 from surmount.envs.family import family
 from surmount.errors import ValidationError
 from surmount.experiments.checkpointer import Checkpointer
-from surmount.experiments.evaluator import CSV_COLUMNS, Evaluation, EvaluationSpec, Evaluator, WorldSpec
+from surmount.experiments.evaluator import (
+    CSV_COLUMNS,
+    Evaluation,
+    EvaluationSpec,
+    Evaluator,
+    WorldSpec,
+    novelty_field,
+)
 from surmount.experiments.library import agent_class, load_executor
 from surmount.experiments.parallel import ParallelEvaluator
 from surmount.experiments.progress import Progress
 from surmount.experiments.protocol import ProtocolConfig
 from surmount.experiments.rundir import RunDir, run_metadata, status
-from surmount.novelties import parse_novelty_spec
+from surmount.novelties import NoveltySpec
 from surmount.seeds import training_seed
 
 __all__ = [
@@ -64,8 +72,9 @@ cannot start its episodes would otherwise be evaluated forever)."""
 class AdaptConfig(ProtocolConfig):
     """One adaptation run: the protocol's fields (:class:`ProtocolConfig`) and what is adapted."""
 
-    env: str = "PickPlaceCan"
-    novelty: str = "Door"
+    env: str = DEFAULT_FAMILY
+    novelty: NoveltySpec = NoveltySpec(("Door",))
+    """The novelty met (its text is parsed once, here: ``"Obstacle+Lightoff"``)."""
     agent: str = "unified"
     seed: int = 0
     agent_params: dict[str, Any] = field(default_factory=dict)
@@ -78,10 +87,17 @@ class AdaptConfig(ProtocolConfig):
     """Warm start from the closest prior executor of the same operator (the paper's -T flag, §5.3):
     the one whose novelty pattern overlaps the current one most."""
 
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        spec = novelty_field(self.novelty, self.env)
+        if not spec:
+            raise ValidationError("an adaptation run needs a novelty (--novelty NAME, names joined with '+')")
+        object.__setattr__(self, "novelty", spec)
+
     @property
     def novelty_patterns(self) -> frozenset[str]:
         """The novelty names the agent is told (Q7 of §12: a supplied label)."""
-        return frozenset(self.novelty.split("+"))
+        return self.novelty.patterns
 
     def agent_config(self) -> Any:
         """The agent's Config dataclass with ``agent_params`` applied (strictly)."""
@@ -100,11 +116,10 @@ class AdaptConfig(ProtocolConfig):
         )
 
     def validate(self) -> None:
-        """Check every name and nested key before anything is written."""
-
+        """Check every name and nested key before anything is written (the novelty's names were
+        checked when the config was made)."""
         from_dict(family(self.env).config_cls, self.world, where="world")
-        parse_novelty_spec(self.novelty, family=self.env)
-        agent_class(self.agent).check(self.agent_config(), family(self.env), self.novelty)
+        agent_class(self.agent).check(self.agent_config(), family(self.env), str(self.novelty))
         for p in self.prior_executors:
             if not (Path(p) / "executor.json").exists():
                 raise ValidationError(
@@ -113,7 +128,7 @@ class AdaptConfig(ProtocolConfig):
 
 
 def run_dir_name(cfg: AdaptConfig) -> str:
-    return f"{cfg.agent}__{cfg.novelty.replace('+', '-')}__seed{cfg.seed}"
+    return f"{cfg.agent}__{'-'.join(cfg.novelty.names)}__seed{cfg.seed}"
 
 
 def run_adaptation(
@@ -139,7 +154,11 @@ def run_adaptation(
 
 
 def meet_novelty(
-    evaluator: Evaluator, events: EventLog, novelty: str, seed: int, transitions: Path | None = None
+    evaluator: Evaluator,
+    events: EventLog,
+    novelty: NoveltySpec | str,
+    seed: int,
+    transitions: Path | None = None,
 ) -> Impasse | None:
     """One episode (seed ``seed``) of the pre-novelty agent in the evaluator's world, which holds
     the novelty: the impasse it hits, if any, with a snapshot of where its operator started (where
@@ -160,7 +179,7 @@ def meet_novelty(
         novelty_patterns=patterns,
         transitions=TransitionLog(transitions),
     )
-    events.emit("meet_novelty", novelty=novelty)
+    events.emit("meet_novelty", novelty=str(novelty))
     for attempt in range(MEET_ATTEMPTS):
         result = agent.run_episode(-1, seed=training_seed(seed, "meet", attempt))
         if result.impasses and not result.success:
@@ -253,7 +272,7 @@ class _Adaptation:
             out=self.run.path,
             make_world=self._lend_world if fam.one_world_per_process else cfg.evaluation_spec().world.build,
             task=self.evaluator.world.task,
-            novelty_label=cfg.novelty,
+            novelty_label=str(cfg.novelty),
             impasse=impasse,
         )
         agent = agent_class(cfg.agent)(cfg.agent_config(), context)
@@ -308,7 +327,6 @@ class _Adaptation:
             return self.evaluator.evaluate(None, operator=agent.context.operator.name)
         if self.eval_workers == 1:
             return self.evaluator.evaluate(agent.executor(f"{agent.context.operator.name}/{agent.name}"))
-
         if self.parallel is None:
             self.parallel = ParallelEvaluator(self.cfg.evaluation_spec(), self.eval_workers)
         shipped = self.run.path / "evaluated_executor"
@@ -364,7 +382,7 @@ class _Adaptation:
         cfg = self.cfg
         return {
             "agent": cfg.agent,
-            "novelty": cfg.novelty,
+            "novelty": str(cfg.novelty),
             "seed": cfg.seed,
             **cfg.outcome(self.evaluations),
             "steps": steps,

@@ -13,8 +13,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from surmount.envs import DEFAULT_FAMILY
+from surmount.envs.family import family as get_family
 from surmount.errors import ValidationError
 from surmount.executors.base import Executor, ExecutorLibrary
+from surmount.executors.store import load_executor as load_any
 
 
 def agent_class(name: str) -> Any:
@@ -22,7 +25,7 @@ def agent_class(name: str) -> Any:
 
     The one place the harness looks agents up (they are plug-ins of ``surmount.learning.agents``).
     """
-    from surmount.learning.agents import AGENTS
+    from surmount.learning.agents import AGENTS  # lazy: torch, stable_baselines3 (the agents)
 
     return AGENTS.get(name)
 
@@ -31,25 +34,17 @@ def load_executor(path: str | Path, task: Any, family: Any = None) -> Executor:
     """Load a saved executor with the agent class that trained it.
 
     ``family`` (an :class:`~surmount.envs.family.EnvFamily` or its name) defaults to the one the
-    executor was trained in (its ``executor.json``; the adaptation default for older ones).
+    executor was trained in (its ``executor.json``; :data:`~surmount.envs.DEFAULT_FAMILY` for older ones).
     """
-    import surmount.learning.agents  # noqa: F401  (registers the loader of agents' executors)
-    from surmount.envs.family import family as get_family
-    from surmount.executors.store import load_executor as load_any
+    import surmount.learning.agents  # noqa: F401  # lazy: torch (registers the agents' loaders)
 
     p = Path(path)
     if not (p / "executor.json").exists():
         raise ValidationError(f"no saved executor at {p} (expected {p / 'executor.json'})")
     meta = json.loads((p / "executor.json").read_text())
     if family is None or isinstance(family, str):
-        family = get_family(family or meta.get("family") or _default_env())
+        family = get_family(family or meta.get("family") or DEFAULT_FAMILY)
     return load_any(p, task, family)
-
-
-def _default_env() -> str:
-    from surmount.experiments.harness import AdaptConfig
-
-    return AdaptConfig.env
 
 
 @dataclass(frozen=True)

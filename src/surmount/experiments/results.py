@@ -5,12 +5,19 @@ from __future__ import annotations
 import csv
 import json
 import math
+import warnings
 from collections import defaultdict
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+import yaml
+
+from surmount.envs import DEFAULT_FAMILY
+from surmount.envs.family import family
 from surmount.errors import UnknownNameError, ValidationError
+from surmount.io import atomic_output, check_output_file
 
 
 @dataclass
@@ -24,7 +31,7 @@ class Run:
     max_steps: int
     threshold: float
     env: str | None = None
-    """The environment family (None: the adaptation default)."""
+    """The environment family (None: :data:`~surmount.envs.DEFAULT_FAMILY`)."""
     protocol: dict = field(default_factory=dict)
     """The settings a table must not pool across (:data:`PROTOCOL_KEYS`, from ``config.yaml``)."""
     commit: str | None = None
@@ -97,8 +104,6 @@ def load_runs(root: str | Path | list) -> list[Run]:
     """Every run directory under ``root`` (one directory or several; a run dir holds
     ``config.yaml`` and ``results.csv``). A root given as ``DIR=LABEL`` shows its runs as
     ``AGENT (LABEL)``: two variants of one agent, each in a directory of its own, side by side."""
-    import yaml
-
     specs = list(root) if isinstance(root, list | tuple) else [root]
     roots = [labelled_root(r) for r in specs]
     for r, _ in roots:
@@ -146,22 +151,19 @@ def mean_ci(values: list[float]) -> tuple[float, float]:
     m = sum(values) / n
     if n < 2:
         return m, 0.0
-    from scipy import stats
+    from scipy import stats  # lazy: scipy (heavy, and only an interval needs it)
 
     sd = math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1))
     return m, float(stats.t.ppf(0.975, n - 1)) * sd / math.sqrt(n)
 
 
 def novelty_order(envs: Iterable[str | None]) -> list[str]:
-    """The novelty orders of the families ``envs`` (None: the adaptation default), joined.
+    """The novelty orders of the families ``envs`` (None: the default family), joined.
 
     A family not registered in this process (one a test defined) adds nothing.
     """
-    from surmount.envs.family import family
-    from surmount.experiments.harness import AdaptConfig
-
     order: list[str] = []
-    for env in sorted({e or AdaptConfig.env for e in envs}):
+    for env in sorted({e or DEFAULT_FAMILY for e in envs}):
         try:
             order += [n for n in family(env).novelty_order if n not in order]
         except UnknownNameError:
@@ -294,15 +296,10 @@ def _protocol_line(runs: list[Run]) -> str:
 
 def plot(root, out: str | Path) -> Path:
     """Learning curves: success vs training steps, mean and 95% CI band over seeds, a panel per novelty."""
-    import matplotlib
+    import matplotlib  # lazy: matplotlib
 
     matplotlib.use("Agg")
-    import warnings
-
-    import matplotlib.pyplot as plt
-    import numpy as np
-
-    from surmount.io import atomic_output, check_output_file
+    import matplotlib.pyplot as plt  # lazy: matplotlib
 
     out = check_output_file(out, suffix=".png")
     runs = load_runs(root)
@@ -328,7 +325,7 @@ def plot(root, out: str | Path) -> Path:
                 ax.plot(x, y, color=colors[agent], alpha=0.35, linewidth=0.8)
             ax.plot(x, mean, color=colors[agent], linewidth=2, label=f"{agent} (n={len(group)})")
             if len(group) > 1:
-                from scipy import stats
+                from scipy import stats  # lazy: scipy
 
                 with warnings.catch_warnings():
                     warnings.simplefilter("ignore", RuntimeWarning)

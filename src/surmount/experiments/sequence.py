@@ -17,11 +17,14 @@ from pathlib import Path
 from typing import Any
 
 from surmount.config import dump_yaml
-from surmount.experiments.evaluator import EvaluationSpec, Evaluator, WorldSpec
+from surmount.envs import DEFAULT_FAMILY
+from surmount.envs.family import family
+from surmount.experiments.evaluator import EvaluationSpec, Evaluator, WorldSpec, novelty_field
 from surmount.experiments.harness import AdaptConfig, run_adaptation
 from surmount.experiments.protocol import ProtocolConfig
 from surmount.experiments.rundir import check_saved_config
 from surmount.io import atomic_write_text
+from surmount.novelties import NoveltySpec
 
 SEQUENCE_COLUMNS = (
     "index",
@@ -40,10 +43,11 @@ class SequenceConfig(ProtocolConfig):
 
     agent: str = "hygoal"
     seed: int = 0
-    novelties: tuple[str, ...] = ()
-    """The novelties in order; empty: the family's novelty order (the paper's sequence)."""
+    novelties: tuple[NoveltySpec, ...] = ()
+    """The novelties in order (each parsed once, here); empty: the family's novelty order (the
+    paper's sequence)."""
     agent_params: dict[str, Any] = field(default_factory=dict)
-    env: str = "PickPlaceCan"
+    env: str = DEFAULT_FAMILY
     world: dict[str, Any] = field(default_factory=dict)
     """Simulator settings of the environment family."""
     transfer: bool = False
@@ -51,12 +55,11 @@ class SequenceConfig(ProtocolConfig):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        if not self.novelties:  # saved resolved (STYLE habit 5)
-            from surmount.envs.family import family
+        names = self.novelties or family(self.env).novelty_order  # saved resolved (STYLE habit 5)
+        specs = tuple(novelty_field(n, self.env, where="novelties") for n in names)
+        object.__setattr__(self, "novelties", specs)
 
-            object.__setattr__(self, "novelties", tuple(family(self.env).novelty_order))
-
-    def run_config(self, novelty: str, prior: tuple[str, ...]) -> AdaptConfig:
+    def run_config(self, novelty: NoveltySpec, prior: tuple[str, ...]) -> AdaptConfig:
         """The adaptation run for one novelty of the sequence, with the executors learned before it."""
         return AdaptConfig(
             **self.protocol_fields(),
@@ -88,29 +91,29 @@ def run_sequence(cfg: SequenceConfig, out: Path, progress: bool = True) -> list[
         run_dir = out / f"{i + 1:02d}_{novelty}"
         if (i, "pre_novelty", "none") not in done:
             rows.append(_evaluate(run_cfg, i, "pre_novelty", None))
-        if (i, "post_injection", novelty) not in done:
+        if (i, "post_injection", str(novelty)) not in done:
             rows.append(_evaluate(run_cfg, i, "post_injection", novelty))
         _write(out, rows)
         summary = run_adaptation(run_cfg, run_dir, progress=progress)
         if (run_dir / "executor" / "executor.json").exists():
             prior.append(str(run_dir / "executor"))
-        if (i, "post_training", novelty) not in done:
+        if (i, "post_training", str(novelty)) not in done:
             rows.append(_trained_row(i, novelty, summary))
         after = cfg.run_config(novelty, tuple(prior))
         for earlier in cfg.novelties[:i]:
-            if (i, "forgetting", earlier) not in done:
+            if (i, "forgetting", str(earlier)) not in done:
                 rows.append(_evaluate(after, i, "forgetting", earlier))
         _write(out, rows)
     return rows
 
 
-def _evaluate(run_cfg: AdaptConfig, index: int, phase: str, on: str | None) -> dict[str, Any]:
+def _evaluate(run_cfg: AdaptConfig, index: int, phase: str, on: NoveltySpec | None) -> dict[str, Any]:
     """Evaluate the library (base + ``run_cfg``'s prior executors) on ``on`` (None: no novelty).
 
     The agent is told ``run_cfg``'s novelty when no novelty is applied (the pre-novelty phase).
     """
-    world = WorldSpec(run_cfg.env, dict(run_cfg.world), on, run_cfg.seed)
-    patterns = frozenset((on or run_cfg.novelty).split("+"))
+    world = WorldSpec(run_cfg.env, dict(run_cfg.world), on or NoveltySpec(), run_cfg.seed)
+    patterns = (on or run_cfg.novelty).patterns
     spec = EvaluationSpec(
         world,
         run_cfg.eval_episodes,
@@ -123,21 +126,21 @@ def _evaluate(run_cfg: AdaptConfig, index: int, phase: str, on: str | None) -> d
         scores = evaluator.evaluate()
     return {
         "index": index,
-        "novelty": run_cfg.novelty,
+        "novelty": str(run_cfg.novelty),
         "phase": phase,
-        "evaluated_on": on or "none",
+        "evaluated_on": str(on) if on else "none",
         "success_rate": scores.success_rate,
         "operator_success_rate": scores.operator_success_rate,
         "steps": "",
     }
 
 
-def _trained_row(index: int, novelty: str, summary: dict[str, Any]) -> dict[str, Any]:
+def _trained_row(index: int, novelty: NoveltySpec, summary: dict[str, Any]) -> dict[str, Any]:
     return {
         "index": index,
-        "novelty": novelty,
+        "novelty": str(novelty),
         "phase": "post_training",
-        "evaluated_on": novelty,
+        "evaluated_on": str(novelty),
         "success_rate": summary["success_post"],
         "operator_success_rate": "",
         "steps": summary["steps"],

@@ -8,6 +8,8 @@ single-threaded); with a Ray address each run is a Ray task, retried when its wo
 
 from __future__ import annotations
 
+import ctypes
+import json
 import multiprocessing as mp
 import os
 import signal
@@ -15,14 +17,22 @@ import sys
 import time
 import traceback
 from collections.abc import Sequence
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
+import yaml
+
 from surmount.config import from_dict, load_yaml, to_dict
+from surmount.envs import DEFAULT_FAMILY
+from surmount.envs.family import family
 from surmount.errors import ConfigError, MissingDependencyError, ValidationError
+from surmount.experiments.evaluator import novelty_field
 from surmount.experiments.harness import AdaptConfig, run_adaptation, run_dir_name, status
 from surmount.experiments.protocol import ProtocolConfig
+from surmount.novelties import NoveltySpec
 from surmount.plugins import PluginSpec, import_plugins
 
 
@@ -31,9 +41,10 @@ class SweepConfig(ProtocolConfig):
     """A grid of adaptation runs: the protocol's fields (:class:`ProtocolConfig`) and the grid."""
 
     name: str = "sweep"
-    env: str = "PickPlaceCan"
+    env: str = DEFAULT_FAMILY
     agents: tuple[str, ...] = ("sac",)
-    novelties: tuple[str, ...] = ("Door",)
+    novelties: tuple[NoveltySpec, ...] = (NoveltySpec(("Door",)),)
+    """The grid's novelties (each parsed once, here, in the family of ``env``)."""
     seeds: tuple[int, ...] = (0,)
     agent_params: dict[str, Any] = field(default_factory=dict)
     """Hyper-parameter overrides for every agent."""
@@ -45,6 +56,8 @@ class SweepConfig(ProtocolConfig):
         super().__post_init__()
         if not self.agents or not self.novelties or not self.seeds:
             raise ValidationError("a sweep needs at least one agent, one novelty and one seed")
+        specs = tuple(novelty_field(n, self.env, where="novelties") for n in self.novelties)
+        object.__setattr__(self, "novelties", specs)
         unknown = set(self.agent_overrides) - set(self.agents)
         if unknown:
             raise ConfigError(
@@ -149,7 +162,7 @@ def run_sweep(
     """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "sweep.yaml").write_text(__import__("yaml").safe_dump(to_dict(cfg), sort_keys=False))
+    (out / "sweep.yaml").write_text(yaml.safe_dump(to_dict(cfg), sort_keys=False))
     jobs = [(to_dict(r), str(out / run_dir_name(r)), tuple(plugins)) for r in cfg.runs()]
     todo = [j for j in jobs if status(Path(j[1])) != "finished"]
     print(
@@ -210,8 +223,6 @@ def _die_with_parent(parent: int) -> None:
     a sweep killed by a signal it cannot pass on (SIGTERM or SIGKILL to its own pid, not to its
     process group) left its workers running their runs, writing into the run directories that a
     restarted sweep then ran as well. Linux only (``prctl``); elsewhere a no-op."""
-    import ctypes
-
     if not sys.platform.startswith("linux"):
         return
     try:
@@ -242,9 +253,6 @@ def _run_pool(
     segfault at start-up) breaks the pool and stops every run in it; they go on, resumed, in the
     next pool. With one worker the run that died is known (the first one not done): after
     ``CRASHES_PER_RUN`` deaths it is reported failed."""
-    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-    from concurrent.futures.process import BrokenProcessPool
-
     ctx = mp.get_context("spawn")
     broken = False
     per_child = 1 if _fresh_process_per_run(jobs) else None
@@ -288,9 +296,7 @@ def _run_pool(
 def _fresh_process_per_run(jobs: list[tuple[dict, str, tuple[PluginSpec, ...]]]) -> bool:
     """True when a run's family allows one world per process (MetaDrive's engine cannot start
     twice in one process), so that even one worker runs each run in a process of its own."""
-    from surmount.envs.family import family
-
-    return any(family(job[0].get("env", "PickPlaceCan")).one_world_per_process for job in jobs)
+    return any(family(job[0].get("env", DEFAULT_FAMILY)).one_world_per_process for job in jobs)
 
 
 PROGRESS_EVERY_S = 300.0
@@ -299,8 +305,6 @@ PROGRESS_EVERY_S = 300.0
 
 def progress_line(paths: list[str], done: int, total: int, start: float) -> str:
     """One line: runs done, and steps, steps/s and last evaluated success of each running run."""
-    import json
-
     running = []
     for path in paths:
         p = Path(path)
@@ -325,7 +329,7 @@ def _run_ray(
     jobs: list[tuple[dict, str, tuple[PluginSpec, ...]]], address: str
 ) -> list[tuple[str, dict | None, str | None]]:
     try:
-        import ray
+        import ray  # lazy: ray
     except ImportError:
         raise MissingDependencyError("Ray", "ray") from None
     ray.init(address=address, ignore_reinit_error=True, log_to_driver=False, include_dashboard=False)

@@ -42,8 +42,10 @@ class NoveltySpec:
 
     @classmethod
     def coerce(cls, value: Any, family: str | None, where: str = "novelty") -> NoveltySpec:
-        """A config field's value as a spec: a spec as it is, text parsed, None the empty spec."""
+        """A config field's value as a spec: text parsed, None the empty spec, a spec as it is (its
+        names looked up in ``family``: one made for another family is refused here, not in a run)."""
         if isinstance(value, NoveltySpec):
+            value.classes(family)
             return value
         if value is None:
             return cls()
