@@ -171,7 +171,7 @@ def test_robosuite_start_up_warnings_are_filtered_and_others_pass():
         (["--agent", "residual", "--set", "correction=gains"], "unknown correction 'gains'"),
         (
             ["--agent", "residual", "--set", "correction=parameters"],
-            "family PickPlaceCan has none (its parametrised executors: move); use correction=action",
+            "family PickPlaceCan has none (its parametrised executors: drop, move, pick); use correction=action",
         ),
         (["--agent", "hierarchy", "--set", "control.correction=gains"], "unknown correction 'gains'"),
         (["--agent", "hierarchy", "--set", "control.gamma=1.5"], "gamma must be in (0, 1], got 1.5"),
