@@ -96,14 +96,6 @@ ALLOWED_BREAKS: Mapping[tuple[str, str], str] = {}
 ALLOWED_LOCAL: Mapping[str, int] = {
     # files that other parts of issue 34 rewrite (the switches, the stages, the CLI): their
     # owners move these imports to the top or mark them; each count is exact
-    "cli/family_options.py": 3,
-    "cli/learn_operators.py": 6,
-    "cli/listing.py": 4,
-    "cli/main.py": 3,
-    "experiments/parallel.py": 5,
-    "experiments/progress.py": 1,
-    "experiments/report.py": 6,
-    "experiments/rundir.py": 6,
 }
 """File under src/surmount -> how many imports inside functions it has now that break the rule."""
 

@@ -11,10 +11,11 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+from surmount.envs.family import family_cli_options, family_names
+from surmount.errors import ValidationError
+
 
 def _options() -> dict[str, str]:
-    from surmount.envs.family import family_cli_options, family_names
-
     out: dict[str, str] = {}
     for name in family_names():
         for opt in family_cli_options(name):
@@ -37,8 +38,6 @@ def world_overrides(args: argparse.Namespace, env: str) -> dict[str, Any]:
 
     An option that another family declares but ``env`` does not (``--camera`` on Driving) is
     refused in one line that says so, rather than as an unknown key of the family's config."""
-    from surmount.envs.family import family_cli_options, family_names
-    from surmount.errors import ValidationError
 
     given = {k[len("world_") :]: v for k, v in vars(args).items() if k.startswith("world_") and v is not None}
     offered = [opt.field for opt in family_cli_options(env)]  # an unknown family: "did you mean"

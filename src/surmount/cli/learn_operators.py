@@ -10,6 +10,12 @@ import argparse
 import sys
 
 from surmount.errors import ValidationError
+from surmount.io import atomic_write_text, check_output_file
+from surmount.learning.grid import GridDomain
+from surmount.learning.operators import LiftedOperatorLearner, grid_states_from_closed_world
+from surmount.learning.strips_learner import infer_signature, learn_strips_operators
+from surmount.learning.traces import read_observations
+from surmount.symbolic import domain_to_pddl, read_domain, read_task
 
 
 def add_parser(sub) -> None:
@@ -45,11 +51,6 @@ def add_parser(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from surmount.io import atomic_write_text, check_output_file
-    from surmount.learning.strips_learner import infer_signature, learn_strips_operators
-    from surmount.learning.traces import read_observations
-    from surmount.symbolic import domain_to_pddl, read_domain, read_task
-
     if args.problem and not args.domain:
         raise ValidationError("--problem needs --domain (the domain the problem is written for)")
     out = check_output_file(args.out)  # a directory or an unwritable place: refused before learning
@@ -75,9 +76,6 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _lifted(observations, signature, generalise: str):
-    from surmount.learning.grid import GridDomain
-    from surmount.learning.operators import LiftedOperatorLearner, grid_states_from_closed_world
-
     names = frozenset(n.strip().lower() for n in generalise.split(",") if n.strip())
     learner = LiftedOperatorLearner(
         GridDomain(signature.name, signature.types, signature.predicates, (), signature.constants), names

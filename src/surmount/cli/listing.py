@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+from surmount.envs import environments
+from surmount.envs.family import FAMILIES, family_names
+from surmount.novelties import NOVELTIES
+
 
 def add_envs_parser(sub) -> None:
     p = sub.add_parser(
@@ -13,9 +17,6 @@ def add_envs_parser(sub) -> None:
 
 
 def envs(args) -> int:
-    from surmount.envs import environments
-    from surmount.envs.family import FAMILIES
-
     print("Agent environments (surmount run --env NAME):")
     for name in FAMILIES.names():
         print(f"  {name:<34} {FAMILIES.description(name)}")
@@ -35,9 +36,6 @@ def add_novelties_parser(sub) -> None:
 
 
 def novelties(args) -> int:
-    from surmount.envs.family import family_names
-    from surmount.novelties import NOVELTIES
-
     for fam in family_names():
         print(f"{fam}:")
         for name in NOVELTIES.names(fam):

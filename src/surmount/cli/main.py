@@ -7,10 +7,12 @@ what is accepted, and exit code 2; no traceback reaches the user for it.
 from __future__ import annotations
 
 import argparse
+import importlib
 import os
 import sys
 
-from surmount.errors import SurmountError
+from surmount import __version__
+from surmount.errors import SurmountError, did_you_mean
 from surmount.plugins import load_plugins
 
 COMMANDS = {
@@ -43,7 +45,6 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=_version())
     _add_plugin_option(parser)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
-    import importlib
 
     for spec in COMMANDS.values():
         module, fn = spec.split(":")
@@ -65,8 +66,6 @@ def _add_plugin_option(parser: argparse.ArgumentParser) -> None:
 
 
 def _version() -> str:
-    from surmount import __version__
-
     return f"surmount {__version__}"
 
 
@@ -81,8 +80,6 @@ def main(argv: list[str] | None = None) -> int:
         print(f"surmount: error: {e}", file=sys.stderr)
         return 2
     if argv and not argv[0].startswith("-") and argv[0] not in parser._subparsers._group_actions[0].choices:  # type: ignore[union-attr,operator]
-        from surmount.errors import did_you_mean
-
         known = list(COMMANDS)
         print(
             f"surmount: error: unknown command {argv[0]!r}{did_you_mean(argv[0], known)} Commands: {', '.join(known)}",

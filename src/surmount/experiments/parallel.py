@@ -14,15 +14,16 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from surmount.errors import ValidationError
 from surmount.experiments.evaluator import EpisodeOutcome, EvaluationSpec, Evaluator, Scores
+from surmount.experiments.library import load_executor
+from surmount.plugins import import_plugins, loaded_plugins
 
 _WORKER: dict[str, Any] = {}
 
 
 def _init(spec: EvaluationSpec, plugins: Sequence[Any]) -> None:
-    import torch
-
-    from surmount.plugins import import_plugins
+    import torch  # lazy: torch
 
     torch.set_num_threads(1)
     import_plugins(plugins)
@@ -30,8 +31,6 @@ def _init(spec: EvaluationSpec, plugins: Sequence[Any]) -> None:
 
 
 def _episodes(indices: Sequence[int], executor_dir: str | None) -> list[tuple[int, EpisodeOutcome]]:
-    from surmount.experiments.library import load_executor
-
     ev: Evaluator = _WORKER["evaluator"]
     executor = load_executor(executor_dir, ev.world.task) if executor_dir else None
     return [(i, ev.episode(i, executor)) for i in indices]
@@ -45,11 +44,7 @@ class ParallelEvaluator:
     """
 
     def __init__(self, spec: EvaluationSpec, workers: int, plugins: Sequence[Any] | None = None):
-        from surmount.plugins import loaded_plugins
-
         if workers < 2:
-            from surmount.errors import ValidationError
-
             raise ValidationError(f"a parallel evaluation needs at least 2 workers, got {workers}")
         self.spec, self.workers = spec, workers
         specs = tuple(loaded_plugins() if plugins is None else plugins)

@@ -11,6 +11,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from tqdm import tqdm
+
 from surmount.io import atomic_write_json
 
 BAR_EVERY_STEPS = 50
@@ -86,6 +88,4 @@ class Progress:
 
 
 def _bar(total: int, initial: int, desc: str) -> Any:
-    from tqdm import tqdm
-
     return tqdm(total=total, initial=initial, unit="step", desc=desc, dynamic_ncols=True, smoothing=0.05)

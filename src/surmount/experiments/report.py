@@ -14,10 +14,16 @@ files give.
 from __future__ import annotations
 
 import os
+import shlex
+import subprocess
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import yaml
+
 from surmount.errors import ConfigError, ValidationError
+from surmount.experiments.results import labelled_root, load_runs, table
 from surmount.io import atomic_write_text, check_output_file, unreadable_file
 
 HEADER = (
@@ -54,8 +60,6 @@ class Report:
 
 
 def load_report(path: str | Path) -> Report:
-    import yaml
-
     path = Path(path)
     problem = unreadable_file(path)
     if problem is not None:
@@ -97,8 +101,6 @@ def load_report(path: str | Path) -> Report:
 
 def render(config: str | Path, root: str | Path = ".") -> str:
     """The page for ``config``; run directories are relative to ``root``."""
-    from surmount.experiments.results import labelled_root, table
-
     report = load_report(config)
     root = Path(root)
     name = Path(os.path.relpath(Path(config).resolve(), root.resolve())).as_posix()
@@ -136,10 +138,6 @@ def render(config: str | Path, root: str | Path = ".") -> str:
 
 
 def _script(root: Path, s: Section) -> str:
-    import shlex
-    import subprocess
-    import sys
-
     args = shlex.split(s.script)
     done = subprocess.run([sys.executable, *args], cwd=root, capture_output=True, text=True, timeout=600)
     if done.returncode != 0:
@@ -150,8 +148,6 @@ def _script(root: Path, s: Section) -> str:
 
 def _goal_line(dirs: list[str], goal: dict[str, int]) -> str:
     """Per novelty of ``goal``: how many runs converged within its steps, and the worst run."""
-    from surmount.experiments.results import load_runs
-
     runs = load_runs(dirs)
     parts = []
     for novelty, limit in goal.items():

@@ -15,8 +15,12 @@ from __future__ import annotations
 import csv
 import io
 import json
+import os
+import platform
+import subprocess
 import time
 from collections.abc import Iterable
+from importlib import metadata
 from pathlib import Path
 from typing import Any
 
@@ -173,7 +177,7 @@ class RunDir:
     def log_tensorboard(self, ev: Evaluation) -> None:
         """Add ``ev`` to the TensorBoard scalars ``eval/*`` at its step count."""
         try:
-            from torch.utils.tensorboard import SummaryWriter
+            from torch.utils.tensorboard import SummaryWriter  # lazy: torch
         except ImportError:  # pragma: no cover - tensorboard is a dependency
             return
         with SummaryWriter(str(self.path / "tensorboard" / "eval")) as w:
@@ -201,10 +205,6 @@ def status(out: str | Path) -> str:
 
 def run_metadata() -> dict[str, Any]:
     """Git commit, package versions, host: recorded with every run (STYLE habit 6)."""
-    import os
-    import platform
-    import subprocess
-    from importlib import metadata
 
     def version(pkg: str) -> str | None:
         try:
@@ -245,6 +245,4 @@ RECORDED_PACKAGES = (
 
 
 def _git(args: list[str], root: Path) -> str:
-    import subprocess
-
     return subprocess.run(["git", *args], cwd=root, capture_output=True, text=True, timeout=5).stdout.strip()
