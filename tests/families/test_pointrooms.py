@@ -155,7 +155,8 @@ def test_an_operator_mix_gives_up_an_operator_whose_episodes_cannot_start():
     """One policy for several operators (a global control): under Mirror drop's prefix always
     fails, so the mix gives drop up with a warning and draws move; the failed operator's own MDP
     (the first) is never given up."""
-    from surmount.envs.operator_mdp import OperatorMix, make_env
+    from surmount.envs.operator_mdp import make_env
+    from surmount.envs.operator_mix import OperatorMix
 
     move = make_env("PointRooms", "move", novelty="Mirror")
     drop = make_env("PointRooms", "drop", world=move.unwrapped.world)
@@ -167,6 +168,9 @@ def test_an_operator_mix_gives_up_an_operator_whose_episodes_cannot_start():
             mix.reset(seed=seed)
             names.add(mix.operator.name)
     assert names == {"move"} and list(mix.given_up) == [1]
+    again = OperatorMix([move, drop])  # a checkpoint's state resumes the draws
+    again.load_state_dict(mix.state_dict())
+    assert again.given_up == mix.given_up and again.state_dict() == mix.state_dict()
     failed_first = OperatorMix([drop, move])
     with pytest.raises(RuntimeError, match="plan prefix before 'drop'"):
         for seed in range(20):  # until drop is drawn
@@ -174,7 +178,8 @@ def test_an_operator_mix_gives_up_an_operator_whose_episodes_cannot_start():
 
 
 def test_a_failed_operator_episode_that_cannot_start_once_lets_another_go_first():
-    from surmount.envs.operator_mdp import FIRST_START_FAILURES, OperatorMix, make_env
+    from surmount.envs.operator_mdp import make_env
+    from surmount.envs.operator_mix import FIRST_START_FAILURES, OperatorMix
 
     move = make_env("PointRooms", "move", max_episode_steps=5)
     drop = make_env("PointRooms", "drop", world=move.unwrapped.world, max_episode_steps=5)
@@ -199,98 +204,6 @@ def test_a_failed_operator_episode_that_cannot_start_once_lets_another_go_first(
     with pytest.raises(RuntimeError, match="failed 6 times"):
         for seed in range(40):
             mix.reset(seed=seed)
-
-
-def test_a_mix_drawn_by_failures_sends_the_episodes_where_the_control_still_fails():
-    from surmount.envs.operator_mdp import OperatorMix, make_env
-    from surmount.errors import UnknownNameError
-
-    move = make_env("PointRooms", "move", max_episode_steps=5)
-    drop = make_env("PointRooms", "drop", world=move.unwrapped.world, max_episode_steps=5)
-    mix = OperatorMix([move, drop], draw="failures")
-    mix.reset(seed=0)
-    first = mix.index
-    while True:  # an episode that ends in the MDP (success or its step cap) is recorded
-        *_, terminated, truncated, info = mix.step(mix.action_space.sample())
-        if terminated or truncated:
-            break
-    assert mix.outcomes[first] == [bool(info["is_success"])]
-    mix.reset()
-    second = mix.index
-    mix.step(mix.action_space.sample())
-    mix.reset()  # an episode a wrapper above ended (a base that gave up) counts as failed
-    assert mix.outcomes[second][-1] is False
-    mix.outcomes = [[True] * 20, [False] * 20]  # move succeeds, drop fails
-    assert (mix.weight(0), mix.weight(1)) == (0.1, 1.0)
-    drawn = []
-    for _ in range(60):
-        mix.reset()
-        drawn.append(mix.index)
-        mix.outcomes = [[True] * 20, [False] * 20]
-    assert 40 <= drawn.count(1) <= 60  # p = 1 / 1.1 ≈ 0.91
-    state = mix.state_dict()
-    again = OperatorMix([move, drop], draw="failures")
-    again.load_state_dict(state)
-    assert again.outcomes == mix.outcomes and again.state_dict() == state
-    uniform = OperatorMix([move, drop])
-    uniform.outcomes = [[True] * 20, [False] * 20]
-    uniform.reset(seed=1)
-    assert {uniform.weight(0), uniform.weight(1)} == {0.1, 1.0}  # weights known, not used
-    with pytest.raises(UnknownNameError, match="operator mix draw"):
-        OperatorMix([move], draw="worst")
-
-
-def test_a_mix_drawn_by_places_starts_episodes_where_a_ground_operator_failed():
-    """``draw="places"``: episodes start at the ground operators where episodes failed (the
-    impasse's, recorded by add_failure), by the prefix to that step; a place that succeeds no
-    longer draws; one no plan passes is dropped with a warning; the state round-trips."""
-    from surmount.envs.operator_mdp import OperatorMix, make_env
-    from surmount.errors import ValidationError
-
-    move = make_env("PointRooms", "move", max_episode_steps=5)
-    drop = make_env("PointRooms", "drop", world=move.unwrapped.world, max_episode_steps=5)
-    task = move.unwrapped.world.task
-    here = task.ground_operator("move", "home", "goal", "r")
-    mix = OperatorMix([drop, move], draw="places", place_share=1.0)
-    mix.action_space.seed(0)
-    mix.reset(seed=0)
-    assert mix.place is None  # no failure seen yet: a uniform draw
-    mix.add_failure(here)
-    assert mix.places[str(here)].failure_rate == 1.0
-
-    def to_the_end() -> bool:
-        while True:
-            *_, terminated, truncated, info = mix.step(mix.action_space.sample())
-            if terminated or truncated:
-                return bool(info["is_success"])
-
-    for _ in range(3):
-        mix.reset()
-        assert mix.place == str(here) and mix.operator == here and mix.index == 1
-    ok = to_the_end()  # (its outcome is recorded when it ends)
-    assert mix.places[str(here)].outcomes[-1] == ok
-    mix.places[str(here)].outcomes = [True] * 20  # it succeeds there now: drawn no more
-    mix.reset()
-    assert mix.place is None
-    to_the_end()
-    mix.places[str(here)].outcomes = [True] * 20
-    state = mix.state_dict()
-    again = OperatorMix([drop, move], draw="places", place_share=1.0)
-    again.load_state_dict(state)
-    assert again.state_dict() == state
-    assert again.places[str(here)].where.holds(move.unwrapped.world.detect()) == (
-        mix.places[str(here)].where.holds(move.unwrapped.world.detect())
-    )
-    back = task.ground_operator("move", "goal", "home", "r")  # no task's plan moves back
-    mix.add_failure(back)
-    with pytest.warns(UserWarning, match=r"episodes cannot start at \(move goal home r\)"):
-        mix.reset()
-    assert str(back) not in mix.places
-    pick = task.ground_operator("pick", "t", "home", "r")
-    with pytest.raises(ValidationError, match="'pick' is none of this mix's operators"):
-        mix.add_failure(pick)
-    with pytest.raises(ValidationError, match="one MDP per operator"):
-        OperatorMix([move, move])
 
 
 def test_an_extended_run_goes_on_to_the_evaluations_of_a_run_made_with_the_larger_cap(tmp_path):

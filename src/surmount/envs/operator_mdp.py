@@ -31,8 +31,7 @@ from surmount.agent.agent import NOT_ON_PLAN
 from surmount.envs import DEFAULT_FAMILY
 from surmount.envs.family import family as get_family
 from surmount.envs.rewards import SparseReward
-from surmount.errors import UnknownNameError, ValidationError
-from surmount.executors.store import initiation_from_literals
+from surmount.errors import ValidationError
 from surmount.novelties import apply_novelties
 from surmount.planning import make_planner
 from surmount.seeds import training_seed_from
@@ -43,9 +42,6 @@ PREFIX_RETRIES = 20
 MISSES_LIMIT = 1000
 """Drawn tasks whose plan never passes where the episode must start (``where``), before a reset
 gives up: each costs a world reset and a plan, no step."""
-PLACE_MISSES_LIMIT = 100
-"""The same for a place asked for at one reset (``options["where"]``: the operator mix's
-``draw="places"``), which may lie on few tasks' plans."""
 SAME_FAILURE_LIMIT = 3
 """A prefix that fails this many times in a row for the same reason on the same task fails the
 reset at once (drawn tasks that differ get ``PREFIX_RETRIES`` draws: Driving's share junctions)."""
@@ -286,7 +282,7 @@ class OperatorEnv(gym.Env):
             self.world.restore_state(self.impasse.snapshot)
             self._set_operator(self.impasse.operator)
         else:
-            self._start_by_prefix(world_seed, (options or {}).get("where"))
+            self._start_by_prefix(world_seed)
         self._t = 0
         if self.obs_spec.goals != "none":
             self._desired = (
@@ -296,12 +292,10 @@ class OperatorEnv(gym.Env):
             )
         return self.observation(), {"is_success": False}
 
-    def _start_by_prefix(self, world_seed: int, place: Conjunction[Atom] | None = None) -> None:
-        """Run a drawn task's plan prefix to the operator (where :attr:`where` holds). ``place``
-        (``reset(options={"where": ...})``): where this holds instead, for this reset alone; a
-        prefix that cannot get there raises RuntimeError (:attr:`where` is not given up): after
-        ``PLACE_MISSES_LIMIT`` tasks that never pass it, or ``PREFIX_RETRIES`` failed prefixes.
-        Prefixes that fail in the same operator are not given up after ``SAME_FAILURE_LIMIT``,
+    def _start_by_prefix(self, world_seed: int) -> None:
+        """Run a drawn task's plan prefix to the operator (where :attr:`where` holds); a prefix
+        that cannot get there raises RuntimeError after ``MISSES_LIMIT`` tasks that never pass it,
+        or ``PREFIX_RETRIES`` failed prefixes. Prefixes that fail in the same operator are not given up after ``SAME_FAILURE_LIMIT``,
         as :attr:`where` is: under Obstacle+Ice the pre-novelty turn before the parked car's road
         fails on some tasks' plans, and 121 of 200 drawn tasks reach that road without a turn."""
 
@@ -309,7 +303,7 @@ class OperatorEnv(gym.Env):
         tasks: list[tuple[Any, Any]] = []
         attempt = misses = 0
         while len(reasons) < PREFIX_RETRIES:
-            target = self.where if place is None else place
+            target = self.where
             where = None if target is None else target.holds
             self.world.reset(world_seed + attempt)
             attempt += 1
@@ -321,7 +315,7 @@ class OperatorEnv(gym.Env):
                 return
             if result.reason.startswith(NOT_ON_PLAN):  # a task that never gets there: draw another
                 misses += 1
-                if misses >= (MISSES_LIMIT if place is None else PLACE_MISSES_LIMIT):
+                if misses >= MISSES_LIMIT:
                     raise RuntimeError(
                         f"none of {misses} drawn tasks has a plan that reaches {self.operator_name!r} where {target} holds"
                     )
@@ -330,7 +324,7 @@ class OperatorEnv(gym.Env):
             tasks.append((self.world.task.init, self.world.task.goal))
             if len(reasons) < SAME_FAILURE_LIMIT or len(set(reasons[-SAME_FAILURE_LIMIT:])) > 1:
                 continue
-            if place is None and self.where is not None:
+            if self.where is not None:
                 self.where_given_up = (
                     f"the prefix to {self.operator_name!r} where {self.where} holds failed "
                     f"{SAME_FAILURE_LIMIT} times: {reasons[-1]}"
@@ -387,265 +381,6 @@ class OperatorEnv(gym.Env):
     def operator(self) -> GroundOperator | None:
         """The grounded operator whose MDP this is (set at reset)."""
         return self._op
-
-
-MIX_DRAWS = ("uniform", "failures", "places")
-FIRST_START_FAILURES = 3
-"""Starts of the failed operator's episodes that may fail in a row (each already after the
-MDP's own retries of its plan prefix) before the mix stops the run: one that fails now and then
-(Driving's TireRain: a turn in the prefix fails under the novelty) lets another operator's
-episode go first; one that never starts is a run that cannot train."""
-
-
-class OperatorMix(gym.Env):
-    """Several operator MDPs of one world as one environment: each reset draws one of them
-    uniformly and the episode is that operator's (a control executor for several operators: a
-    global novelty changes the dynamics under every one). ``envs`` are the operators' MDPs with
-    their reward terms; they share the world, the observation and the action space.
-
-    Only this env's generator draws: each reset seeds the drawn MDP from it, so a checkpoint of
-    :attr:`np_random` (and of :meth:`state_dict`) resumes the sequence of episodes exactly. An
-    operator whose episodes cannot start (its plan prefix fails every time: Obstacle+Ice puts the
-    obstacle before every reachable turn) is given up with a warning, and the others are drawn.
-
-    ``draw="failures"``: each operator is drawn with a weight of its failure rate over its last
-    ``window`` episodes (at least ``floor``; 1 before its first episode), so that the episodes go
-    where the control still fails (TireRain breaks the turns, not goforward). What it reads is the
-    outcome of the agent's own episodes. ``draw="uniform"``: every live operator alike.
-
-    ``draw="places"``: the same at the grain of a *place*, a ground operator (Driving's
-    ``(goforward s3 j4 e e)``: one road). Every episode's outcome is kept per ground operator;
-    half the episodes (``place_share``) start at a place where the agent's own episodes failed,
-    drawn with a weight of its failure rate over its last ``window`` episodes there (the places
-    that never failed there are not drawn), and the other half as ``uniform``. An episode starts
-    at a place by its MDP's plan prefix to the first step of that ground operator
-    (``reset(options={"where": its precondition})``). A uniform episode starts at the first step
-    of its operator's name on a drawn task's plan, which is seldom the one place a local part of
-    a novelty breaks: under Obstacle+Mist 6 of 40 goforward episodes drove the parked car's
-    road, which every evaluation task drives. :meth:`add_failure` records a failure seen
-    elsewhere (the impasse's own operator). A place whose prefix cannot get there is dropped,
-    with a warning.
-    """
-
-    metadata = OperatorEnv.metadata
-
-    def __init__(
-        self,
-        envs: list[gym.Env],
-        draw: str = "uniform",
-        window: int = 20,
-        floor: float = 0.1,
-        place_share: float = 0.5,
-    ):
-        if not envs:
-            raise ValidationError("an operator mix needs at least one operator MDP")
-        if draw not in MIX_DRAWS:
-            raise UnknownNameError("operator mix draw", draw, MIX_DRAWS)
-        if window < 1 or not 0.0 < floor <= 1.0 or not 0.0 <= place_share <= 1.0:
-            raise ValidationError(
-                f"window must be >= 1, floor in (0, 1] and place_share in [0, 1], got {window}, {floor} and {place_share}"
-            )
-        self.draw, self.window, self.floor, self.place_share = draw, window, floor, place_share
-        cores: list[OperatorEnv] = []
-        for e in envs:
-            c = e.unwrapped
-            if not isinstance(c, OperatorEnv) or c.operator_name is None:
-                raise ValidationError("an operator mix is made of operator MDPs (an operator each)")
-            cores.append(c)
-        for e, c in zip(envs, cores, strict=True):
-            if e.action_space != envs[0].action_space or e.observation_space != envs[0].observation_space:
-                raise ValidationError(
-                    f"the MDPs of {cores[0].operator_name!r} and {c.operator_name!r} differ in their "
-                    "observation or action space: one policy cannot act in both"
-                )
-        self.envs, self.cores = envs, cores
-        self.operator_names: tuple[str, ...] = tuple(str(c.operator_name) for c in cores)
-        if len(set(self.operator_names)) < len(cores):
-            raise ValidationError(
-                f"an operator mix has one MDP per operator, got {', '.join(self.operator_names)}"
-            )
-        self.world = cores[0].world
-        self.actions = cores[0].actions
-        self.action_space, self.observation_space = envs[0].action_space, envs[0].observation_space
-        self.index = 0
-        self.given_up: dict[int, str] = {}
-        """The MDPs whose episodes could not start (index: why): drawn no more. The first (the
-        failed operator's) is never given up: ``FIRST_START_FAILURES`` failed starts in a row
-        stop the run."""
-        self.outcomes: list[list[bool]] = [[] for _ in envs]
-        """Per MDP, whether each of its last ``window`` episodes succeeded (an episode that a
-        wrapper above ended, when its base gave up, counts as failed at the next reset)."""
-        self._running = False
-        self._first_failures = 0
-        self.places: dict[str, Place] = {}
-        """``draw="places"``: per ground operator (its name in PDDL), its MDP and outcomes."""
-        self.place: str | None = None
-        """The place the current episode was drawn at (None: a uniform draw)."""
-
-    @property
-    def core(self) -> OperatorEnv:
-        """The MDP of the current episode."""
-        return self.cores[self.index]
-
-    @property
-    def _op(self) -> GroundOperator | None:
-        return self.core.operator
-
-    @property
-    def operator(self) -> GroundOperator | None:
-        return self.core.operator
-
-    @property
-    def max_episode_steps(self) -> int:
-        return self.core.max_episode_steps
-
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
-        super().reset(seed=seed)
-        if self._running:  # ended by a wrapper above (a base that gave up): a failure
-            self._record(False)
-        while True:
-            if self.draw == "places" and (out := self._reset_at_place()) is not None:
-                return out
-            self.place = None
-            live = [i for i in range(len(self.envs)) if i not in self.given_up]
-            if self.draw in ("uniform", "places"):
-                self.index = live[int(self.np_random.integers(len(live)))]
-            else:
-                w = np.array([self.weight(i) for i in live])
-                self.index = live[int(self.np_random.choice(len(live), p=w / w.sum()))]
-            try:
-                out = self.envs[self.index].reset(seed=int(self.np_random.integers(2**31 - 1)))
-                self._running = True
-                if self.index == 0:
-                    self._first_failures = 0
-                return out
-            except RuntimeError as e:  # its prefix cannot get there (the novelty breaks it first)
-                name = self.operator_names[self.index]
-                if len(live) == 1:
-                    raise
-                if self.index == 0:  # never given up: another operator's episode this time
-                    self._first_failures += 1
-                    if self._first_failures >= FIRST_START_FAILURES:
-                        raise
-                    warnings.warn(
-                        f"an episode of {name!r} could not start ({e}); this one is another operator's",
-                        stacklevel=2,
-                    )
-                    continue
-                self.given_up[self.index] = str(e)
-                warnings.warn(
-                    f"episodes of {name!r} cannot start ({e}); the mix draws the others", stacklevel=2
-                )
-
-    def _reset_at_place(self):
-        """``draw="places"``: with probability ``place_share``, reset at a place drawn by its
-        failure rate (None: a uniform draw this time, or no place has failed)."""
-        failing = [k for k, p in self.places.items() if p.failure_rate > 0.0]
-        if not failing or self.np_random.random() >= self.place_share:
-            return None
-        w = np.array([self.places[k].failure_rate for k in failing])
-        key = failing[int(self.np_random.choice(len(failing), p=w / w.sum()))]
-        place = self.places[key]
-        seed = int(self.np_random.integers(2**31 - 1))  # seeds OperatorEnv.reset, which draws a training seed
-        self.index, self.place = place.index, key
-        try:
-            out = self.envs[place.index].reset(seed=seed, options={"where": place.where})
-        except RuntimeError as e:
-            del self.places[key]
-            warnings.warn(f"episodes cannot start at {key} ({e}); the mix draws elsewhere", stacklevel=3)
-            return None
-        self._running = True
-        return out
-
-    def add_failure(self, op: GroundOperator) -> None:
-        """Record a failed episode at ``op``'s place (one of the mix's operators) seen outside
-        the mix: the impasse's own operator."""
-        self._place(op).record(False, self.window)
-
-    def _place(self, op: GroundOperator) -> Place:
-        key = str(op)
-        if key not in self.places:
-            if op.name not in self.operator_names:
-                raise ValidationError(
-                    f"{op.name!r} is none of this mix's operators: {', '.join(self.operator_names)}"
-                )
-            self.places[key] = Place(self.operator_names.index(op.name), op.precondition)
-        return self.places[key]
-
-    def weight(self, i: int) -> float:
-        """The draw weight of MDP ``i`` under ``draw="failures"`` (see the class docstring)."""
-        seen = self.outcomes[i]
-        if not seen:
-            return 1.0
-        return max(self.floor, 1.0 - sum(seen) / len(seen))
-
-    def step(self, action):
-        out = self.envs[self.index].step(action)
-        if out[2] or out[3]:
-            self._record(bool(out[4].get("is_success", False)))
-        return out
-
-    def _record(self, success: bool) -> None:
-        seen = self.outcomes[self.index]
-        seen.append(success)
-        del seen[: -self.window]
-        self._running = False
-        op = self.core.operator
-        if self.draw == "places" and op is not None:
-            self._place(op).record(success, self.window)
-
-    def state_dict(self) -> dict[str, Any]:
-        """What besides :attr:`np_random` the next draws depend on."""
-        return {
-            "outcomes": [list(o) for o in self.outcomes],
-            "given_up": {str(k): v for k, v in self.given_up.items()},
-            "index": self.index,
-            "running": self._running,
-            "first_failures": self._first_failures,
-            "places": {k: p.state_dict() for k, p in self.places.items()},
-            "place": self.place,
-        }
-
-    def load_state_dict(self, state: dict[str, Any]) -> None:
-        self.outcomes = [[bool(x) for x in o] for o in state["outcomes"]]
-        self.given_up = {int(k): v for k, v in state["given_up"].items()}
-        self.index, self._running = int(state["index"]), bool(state["running"])
-        self._first_failures = int(state.get("first_failures", 0))
-        task = self.world.task
-        self.places = {k: Place.from_state(p, task) for k, p in state.get("places", {}).items()}
-        self.place = state.get("place")
-
-    def observation(self):
-        return self.core.observation()
-
-    def close(self):
-        self.world.close()
-
-
-class Place:
-    """A ground operator of an :class:`OperatorMix` (``draw="places"``): its MDP's index, where
-    its episodes start (its precondition) and its last outcomes there."""
-
-    def __init__(self, index: int, where: Conjunction[Atom], outcomes: list[bool] | None = None):
-        self.index, self.where = index, where
-        self.outcomes: list[bool] = list(outcomes or [])
-
-    @property
-    def failure_rate(self) -> float:
-        return 1.0 - sum(self.outcomes) / len(self.outcomes) if self.outcomes else 0.0
-
-    def record(self, success: bool, window: int) -> None:
-        self.outcomes.append(success)
-        del self.outcomes[:-window]
-
-    def state_dict(self) -> dict[str, Any]:
-        return {"index": self.index, "where": self.where.literals(), "outcomes": list(self.outcomes)}
-
-    @classmethod
-    def from_state(cls, state: dict[str, Any], task: Any) -> Place:
-        where = initiation_from_literals(state["where"], task)
-        assert where is not None
-        return cls(int(state["index"]), where, [bool(x) for x in state["outcomes"]])
 
 
 def _failure_reason(result) -> str:

@@ -175,7 +175,7 @@ def combine(base: np.ndarray, residual: np.ndarray, scale: float) -> np.ndarray:
 
 
 class ResidualAction(gym.Wrapper):
-    """The operator MDP (or an :class:`~surmount.envs.operator_mdp.OperatorMix` of several) with
+    """The operator MDP (or an :class:`~surmount.envs.operator_mix.OperatorMix` of several) with
     the learner's action as a correction of the base executor's; the observation is the MDP's,
     the operator's one-hot (several operators only) and the base action.
 

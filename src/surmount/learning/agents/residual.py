@@ -24,7 +24,7 @@ parametrised executor of the operator at the best searched parameters, or its no
 - ``operators = "family"``: one residual for every operator that has a parametrised executor,
   not only the failed one (a global novelty changes the dynamics under each: Driving's ice
   breaks every turn). Each training episode draws one of them uniformly
-  (:class:`~surmount.envs.operator_mdp.OperatorMix`); the observation gets a one-hot of the
+  (:class:`~surmount.envs.operator_mix.OperatorMix`); the observation gets a one-hot of the
   operator; the executor serves all of them (:attr:`Executor.also`).
 - ``end_on_give_up``: an episode ends as a failure when the base executor gives up (a crash, the
   car off its path, its own step cap), and costs the step rewards of the rest of the episode, so
@@ -66,7 +66,8 @@ import torch
 from stable_baselines3.sac.policies import SACPolicy
 
 from surmount.config import from_dict
-from surmount.envs.operator_mdp import ActionMap, ObservationBuilder, ObservationSpec, OperatorMix
+from surmount.envs.operator_mdp import ActionMap, ObservationBuilder, ObservationSpec
+from surmount.envs.operator_mix import OperatorMix
 from surmount.errors import UnknownNameError, ValidationError
 from surmount.executors import Executor
 from surmount.executors.store import (
