@@ -11,7 +11,7 @@
 
 Each stage is a :class:`~.stage.Stage`; :class:`~.agent.UnifiedAgent` drives them in that order
 (:meth:`~.agent.UnifiedAgent.learn`), a stage handing over to the next when it has spent its
-budget (``discovery_episodes``, ``search_trials``) or has nothing left to try.
+budget (``discovery_episodes``; ``search_trials`` or ``search_steps``) or has nothing left to try.
 
 Every environment step of every stage (plan prefixes, exploration, verification, search) counts
 in :attr:`~.agent.UnifiedAgent.steps`, and a slice never takes more than it was given: the agent's

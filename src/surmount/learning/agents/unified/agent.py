@@ -49,7 +49,7 @@ class UnifiedAgent(AdaptationAgent):
         cfg = self.config
         return (
             DiscoveryStage(budget_episodes=cfg.discovery_episodes, seed=self.context.seed),
-            SearchStage(budget_trials=cfg.search_trials),
+            SearchStage(budget_trials=cfg.search_trials, budget_steps=cfg.search_steps),
             ResidualStage(enabled=cfg.residual),  # no budget: until the run's cap
         )
 

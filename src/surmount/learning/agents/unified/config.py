@@ -29,6 +29,10 @@ class UnifiedConfig:
     search_trials: int = 60
     """Search trials without a verified executor before stage 3 (residual control learning). The
     sparse search needed at most 45 trials on the Pick&Place novelties (25 runs, BENCHMARKS.md)."""
+    search_steps: int = 10_000
+    """Steps the search may spend without a verified executor before stage 3, whatever the trials
+    (a move trial takes 100-400 steps): the 25 Pick&Place runs' searches took at most 9 517
+    (BENCHMARKS.md), and a novelty no point repairs leaves stage 3 the rest of the run's cap."""
     repair_initiation: str = "failure"
     """I of a re-parametrised executor the search found: ``failure``, the impasse's (where the
     car was, where the gripper held the can); ``any``, every grounding of the operator (ice is on
@@ -39,7 +43,13 @@ class UnifiedConfig:
     """Stage 3's SAC settings (:class:`~surmount.learning.agents.residual.ResidualConfig`)."""
 
     def __post_init__(self) -> None:
-        for name in ("discovery_episodes", "options_per_episode", "verify_episodes", "search_trials"):
+        for name in (
+            "discovery_episodes",
+            "options_per_episode",
+            "verify_episodes",
+            "search_trials",
+            "search_steps",
+        ):
             if getattr(self, name) <= 0:
                 raise ValidationError(f"{name} must be > 0, got {getattr(self, name)}")
         if self.repair_initiation not in ("failure", "any"):

@@ -27,12 +27,13 @@ from surmount.symbolic.structs import GroundOperator
 
 
 class SearchStage(Stage):
-    """Search trials; hands over after ``budget_trials`` trials without a verified executor."""
+    """Search trials; hands over after ``budget_trials`` trials or ``budget_steps`` steps without a
+    verified executor, whichever comes first."""
 
     name = "search"
 
-    def __init__(self, budget_trials: int):
-        self.budget_trials = budget_trials
+    def __init__(self, budget_trials: int, budget_steps: int):
+        self.budget_trials, self.budget_steps = budget_trials, budget_steps
         self.search: SkillSearch | None = None
         self._retry: dict[str, Any] | None = None
         """Parameters of a search trial the cap cut short (tried again first, not told)."""
@@ -72,14 +73,14 @@ class SearchStage(Stage):
         return OFFERED
 
     def _after_failure(self, ctx: StageContext) -> Outcome:
-        """A told, failed trial: hand over once the budget of trials is spent."""
+        """A told, failed trial: hand over once the budget of trials or of steps is spent."""
         assert self.search is not None
-        n = len(self.search.history)
-        if n < self.budget_trials:
+        n, steps = len(self.search.history), ctx.stage_steps[self.name]
+        if n < self.budget_trials and steps < self.budget_steps:
             return GOING_ON
         best = self.search.best()
         ctx.best_params = as_json(best[0] if best is not None else {})
-        return hand_over(f"no verified executor in {n} search trials")
+        return hand_over(f"no verified executor in {n} search trials ({steps} steps)")
 
     def _trial(self, ctx: StageContext) -> tuple[dict[str, Any] | None, bool]:
         """One search trial (after stage 1's plan prefix, if any): its parameters if it succeeded,
