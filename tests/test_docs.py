@@ -12,11 +12,14 @@ ROOT = Path(__file__).parents[1]
 
 def python_blocks(path: Path, section: str | None = None) -> list[str]:
     """The Python blocks of ``path`` (of its ``## section`` alone, with one)."""
-    text = path.read_text()
-    if section is not None:
-        text = re.split(r"^## ", text, flags=re.M)
-        text = next(part for part in text if part.startswith(f"{section}\n"))
+    text = path.read_text() if section is None else readme_section(section, path)
     return re.findall(r"```python\n(.*?)```", text, re.S)
+
+
+def readme_section(section: str, path: Path = ROOT / "README.md") -> str:
+    """The text of ``## section`` of ``path``."""
+    parts = re.split(r"^## ", path.read_text(), flags=re.M)
+    return next(part for part in parts if part.startswith(f"{section}\n"))
 
 
 @pytest.fixture
@@ -39,9 +42,12 @@ def test_readme_python_api_example_runs_and_prints_the_impasse(capsys):
     exec(compile(block, "README.md", "exec"), {})
     printed = capsys.readouterr().out.splitlines()
     assert printed[0].startswith("success: False, ") and printed[0].endswith(" 1 impasse(s)")
-    assert printed[1] == "impasse on (move pick drop gripper):"
-    assert printed[2].startswith("  became true: ") and printed[3].startswith("  became false: ")
-    assert "(at can pick)" in printed[3]  # the can left the pick bin and never reached the drop
+    assert printed[1].startswith("impasse on (move pick drop gripper) at environment step ")
+    assert printed[2] == "  expected but missing: (at_gripper gripper drop)"  # never reached the drop
+    assert "(not (at can pick))" in printed[3]  # the can left the pick bin
+    assert len(printed) == 5  # a short story, not the states
+    shown = re.search(r"```python\n.*?```\n\n```\n(.*?)```", readme_section("Python API"), re.S)
+    assert shown is not None and shown.group(1).splitlines()[1:] == printed[1:]  # the README shows it
 
 
 @pytest.mark.integration

@@ -1,5 +1,6 @@
 """The agent's own logic on a small symbolic fake world (the real-simulator runs are in test_agent_pickplace)."""
 
+import dataclasses
 import json
 
 import numpy as np
@@ -117,3 +118,25 @@ def test_impasse_without_alternative_fails_cleanly(pickplace_task):
     r = PlanningAgent(world, library(), make_planner()).run_episode(0)
     assert not r.success and r.reason == "no plan (unsolvable)"
     assert len(r.impasses) == 1 and r.impasses[0].tried[0].status.value == "timed_out"
+
+
+def test_an_impasse_prints_what_went_wrong_not_the_whole_states(pickplace_task):
+    """``print(impasse)``: the operator, the failed check, the effects that do not hold and what
+    changed that the operator does not predict, in a few lines (the states hold 16+ atoms)."""
+    at_g = lambda loc: pickplace_task.atom("at_gripper", "gripper", loc)  # noqa: E731
+    detour = lambda s: State((s.atoms - {at_g("pick")}) | {at_g("lightswitch")})  # noqa: E731
+    world = ToyWorld(pickplace_task, {"(move pick drop gripper)": detour})
+    imp = PlanningAgent(world, library(), make_planner()).run_episode(0).impasses[0]
+    lines = str(imp).splitlines()
+    assert lines[0].startswith("impasse on (move pick drop gripper) at environment step ")
+    assert lines[0].endswith(": no executor reached its effects (check effects)")
+    assert lines[1:] == [
+        "  expected but missing: (at_gripper gripper drop)",  # move's add effect
+        "  unexpected: (at_gripper gripper lightswitch)",  # (at_gripper gripper pick) is deleted as predicted
+        "  executors tried: move/toy (timed_out)",
+    ]
+    assert imp.expected_missing() == ["(at_gripper gripper drop)"]
+    assert repr(imp) == f"Impasse((move pick drop gripper), check='effects', step={imp.step})"
+    blamed = str(dataclasses.replace(imp, check="causal_link", lost=("(grasped can)",))).splitlines()
+    assert blamed[0].endswith(": it deleted a needed fact (check causal_link)")
+    assert blamed[3] == "  needed later but lost: (grasped can)"

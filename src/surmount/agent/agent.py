@@ -77,9 +77,13 @@ class AgentConfig:
             raise ValidationError(f"lost_limit must be >= 1, got {self.lost_limit}")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class Impasse:
-    """Every executor of ``operator`` failed in ``state_before``."""
+    """Every executor of ``operator`` failed in ``state_before``.
+
+    ``print(impasse)`` says what went wrong: the operator, the check that failed, its effects that
+    do not hold and what changed that it does not predict; the whole states are in :meth:`to_json`.
+    """
 
     operator: GroundOperator
     state_before: State
@@ -93,6 +97,36 @@ class Impasse:
     reached β but deleted a fact the rest of the plan needed: ``lost``)."""
     lost: tuple[str, ...] = ()
     """The needed facts the operator deleted (``causal_link`` only)."""
+
+    def expected_missing(self) -> list[str]:
+        """The operator's effects that do not hold after it: an add effect not seen, a delete
+        effect still seen (``(not ...)``)."""
+        return self.operator.effects.unsatisfied(self.state_after).literals()
+
+    def unexpected(self) -> list[str]:
+        """What changed that the operator does not say it changes: an atom that became true and
+        is no add effect, or became false (``(not ...)``) and is no delete effect."""
+        became_true, became_false = self.state_after.diff(self.state_before)
+        return sorted(str(a) for a in became_true - self.operator.add_effects) + sorted(
+            f"(not {a})" for a in became_false - self.operator.delete_effects
+        )
+
+    def __str__(self) -> str:
+        """What went wrong in a few lines, not the whole states (those are in :meth:`to_json`)."""
+        why = "no executor reached its effects" if self.check == "effects" else "it deleted a needed fact"
+        tried = ", ".join(f"{r.executor} ({r.status.value})" for r in self.tried) or "none"
+        lines = [
+            f"impasse on {self.operator} at environment step {self.step}: {why} (check {self.check})",
+            f"  expected but missing: {', '.join(self.expected_missing()) or 'nothing'}",
+            f"  unexpected: {', '.join(self.unexpected()) or 'nothing'}",
+        ]
+        if self.lost:
+            lines.append(f"  needed later but lost: {', '.join(self.lost)}")
+        lines.append(f"  executors tried: {tried}")
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        return f"Impasse({self.operator}, check={self.check!r}, step={self.step})"
 
     def to_json(self) -> dict:
         return {
