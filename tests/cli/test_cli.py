@@ -131,7 +131,10 @@ def test_run_writes_summary_and_resumes(capsys, tmp_path):
     # more episodes: the finished one is kept, one more runs
     code, _, _ = run_cli(capsys, "run", "--episodes", "2", "--seed", "5", "--out", str(out), "--quiet")
     assert code == 0 and json.loads((out / "summary.json").read_text())["episodes"] == 2
-    assert (out / "events.jsonl").read_text().count('"episode_end"') == 2
+    events = [json.loads(line) for line in (out / "events.jsonl").read_text().splitlines()]
+    assert sum(e["event"] == "episode_end" for e in events) == 2
+    # where the second process's events start (a killed episode's would come again after it)
+    assert [e["episode"] for e in events if e["event"] == "restart"] == [1]
     # same again: finished, not re-run
     code, stdout, _ = run_cli(capsys, "run", "--episodes", "2", "--seed", "5", "--out", str(out), "--quiet")
     assert code == 0 and "not re-run" in stdout

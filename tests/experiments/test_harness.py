@@ -450,3 +450,44 @@ def test_meet_novelty_runs_more_episodes_until_one_ends_in_an_impasse(monkeypatc
         assert seeds == [training_seed(3, "meet", k) for k in range(passing + 1)]
     else:
         assert impasse is None and len(seeds) == harness.MEET_ATTEMPTS
+
+
+def test_a_run_with_no_impasse_reports_its_wall_time(tmp_path, monkeypatch):
+    """The summary's wall_s counts the meeting and the evaluation (it said 0.0 after 26 s)."""
+    from surmount.experiments import harness
+    from tests.families.pointrooms import register
+
+    register()
+
+    def meet_nothing(*args, **kwargs):
+        time.sleep(0.3)  # the pre-novelty agent's episodes
+        return None
+
+    monkeypatch.setattr(harness, "meet_novelty", meet_nothing)
+    cfg = AdaptConfig(env="PointRooms", novelty="Gate", agent="sac", eval_episodes=1, agent_params=TINY)
+    summary = run_adaptation(cfg, tmp_path / "run", progress=False)
+    assert summary["operator"] is None and summary["wall_s"] >= 0.3
+
+
+def test_a_restart_before_the_first_checkpoint_marks_where_its_events_start(tmp_path, monkeypatch):
+    """A killed run that goes on meets the novelty again: a ``restart`` event says that the events
+    after it (the meeting, the step-0 evaluation) come again, and whether a checkpoint was kept."""
+    from surmount.experiments import harness
+    from tests.families.pointrooms import register
+
+    register()
+
+    def killed(self, impasse):
+        raise KeyboardInterrupt  # the kill, after the meeting and before any checkpoint
+
+    monkeypatch.setattr(harness._Adaptation, "_make_agent", killed)
+    cfg = AdaptConfig(env="PointRooms", novelty="Gate", agent="sac", eval_episodes=1, agent_params=TINY)
+    for _ in range(2):
+        with pytest.raises(KeyboardInterrupt):
+            run_adaptation(cfg, tmp_path / "run", progress=False)
+    events = [json.loads(line) for line in (tmp_path / "run" / "events.jsonl").read_text().splitlines()]
+    kinds = [e["event"] for e in events]
+    assert kinds.count("meet_novelty") == 2 and kinds.count("restart") == 1
+    restart = kinds.index("restart")
+    assert kinds.index("meet_novelty") < restart < len(kinds) - 1 - kinds[::-1].index("meet_novelty")
+    assert events[restart]["checkpoint"] is False

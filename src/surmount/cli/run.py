@@ -212,7 +212,11 @@ def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True, 
     torch.set_num_threads(1)
     fam = family(cfg.env)
     world = world if world is not None else _make_world(cfg)
-    events = EventLog(out / "events.jsonl", run=out.name)
+    log = out / "events.jsonl"
+    restarted = log.exists() and log.stat().st_size > 0
+    events = EventLog(log, run=out.name)
+    if restarted:  # a killed run goes on: the events of its unfinished episode come again
+        events.emit("restart", episode=len(done))
     planner = make_planner(cfg.agent.planner, timeout_s=cfg.agent.planner_timeout_s)
     library = fam.make_library()
     if cfg.executors:

@@ -210,6 +210,7 @@ class _Adaptation:
         self.cfg, self.run, self.show_bar = cfg, run, progress
         self.eval_workers = eval_workers
         self.parallel: Any = None
+        self.restarted = run.has_events()  # an earlier process wrote to this run's event log
         self.events = run.events()
         self.checkpointer = Checkpointer(run.checkpoints)
         self.evaluations: list[Evaluation] = []
@@ -221,6 +222,8 @@ class _Adaptation:
 
         torch.set_num_threads(1)
         cfg = self.cfg
+        if self.restarted:  # the events that follow repeat the meeting (without a checkpoint, step 0 too)
+            self.events.emit("restart", checkpoint=self.checkpointer.latest() is not None)
         self.evaluator = Evaluator(cfg.evaluation_spec())
         transitions = self.run.path / "transitions.jsonl"
         transitions.unlink(missing_ok=True)  # a resumed run meets the novelty again
@@ -353,14 +356,13 @@ class _Adaptation:
         self.events.emit("resumed", steps=agent.steps)
 
     def _no_impasse(self) -> dict[str, Any]:
-        self.start = time.perf_counter()
         ev = Evaluation.at(0, self.evaluator.evaluate(None), self._wall_s())
         self.evaluations.append(ev)
         self.run.write_results(self.evaluations)
         self.events.emit("no_impasse", success_rate=ev.success_rate)
         self.events.close()
         self.evaluator.close()
-        summary = self._summary(None, 0, 0.0)
+        summary = self._summary(None, 0, self._wall_s())  # the meeting and the evaluation it took
         self.run.write_summary(summary)  # finished: a rerun or a sweep does not run it again
         return summary
 

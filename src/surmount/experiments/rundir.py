@@ -165,6 +165,12 @@ class RunDir:
         """The run's event log (appended to across resumes)."""
         return EventLog(self.path / "events.jsonl", run=self.path.name)
 
+    def has_events(self) -> bool:
+        """Whether an earlier process (a killed run, ``--extend``) wrote to the event log: a
+        process that goes on in this directory marks where its events start (event ``restart``)."""
+        log = self.path / "events.jsonl"
+        return log.exists() and log.stat().st_size > 0
+
     def write_results(self, evaluations: Iterable[Evaluation]) -> None:
         """Rewrite ``results.csv`` with ``evaluations`` (after a resume: those of the checkpoint)."""
         buf = io.StringIO()
