@@ -52,3 +52,20 @@ def test_an_unknown_her_dones_is_refused():
 
     with pytest.raises(ValidationError, match="her_dones must be one of goal, stored"):
         AGENTS.get("hygoal").Config(her_dones="never", **SMALL)
+
+
+def test_a_slice_that_cuts_an_episode_ends_it_without_sb3s_truncation_warning(tmp_path):
+    """Every slice ends its HER episode on purpose; SB3's "will be truncated" warning (shown once,
+    and twice in a resumed run) is filtered where the agents are defined."""
+    import warnings
+
+    ctx = adapt_context("Gate", tmp_path)
+    cls = AGENTS.get("her")
+    agent = cls(cls.Config(**SMALL), ctx)
+    agent.setup()
+    with warnings.catch_warnings(record=True) as caught:
+        agent.learn(20)  # 15 steps end an episode; 5 steps of the next
+        agent.learn(20)  # starts by ending the cut one
+    buf = agent.model.replay_buffer
+    assert buf.dones[19, 0] and buf.ep_length[15, 0] == 5  # the cut episode was ended
+    assert not [w for w in caught if "will be truncated" in str(w.message)]

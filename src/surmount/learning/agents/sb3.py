@@ -14,6 +14,7 @@ wrappers stacked on the environment (reward terms, HyGOAL's goal set). The regis
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -44,6 +45,27 @@ from surmount.learning.persistence import (
 )
 
 DEVICES = ("cpu", "cuda")
+
+TRUNCATION_WARNING = "The last trajectory in the replay buffer will be truncated"
+"""SB3's warning when a HER episode is ended mid-way: no news here (see :func:`_quiet_truncation`)."""
+
+
+def _quiet_truncation() -> None:
+    """Filter SB3's truncation warning (that message, of its HER buffer's module).
+
+    Every training slice ends its HER episode on purpose (:meth:`SB3Agent._end_episode`), so the
+    warning and its advice for a reloaded buffer are no news; it was shown once a process, twice
+    in a resumed run. The filter is added where it is missing (a ``catch_warnings`` block around
+    an import would drop one added at import), and only then: each change of the filters makes
+    Python show again every warning it had shown once, which a ``catch_warnings`` around each
+    call would do every slice.
+    """
+    for action, message, *_ in warnings.filters:
+        if action == "ignore" and message is not None and message.pattern == TRUNCATION_WARNING:
+            return
+    warnings.filterwarnings(
+        "ignore", TRUNCATION_WARNING, UserWarning, "stable_baselines3.her.her_replay_buffer"
+    )
 
 
 @dataclass(frozen=True)
@@ -292,6 +314,7 @@ class SB3Agent(AdaptationAgent):
             hasattr(buf, "_current_ep_start") and buf.pos > 0 and np.any(buf._current_ep_start != buf.pos)
         )
         if unfinished:  # HER: close the cut episode so that its goals are not relabelled across the cut
+            _quiet_truncation()
             buf.truncate_last_trajectory()
 
     # ------------------------------------------------------------------ executor
