@@ -1,5 +1,6 @@
 # A small sweep that fits a laptop: the flat SAC baseline on two novelties, two seeds, a reduced
-# cap, [256, 256] networks. About 10 minutes on two cores.
+# cap, [256, 256] networks. About 7 minutes on two cores (6 min 52 s measured: docs/notes/
+# 2026-12-23-benchmarks-before-issue-32.md, "A real sweep, local and on Ray").
 name: laptop
 env: PickPlaceCan
 agents: [sac]
