@@ -124,7 +124,9 @@ def test_plugin_option_loads_a_module(tmp_path, monkeypatch, capsys, cleanup_reg
 
 
 def test_the_laptop_sweep_takes_as_long_in_the_readme_as_in_its_file():
-    readme = next(line for line in (ROOT / "README.md").read_text().splitlines() if "sweeps/laptop.yaml" in line)
+    readme = next(
+        line for line in (ROOT / "README.md").read_text().splitlines() if "sweeps/laptop.yaml" in line
+    )
     sweep = (ROOT / "sweeps" / "laptop.yaml").read_text()
     minutes = re.search(r"~(\d+) min", readme)
     assert minutes is not None and f"About {minutes.group(1)} minutes" in sweep
