@@ -64,7 +64,8 @@ def world():
 
 @pytest.fixture
 def clean_world(world):
-    """The session world with its pre-novelty layout restored after the test."""
-    layout = world.env.layout
+    """The session world with its pre-novelty layout and action path restored after the test."""
+    layout, transforms = world.env.layout, list(world.action_transforms)
     yield world
     world.env.set_layout(layout)
+    world.action_transforms[:] = transforms

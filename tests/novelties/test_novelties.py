@@ -102,7 +102,7 @@ def test_composition_changes_both(clean_world):
 
 
 def test_registry_is_keyed_by_family():
-    assert family_novelties("PickPlaceCan") == FIVE
+    assert family_novelties("PickPlaceCan") == [*FIVE, "RotatedFrame", "WeakController", "GripperInverted"]
     assert all(NOVELTIES.get(n, "PickPlaceCan").family == "PickPlaceCan" for n in FIVE)
     with pytest.raises(UnknownNameError, match="Driving novelty"):
         parse_novelty_spec("Door", family="Driving")

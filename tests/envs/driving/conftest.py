@@ -23,6 +23,7 @@ def world():
 def clean_world(world):
     """The session world with no novelty left behind and no fixed task."""
     saved = (list(world.wheel_friction), list(world.wheel_radius), list(world.obstacle_specs))
+    vehicle = (world.brake_force, world.max_steering)
     perception = (
         world.perception.pose_noise_m,
         world.perception.heading_noise_rad,
@@ -33,6 +34,7 @@ def clean_world(world):
     yield world
     world.wheel_friction, world.wheel_radius = saved[0], saved[1]
     world.obstacle_specs[:] = saved[2]
+    world.brake_force, world.max_steering = vehicle
     p = world.perception
     p.pose_noise_m, p.heading_noise_rad, p.range_m, p.dropout, p.blinded = perception
     world.apply_wheels()

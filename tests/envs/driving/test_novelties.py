@@ -17,21 +17,29 @@ def _scene(world) -> tuple:
         (p.pose_noise_m, p.heading_noise_rad, p.range_m, p.dropout, p.blinded),
         tuple(world.obstacle_specs),
         world.obstacle_positions.shape,
+        (world.brake_force, world.max_steering),
+        (
+            world.vehicle.config["max_brake_force"],
+            world.vehicle.config["max_steering"],
+            world.vehicle.max_steering,
+        ),
     )
 
 
-def test_the_family_registers_the_four_single_novelties():
-    assert set(DRIVING_NOVELTIES) == {"Ice", "TireRain", "Obstacle", "Mist"}
+def test_the_family_registers_its_single_novelties():
+    assert set(DRIVING_NOVELTIES) == {"Ice", "TireRain", "Obstacle", "Mist", "WeakBrakes", "SteeringInverted"}
     assert {n: c.local for n, c in DRIVING_NOVELTIES.items()} == {
         "Ice": False,
         "TireRain": False,
         "Obstacle": True,
         "Mist": False,
+        "WeakBrakes": False,
+        "SteeringInverted": False,
     }
     assert all(c.family == "Driving" for c in DRIVING_NOVELTIES.values())
 
 
-@pytest.mark.parametrize("spec", [*NOVELTY_ORDER, "Mist"])
+@pytest.mark.parametrize("spec", [*NOVELTY_ORDER, "Mist", "WeakBrakes", "SteeringInverted"])
 def test_novelty_applies_and_reverts(clean_world, spec):
     world = clean_world
     world.reset(0)

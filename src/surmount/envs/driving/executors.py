@@ -213,6 +213,8 @@ ORACLE_SETTINGS: dict[str, DriveSettings] = {
         PRE_NOVELTY, cruise_mps=7.0, approach_mps=4.0, approach_m=40.0, turn_mps=4.0, speed_gain=0.3
     ),
     "Obstacle": replace(PRE_NOVELTY, avoid_obstacles=True),
+    # WeakBrakes: brake earlier (over 45 m instead of 25) and enter the junction slower
+    "WeakBrakes": replace(PRE_NOVELTY, approach_m=45.0, approach_mps=7.0, turn_mps=7.0),
     "Mist": replace(
         PRE_NOVELTY, cruise_mps=6.0, approach_mps=5.0, turn_mps=5.0, avoid_obstacles=True, avoid_mps=3.0
     ),
@@ -240,9 +242,28 @@ def oracle_settings(spec: NoveltySpec | str) -> DriveSettings:
     return out
 
 
+class CounterSteerPolicy(PathPolicy):
+    """The scripted controller with its steering command negated: SteeringInverted's oracle."""
+
+    def act(self, world):
+        action = super().act(world)
+        if action is not None:
+            action = np.array([-action[0], action[1]])
+        return action
+
+
 def oracle_library(spec: NoveltySpec | str) -> ExecutorLibrary:
     """A scripted oracle for a novelty spec: shows the novelty solvable by control alone."""
-    return scripted_library(oracle_settings(spec), tag="oracle")
+    names = spec.names if isinstance(spec, NoveltySpec) else NoveltySpec.parse(spec, FAMILY).names
+    if "SteeringInverted" not in names:
+        return scripted_library(oracle_settings(spec), tag="oracle")
+    settings = oracle_settings(spec)
+    return ExecutorLibrary(
+        [
+            Executor(f"{op}/oracle", op, CounterSteerPolicy(settings), max_steps=n)
+            for op, n in MAX_STEPS.items()
+        ]
+    )
 
 
 DRIVE_PARAMETERS = (

@@ -1,8 +1,10 @@
 """The five driving novelties of the paper's Table I (prior-work-notes §7.5, Q9 of §12).
 
 Single novelties Ice, TireRain, Obstacle and Mist, composed as ``Obstacle+Ice`` and
-``Obstacle+Mist``. The friction novelties act through the simulator's dynamics (Bullet's per-wheel
-``frictionSlip`` and wheel radius), never by scaling the agent's actions. Each saves what it changes
+``Obstacle+Mist``, and two beyond the paper's (issue 33), WeakBrakes and SteeringInverted. The
+friction, brake and steering novelties act through the simulator's dynamics (Bullet's per-wheel
+``frictionSlip`` and wheel radius, MetaDrive's brake force and steering angle), never by scaling
+the agent's actions. Each saves what it changes
 and restores it on revert; each draws its parameters once from its own seeded generator.
 
 Locality is the paper's given label (§7.4): Obstacle is local (one operator breaks: a skill over
@@ -134,6 +136,51 @@ class Mist(Novelty):
 
     def _revert(self, world) -> None:
         world.perception.range_m, world.perception.dropout = self._saved
+
+
+@_register("WeakBrakes", "worn brakes: a full brake command gives 30 % of the brake force")
+class WeakBrakes(Novelty):
+    """MetaDrive's ``max_brake_force`` scaled by a factor drawn in [0.28, 0.32]: the brake command
+    (``throttle_brake < 0``) still reaches the brakes, which give less. The throttle, the steering
+    and MetaDrive's rolling drag (its fixed brake of 2 while throttling or coasting) are untouched."""
+
+    family = FAMILY
+    local = False
+    breaks = ("turnleft", "turnright")
+    FACTOR = 0.3
+    JITTER = 0.02
+
+    def _apply(self, world) -> None:
+        self.factor = float(self.rng.uniform(self.FACTOR - self.JITTER, self.FACTOR + self.JITTER))
+        self._saved = world.brake_force
+        world.brake_force = self._saved * self.factor
+        world.apply_wheels()
+
+    def _revert(self, world) -> None:
+        world.brake_force = self._saved
+        world.apply_wheels()
+
+
+@_register("SteeringInverted", "a miswired steering rack: a left steering command turns the wheels right")
+class SteeringInverted(Novelty):
+    """MetaDrive's ``max_steering`` negated: the steering command's sign is reversed at the wheels.
+
+    The pure-pursuit controller then steers away from its path at once; its parameters (speeds,
+    the speed gain, a lateral-offset window) and the skill's lane options all steer with the same
+    sign, and every plan drives. It draws nothing (seeded for the API's sake)."""
+
+    family = FAMILY
+    local = False
+    breaks = ("goforward", "turnleft", "turnright")
+
+    def _apply(self, world) -> None:
+        self._saved = world.max_steering
+        world.max_steering = -self._saved
+        world.apply_wheels()
+
+    def _revert(self, world) -> None:
+        world.max_steering = self._saved
+        world.apply_wheels()
 
 
 def make_driving_novelties(spec: NoveltySpec | str, seed: int | None = None) -> list[Novelty]:

@@ -122,6 +122,12 @@ class DrivingWorld:
         self.tasks = self._feasible_tasks()
         self.wheel_friction = [self.config.wheel_friction] * 4
         self.wheel_radius = [float(w.getWheelRadius()) for w in self.wheels()]
+        self.brake_force = float(self.vehicle.config["max_brake_force"])
+        """MetaDrive's ``max_brake_force`` of the ego vehicle: the Bullet brake of each wheel at a
+        full brake command (``throttle_brake = -1``); MetaDrive reads it at every action."""
+        self.max_steering = float(self.vehicle.max_steering)
+        """MetaDrive's ``max_steering``: the front wheels' angle at a full steering command
+        (``steer = 1``, to the left); negative, the steering is reversed."""
         self.perception = Perception(range_m=self.config.perception_range_m)
         self.obstacle_specs: list[ObstacleSpec] = []
         self._obstacles: list[Any] = []
@@ -461,7 +467,13 @@ class DrivingWorld:
         self.apply_wheels()
 
     def apply_wheels(self) -> None:
-        """Write :attr:`wheel_friction` and :attr:`wheel_radius` into the Bullet wheels."""
+        """Write :attr:`wheel_friction` and :attr:`wheel_radius` into the Bullet wheels, and
+        :attr:`brake_force` and :attr:`max_steering` into the vehicle (at every reset: an exact
+        reset builds a new one)."""
+        v = self.vehicle
+        v.config["max_brake_force"] = self.brake_force
+        # MetaDrive asserts that its config and its attribute agree
+        v.config["max_steering"] = v.max_steering = self.max_steering
         for w, mu, r in zip(self.wheels(), self.wheel_friction, self.wheel_radius, strict=True):
             w.setFrictionSlip(float(mu))
             w.setWheelRadius(float(r))

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import logging
 import os
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -124,6 +125,9 @@ class Sensors:
     finger_gap: float
 
 
+ActionTransform = Callable[["PickPlaceWorld", np.ndarray], np.ndarray]
+"""``transform(world, action) -> action``: read before the step, so it may read the world's state."""
+
 CONSTRUCTION_DRAWS = 5
 """Seeds drawn for an unseeded world's construction before robosuite's placement error stands."""
 
@@ -166,6 +170,9 @@ class PickPlaceWorld:
         if self.config.robot in START_QPOS:  # robosuite reads it at every reset, hard or not
             self.env.robots[0].init_qpos = np.array(START_QPOS[self.config.robot])
         self.detector = PickPlaceDetector(self.env, self.task)
+        self.action_transforms: list[ActionTransform] = []
+        """What happens to an action between the executor and the robot's controllers, in order
+        (novelties of the action path: :class:`~surmount.envs.pickplace.novelties.ActionNovelty`)."""
         self._steps = 0
         self._obs: dict[str, np.ndarray] = {}
         self.reset(seed)
@@ -214,6 +221,8 @@ class PickPlaceWorld:
         if self.time_up:
             raise ValidationError(f"the episode is over ({self.config.horizon} steps); call reset()")
         action = np.asarray(action, dtype=np.float64)
+        for transform in self.action_transforms:
+            action = transform(self, action)
         if self._fast_step is not None:
             self._obs = self._fast_step.step(action)
         else:
