@@ -142,11 +142,15 @@ class Mist(Novelty):
 class WeakBrakes(Novelty):
     """MetaDrive's ``max_brake_force`` scaled by a factor drawn in [0.28, 0.32]: the brake command
     (``throttle_brake < 0``) still reaches the brakes, which give less. The throttle, the steering
-    and MetaDrive's rolling drag (its fixed brake of 2 while throttling or coasting) are untouched."""
+    and MetaDrive's rolling drag (its fixed brake of 2 while throttling or coasting) are untouched.
+
+    Not an impasse: the full brake is capped by the tyres' grip, so 30 % of the force still gives
+    about 45 % of the deceleration, more than the pre-novelty controller needs (docs/novelties.md,
+    "Beyond the paper's five")."""
 
     family = FAMILY
     local = False
-    breaks = ("turnleft", "turnright")
+    breaks = ()  # measured: the pre-novelty agent needs less braking than 30 % gives (docs/novelties.md)
     FACTOR = 0.3
     JITTER = 0.02
 
