@@ -1,4 +1,4 @@
-"""Every registered Gymnasium environment passes Gymnasium's and SB3's checkers, reward terms
+"""Every registered Gymnasium environment passes Gymnasium's and SB3's checkers, its task reward
 included (SB3 checks that ``compute_reward`` gives the reward ``step`` gave)."""
 
 import gymnasium as gym
@@ -7,16 +7,9 @@ import pytest
 
 import surmount  # noqa: F401  (registers the environments)
 from surmount.envs import family
-from surmount.envs.rewards import RewardTerm, terms
+from surmount.envs.rewards import terms
 
 pytestmark = pytest.mark.integration
-
-
-def _reward_stack(env):
-    """The outermost reward-term wrapper under gym.make's own wrappers."""
-    while not isinstance(env, RewardTerm):
-        env = env.env
-    return env
 
 
 # Pick&Place's ids; the driving ids are checked in tests/envs/driving (one MetaDrive engine per
@@ -41,23 +34,23 @@ def test_check_env(env_id):
     env = gym.make(env_id)
     try:
         check_env(env.unwrapped, skip_render_check=True)
-        sb3_check_env(_reward_stack(env), warn=False)
+        sb3_check_env(env.unwrapped, warn=False)
     finally:
         env.close()
 
 
 def test_goal_env_semantics():
-    env = _reward_stack(gym.make("surmount/PickPlaceCanGoal-Move-v0"))
-    core = env.unwrapped
+    made = gym.make("surmount/PickPlaceCanGoal-Move-v0")
+    env = made.unwrapped
     obs, _ = env.reset(seed=0)
     assert terms(env) == ["task/sparse"]
-    assert core.encoding.describe(obs["desired_goal"]) == [
+    assert env.encoding.describe(obs["desired_goal"]) == [
         "at_gripper(gripper,drop)",
         "not at_gripper(gripper,pick)",
     ]
     assert obs["observation"].dtype == np.float32 and obs["achieved_goal"].shape == (32,)
     # the move MDP starts with the can grasped and lifted (the scripted pick ran in reset)
-    assert {"(grasped can)", "(picked_up can)"} <= set(core.world.detect().literals())
+    assert {"(grasped can)", "(picked_up can)"} <= set(env.world.detect().literals())
     # batched compute_reward equals the per-sample one
     ach = np.stack([obs["achieved_goal"]] * 5)
     des = np.stack([obs["desired_goal"], obs["achieved_goal"]] * 2 + [obs["desired_goal"]])
@@ -67,7 +60,7 @@ def test_goal_env_semantics():
         == [float(env.compute_reward(a[None], d[None], [{}])[0]) for a, d in zip(ach, des, strict=True)]
         == [-1, 1000, -1, 1000, -1]
     )
-    env.close()
+    made.close()
 
 
 def test_truncation_is_not_termination():

@@ -46,6 +46,44 @@ def test_check_env(env_id):
     env.close()
 
 
+def test_the_task_reward_is_one_implementation_online_batched_and_under_reward_terms():
+    """``env.unwrapped.compute_reward`` is the reward ``step`` gives (it was 0 while a wrapper
+    added the task's -1 / +1000), and a term stacked on it adds to both alike."""
+    import numpy as np
+
+    from surmount.envs.operator_mdp import make_env
+    from surmount.envs.rewards import RewardTerm, terms
+
+    class Bonus(RewardTerm):
+        key = "test/bonus"
+
+        def term(self, obs, action, info):
+            return 0.5
+
+    made = gym.make("surmount/PointRooms-Move-v0", goals="symbolic", max_episode_steps=4)
+    assert terms(made) == ["task/sparse"]
+    top = Bonus(make_env("PointRooms", "move", goals="symbolic", max_episode_steps=4))
+    assert terms(top) == ["test/bonus", "task/sparse"]
+    for env in (made, top):
+        obs, _ = env.reset(seed=0)
+        for _ in range(4):
+            obs, reward, _, _, info = env.step(np.zeros(env.action_space.shape, dtype=np.float32))
+            ach, des = obs["achieved_goal"][None], obs["desired_goal"][None]
+            own = float(env.unwrapped.compute_reward(ach, des, [info])[0])
+            assert info["rewards"]["task/sparse"] == own == -1.0
+            if env is top:
+                assert reward == own + 0.5 == float(top.compute_reward(ach, des, [info])[0])
+                assert info["rewards"]["test/bonus"] == 0.5
+            else:
+                assert reward == own
+        reached = env.unwrapped.compute_reward(np.stack([ach[0], des[0]]), np.stack([ach[0]] * 2), [{}] * 2)
+        assert reached.tolist() == [1000.0, -1.0]
+    with pytest.raises(AttributeError, match="has no goals"):
+        gym.make("surmount/PointRooms-Move-v0").unwrapped.compute_reward  # noqa: B018
+    made.close()
+    top.close()
+
+
 def test_the_scripted_agent_solves_it_and_each_novelty_breaks_move():
     assert all(r.success for r in _episodes(None))
     for novelty in ("Gate", "Mirror"):

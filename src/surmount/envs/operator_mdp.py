@@ -10,8 +10,10 @@ Built from a family's world and the agent's own executors, an :class:`OperatorEn
 - with **goals** (``goals="symbolic"``: symbolic states as vectors, :mod:`surmount.goals`;
   ``goals="raw"``: the family's raw-state goal) a ``Dict`` observation for HER.
 
-The environment returns reward 0 and reports ``is_success``; rewards are named terms stacked on it
-(:mod:`surmount.envs.rewards`, :func:`make_env`). Observations come from one
+The environment returns the sparse task reward of §6.1 (:class:`~surmount.envs.rewards.SparseTaskReward`,
+the family's constants) and reports ``is_success``; its batched ``compute_reward`` (goals only)
+is the same reward of relabelled goals. Other rewards are named terms stacked on it
+(:mod:`surmount.envs.rewards`). Observations come from one
 :class:`ObservationBuilder`, which the deployed executor's policy uses too. ``terminated`` means
 success only; the time limit is ``truncated``.
 """
@@ -30,7 +32,7 @@ from surmount.agent import AgentConfig, PlanningAgent
 from surmount.agent.agent import NOT_ON_PLAN
 from surmount.envs import DEFAULT_FAMILY
 from surmount.envs.family import family as get_family
-from surmount.envs.rewards import SparseReward
+from surmount.envs.rewards import SparseTaskReward
 from surmount.errors import UnknownNameError, ValidationError
 from surmount.executors.store import initiation_from_literals
 from surmount.novelties import apply_novelties
@@ -191,6 +193,7 @@ class OperatorEnv(gym.Env):
         render_mode: str | None = None,
         free_actions: bool = False,
         where: Conjunction[Atom] | None = None,
+        reward: SparseTaskReward | None = None,
     ):
         if success not in SUCCESS_MODES:
             raise ValidationError(
@@ -212,6 +215,8 @@ class OperatorEnv(gym.Env):
         self.obs_spec = observation or ObservationSpec()
         self.success_mode, self.start, self.impasse = success, start, impasse
         self.terminate_on_success, self.render_mode = terminate_on_success, render_mode
+        self.reward = reward or SparseTaskReward(family.rewards.success, family.rewards.step)
+        """The task reward of every step and of :attr:`compute_reward` (default: the family's)."""
         self.where = where
         """With ``start="prefix"``: the episode starts at the first step of the plan with the
         operator's name where this holds (I of an impasse: the failure's place); None: the first.
@@ -267,15 +272,15 @@ class OperatorEnv(gym.Env):
 
     @property
     def compute_reward(self):
-        """The environment's own batched reward, 0 (reward terms add to it, :mod:`surmount.envs.rewards`);
-        only with goals, since SB3 takes any env with ``compute_reward`` for a goal env."""
+        """The batched task reward of (relabelled) goals, the reward :meth:`step` gives for the
+        same goals (reward terms stacked on it add theirs, :mod:`surmount.envs.rewards`); only
+        with goals, since SB3 takes any env with ``compute_reward`` for a goal env."""
         if self.obs_spec.goals == "none":
             raise AttributeError("compute_reward: this operator MDP has no goals")
-        return self._zero_reward
+        return self._compute_reward
 
-    @staticmethod
-    def _zero_reward(achieved_goal, desired_goal, info) -> np.ndarray:
-        return np.zeros(np.asarray(achieved_goal).shape[:-1], dtype=np.float32)
+    def _compute_reward(self, achieved_goal, desired_goal, info) -> np.ndarray:
+        return self.reward(self.goal_success(achieved_goal, desired_goal))
 
     # ------------------------------------------------------------------ gym API
 
@@ -356,8 +361,9 @@ class OperatorEnv(gym.Env):
         obs = self.observation()
         success = self._success(obs)
         truncated = (not success) and (self._t >= self.max_episode_steps or self.world.time_up)
-        info = {"is_success": success}
-        return obs, 0.0, bool(success and self.terminate_on_success), bool(truncated), info
+        reward = self.reward.value(success)
+        info = {"is_success": success, "rewards": {self.reward.key: reward}}
+        return obs, reward, bool(success and self.terminate_on_success), bool(truncated), info
 
     def _success(self, obs) -> bool:
         if self.obs_spec.goals != "none":
@@ -694,7 +700,7 @@ def make_env(
             # as the harness's evaluation world for the same seed.
             apply_novelties(world, novelty, seed=novelty_seed)
     spec = ObservationSpec(augment_detector, goals, goal_mode)
-    core = OperatorEnv(
+    return OperatorEnv(
         fam,
         world,
         operator,
@@ -707,7 +713,8 @@ def make_env(
         render_mode=render_mode,
         free_actions=free_actions,
         where=where,
+        reward=SparseTaskReward(
+            fam.rewards.success if reward_success is None else reward_success,
+            fam.rewards.step if reward_step is None else reward_step,
+        ),
     )
-    r_success = fam.rewards.success if reward_success is None else reward_success
-    r_step = fam.rewards.step if reward_step is None else reward_step
-    return SparseReward(core, r_success, r_step)

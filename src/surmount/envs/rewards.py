@@ -1,8 +1,9 @@
-"""Rewards as a sum of named terms, each a small Gymnasium wrapper.
+"""Rewards as a sum of named terms: the operator MDP's task reward, then one wrapper per further term.
 
-The operator MDP (:mod:`surmount.envs.operator_mdp`) returns reward 0 and says what happened in
-``info`` (``is_success``, the symbolic state). Each :class:`RewardTerm` wrapper adds one named term
-(``task/sparse``, ``shaping/plan_machine``, ``intrinsic/icm`` ...) to the reward, reports it in
+The operator MDP (:mod:`surmount.envs.operator_mdp`) returns the sparse task reward
+(:class:`SparseTaskReward`, ``task/sparse``) and says what happened in ``info`` (``is_success``,
+``rewards``, the symbolic state). Each :class:`RewardTerm` wrapper adds one named term
+(``shaping/plan_machine``, ``intrinsic/icm`` ...) to the reward, reports it in
 ``info["rewards"]``, and knows how to recompute it in a batch for relabelled goals
 (:meth:`RewardTerm.compute_reward`, which SB3's ``HerReplayBuffer`` calls): the reward of a stack
 of terms is the sum of the terms, online and relabelled alike.
@@ -14,6 +15,7 @@ stored in each transition's ``info["rewards"]``; a goal-dependent one overrides
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import gymnasium as gym
@@ -81,34 +83,39 @@ def base_compute_reward(env: gym.Env, achieved_goal, desired_goal, info) -> np.n
     return np.asarray(fn(achieved_goal, desired_goal, info), dtype=np.float32)
 
 
-class SparseReward(RewardTerm):
+@dataclass(frozen=True)
+class SparseTaskReward:
     """The sparse task reward of §6.1: ``success`` when the MDP's success test holds, else ``step``.
 
-    With goals, the test of a relabelled goal is the environment's goal test
-    (``unwrapped.goal_success``), batched.
-    """
+    It is the operator MDP's own reward (:class:`~surmount.envs.operator_mdp.OperatorEnv` holds
+    one), so that ``step``, ``env.unwrapped.compute_reward`` and the terms stacked on it agree:
+    one implementation, online (the step's success) and batched (the goal test of relabelled
+    goals)."""
 
-    key = "task/sparse"
+    success: float = SUCCESS_REWARD
+    step: float = STEP_REWARD
+    key: ClassVar[str] = "task/sparse"
 
-    def __init__(self, env: gym.Env, success: float = SUCCESS_REWARD, step: float = STEP_REWARD):
-        super().__init__(env)
-        self.success, self.step_reward = success, step
+    def value(self, success: bool) -> float:
+        """The reward of one step."""
+        return float(self.success if success else self.step)
 
-    def term(self, obs, action, info) -> float:
-        return self.success if info.get("is_success") else self.step_reward
-
-    def compute_term(self, achieved_goal, desired_goal, infos) -> np.ndarray:
-        ok = self.env.unwrapped.goal_success(achieved_goal, desired_goal)  # type: ignore[attr-defined]
-        return np.where(ok, self.success, self.step_reward).astype(np.float32)
+    def __call__(self, success: Any) -> np.ndarray:
+        """The rewards of a batch of success flags (float32, as SB3's replay buffers hold them)."""
+        return np.where(np.asarray(success, dtype=bool), self.success, self.step).astype(np.float32)
 
 
 def terms(env: gym.Env) -> list[str]:
-    """The keys of the reward terms stacked on ``env``, outermost first."""
+    """The keys of the reward terms stacked on ``env``, outermost first, and last the
+    environment's own (the operator MDP's ``task/sparse``)."""
     out = []
     while isinstance(env, gym.Wrapper):
         if isinstance(env, RewardTerm):
             out.append(env.key)
         env = env.env
+    own = getattr(env, "reward", None)
+    if isinstance(own, SparseTaskReward):
+        out.append(own.key)
     return out
 
 
