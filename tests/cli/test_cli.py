@@ -187,6 +187,23 @@ def test_render_writes_an_image(tmp_path):
     assert bad.returncode == 2 and "must be a .png" in bad.stderr
 
 
+@pytest.mark.integration
+def test_render_of_driving_has_the_size_asked_for(tmp_path):
+    """``--size`` was ignored on Driving (always 900×900)."""
+    pytest.importorskip("metadrive", reason="the driving family needs the 'driving' extra (MetaDrive)")
+    out = tmp_path / "town.png"
+    argv = ["render", "--env", "Driving", "--novelty", "Obstacle", "--size", "400", "260", "--out", str(out)]
+    r = subprocess.run(
+        [sys.executable, "-m", "surmount.cli", *argv], capture_output=True, text=True, timeout=300
+    )
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert r.stdout.startswith(f"wrote {out} (400x260")
+    import matplotlib.pyplot as plt
+
+    img = plt.imread(out)
+    assert img.shape[:2] == (260, 400) and img[..., :3].std() > 0.05
+
+
 def test_agents_lists_every_registered_agent_with_its_defaults(capsys):
     from surmount.cli.main import main
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import os
 
 from surmount.agent import PlanningAgent
@@ -54,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
     fam = family(args.env)
     # '' is refused, not read as no novelty
     novelty = NoveltySpec.parse(args.novelty, fam.name) if args.novelty is not None else NoveltySpec()
-    settings = {**_image_settings(fam.config_cls, args.size), **world_overrides(args, fam.name)}
+    settings = {**fam.image_settings(args.size), **world_overrides(args, fam.name)}
     world = fam.world(settings)
     apply_novelties(world, novelty, seed=args.seed)
     _act(world, fam, args.seed, args.steps)
@@ -71,13 +70,6 @@ def run(args: argparse.Namespace) -> int:
         f"wrote {out} ({image.shape[1]}x{image.shape[0]}{', ' + shown if shown else ''}, novelty {novelty or 'none'})"
     )
     return 0
-
-
-def _image_settings(config_cls: type, size: tuple[int, int]) -> dict:
-    """The family's image settings, where its config has them (``render``, ``image_size``)."""
-    names = {f.name for f in dataclasses.fields(config_cls)}
-    wanted = {"render": True, "image_size": list(size)}
-    return {k: v for k, v in wanted.items() if k in names}
 
 
 def _act(world, fam, seed: int, steps: int) -> None:

@@ -15,7 +15,7 @@ simulator) only when the family is first asked for::
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from typing import Any
 
 import numpy as np
@@ -149,6 +149,16 @@ class EnvFamily:
     one_world_per_process: bool = False
     """The simulator allows one world per process (MetaDrive's engine): an adaptation agent then
     trains in the harness's world, lent to it, instead of building its own."""
+
+    def image_settings(self, size: tuple[int, int] | None = None) -> dict[str, Any]:
+        """The world settings that make its :meth:`render` work (``render=True``) and give it
+        ``size`` (width, height; ``image_size``), where the family's config has those fields: a
+        family whose pictures need no renderer (Driving's matplotlib map) has no ``render``."""
+        names = {f.name for f in fields(self.config_cls)}
+        wanted: dict[str, Any] = {"render": True}
+        if size is not None:
+            wanted["image_size"] = [int(size[0]), int(size[1])]
+        return {k: v for k, v in wanted.items() if k in names}
 
     def world(self, config: Any = None, seed: int | None = None, **overrides: Any) -> Any:
         """A world from a config dataclass, a dict of settings, or the defaults."""

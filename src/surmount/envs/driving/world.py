@@ -73,6 +73,8 @@ class DrivingConfig:
     tasks_through_obstacles: bool = True
     """With an obstacle in the scene, draw only tasks whose route passes it (as the original
     reset at the obstacle's road, §7.4)."""
+    image_size: tuple[int, int] = (640, 480)
+    """Width and height (pixels) of :meth:`DrivingWorld.render`'s top-down map."""
 
     def __post_init__(self) -> None:
         if not self.map or set(self.map) - set("SXT"):
@@ -81,6 +83,10 @@ class DrivingConfig:
             raise ValidationError(
                 f"lane_num, horizon and decision_repeat must be > 0, got {self.lane_num}, "
                 f"{self.horizon}, {self.decision_repeat}"
+            )
+        if len(self.image_size) != 2 or min(self.image_size) < 1:
+            raise ValidationError(
+                f"image_size takes a width and a height of at least 1 pixel, got {self.image_size}"
             )
         for name in ("start_dir",):
             value = getattr(self, name)
@@ -253,13 +259,14 @@ class DrivingWorld:
         return out
 
     def render(self) -> np.ndarray:
+        """The top-down map (:meth:`render_top_down`) at the config's ``image_size``."""
         return self.render_top_down()
 
     def render_top_down(self, title: str | None = None) -> np.ndarray:
         """A top-down RGB picture (matplotlib, from the road network; MetaDrive's renderers need
-        its downloadable assets)."""
+        its downloadable assets), ``image_size`` pixels."""
 
-        return top_down(self, title)
+        return top_down(self, title, self.config.image_size)
 
     def close(self) -> None:
         self.env.close()
