@@ -693,7 +693,7 @@ def make_env(
 
     fam = get_family(env)
     if world is None:
-        overrides = {"render": True} if render_mode == "rgb_array" else {}
+        overrides = fam.image_settings() if render_mode == "rgb_array" else {}
         world = fam.world(config, **overrides)
         if novelty:
             # The novelty's random draws are seeded: the same scene in every process, and the same

@@ -12,6 +12,7 @@ pictures are drawn with matplotlib from the road network instead (:mod:`.render`
 
 from __future__ import annotations
 
+import importlib.util
 from pathlib import Path
 
 from surmount.errors import MissingDependencyError, SurmountError
@@ -25,12 +26,12 @@ class MissingAssetsError(SurmountError, RuntimeError):
 
 
 def asset_dir() -> Path:
-    """``site-packages/metadrive/assets`` (raises if MetaDrive is not installed)."""
-    try:
-        import metadrive  # lazy: metadrive
-    except ImportError:
-        raise MissingDependencyError("the driving family (MetaDrive)", "driving") from None
-    return Path(metadrive.__file__).parent / "assets"
+    """``site-packages/metadrive/assets`` (raises if MetaDrive is not installed). MetaDrive is
+    found, not imported: importing it imports PyOpenGL, whose platform :mod:`.sim` chooses first."""
+    spec = importlib.util.find_spec("metadrive")
+    if spec is None or spec.origin is None:
+        raise MissingDependencyError("the driving family (MetaDrive)", "driving")
+    return Path(spec.origin).parent / "assets"
 
 
 def assets_present() -> bool:

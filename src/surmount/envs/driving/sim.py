@@ -8,6 +8,9 @@ hands to controllers (:class:`Pose`, :class:`Path`) and novelties change (:class
 
 from __future__ import annotations
 
+import ctypes.util
+import os
+import sys
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -79,9 +82,25 @@ class Path:
         return float(self.s[-1])
 
 
+def choose_opengl_platform() -> None:
+    """Choose PyOpenGL's platform before MetaDrive imports PyOpenGL (for a CUDA interplay this
+    domain never uses). PyOpenGL fixes its platform at its first import, GLX by default, and
+    MuJoCo's offscreen rendering (a Pick&Place ``rgb_array`` or ``surmount render`` later in the
+    process) then fails: it needs the platform of ``MUJOCO_GL``, osmesa unless set (the Pick&Place
+    world's default). Nothing is changed when PyOpenGL is imported already, a platform is set, or
+    that platform's library is not installed."""
+    if "OpenGL" in sys.modules or os.environ.get("PYOPENGL_PLATFORM"):
+        return
+    platform = os.environ.get("MUJOCO_GL", "osmesa").strip().lower()
+    library = {"osmesa": "OSMesa", "egl": "EGL"}.get(platform)
+    if library is not None and ctypes.util.find_library(library):
+        os.environ["PYOPENGL_PLATFORM"] = platform
+
+
 def make_metadrive_env(config: DrivingConfig):
     """The raw MetaDriveEnv of ``config`` (state-only, no traffic, no termination)."""
     require_assets()
+    choose_opengl_platform()
     from metadrive.envs.metadrive_env import MetaDriveEnv  # lazy: metadrive
 
     return MetaDriveEnv(

@@ -102,6 +102,10 @@ def last_graph() -> rg.RoadGraph | None:
     return _LAST_GRAPH[-1] if _LAST_GRAPH else None
 
 
+_LIVE: list[DrivingWorld] = []
+"""The world whose MetaDrive engine runs (MetaDrive runs one engine per process)."""
+
+
 class DrivingWorld:
     """A MetaDrive town with a road-graph task per episode; see the module docstring.
 
@@ -113,7 +117,13 @@ class DrivingWorld:
 
     def __init__(self, config: DrivingConfig | None = None, seed: int | None = None):
         self.config = config or DrivingConfig()
+        # MetaDrive runs one engine per process: the world built last takes it over, and an
+        # earlier one says so when used (Gymnasium's check_env makes a second env of an id).
+        for old in list(_LIVE):
+            old._close(_SUPERSEDED)
+        self._closed: str | None = None
         self.env = make_metadrive_env(self.config)
+        _LIVE.append(self)
         self.env.reset()
         self._vehicle = self.env.agent
         self.graph = road_graph_of(self.env, self.config)
@@ -171,6 +181,7 @@ class DrivingWorld:
     # ------------------------------------------------------------------ World protocol
 
     def reset(self, seed: int | None = None) -> None:
+        self._check_open()
         if seed is not None:
             self.rng = np.random.default_rng(seed)
         self.start, self.start_dir, self.goal = self._draw_task()
@@ -188,6 +199,7 @@ class DrivingWorld:
         self.detector.invalidate()
 
     def step(self, action: np.ndarray) -> None:
+        self._check_open()
         if self.time_up:
             raise ValidationError(f"the episode is over ({self.config.horizon} steps); call reset()")
         a = np.clip(np.asarray(action, dtype=np.float64).reshape(-1), -1.0, 1.0)
@@ -269,7 +281,19 @@ class DrivingWorld:
         return top_down(self, title, self.config.image_size)
 
     def close(self) -> None:
-        self.env.close()
+        """Close the MetaDrive engine (again: nothing)."""
+        self._close("it was closed")
+
+    def _close(self, why: str) -> None:
+        if self._closed is None:
+            self.env.close()
+            self._closed = why
+        if self in _LIVE:
+            _LIVE.remove(self)
+
+    def _check_open(self) -> None:
+        if self._closed is not None:
+            raise ValidationError(f"this Driving world cannot be used: {self._closed}")
 
     # ------------------------------------------------------------------ sensing
 
@@ -507,6 +531,12 @@ class DrivingWorld:
     @property
     def obstacle_positions(self) -> np.ndarray:
         return self._obstacle_xy.copy()
+
+
+_SUPERSEDED = (
+    "another Driving world was built after it, and MetaDrive runs one engine per process; "
+    "use one world at a time (close it and build it again, or pass the one you have)"
+)
 
 
 def _vec3(x: float, y: float, z: float):

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import logging
 import os
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -128,6 +129,22 @@ CONSTRUCTION_DRAWS = 5
 """Seeds drawn for an unseeded world's construction before robosuite's placement error stands."""
 
 
+def _check_opengl_platform() -> None:
+    """Refuse in one line, before robosuite is built, a process whose PyOpenGL was imported
+    with another platform than MuJoCo's osmesa: PyOpenGL fixes it at its first import, and an
+    import that chose none (MetaDrive's, before the driving family chose the platform for it)
+    gets GLX, which cannot render offscreen here."""
+    if os.environ.get("MUJOCO_GL", "").strip().lower() != "osmesa":
+        return
+    platform = getattr(sys.modules.get("OpenGL.platform"), "PLATFORM", None)
+    if platform is not None and "osmesa" not in type(platform).__name__.lower():
+        raise ValidationError(
+            f"rendering Pick&Place needs PyOpenGL's osmesa platform, but PyOpenGL was imported "
+            f"earlier in this process with {type(platform).__name__}; set PYOPENGL_PLATFORM=osmesa "
+            "in the environment before Python starts, or render in a process of its own"
+        )
+
+
 class PickPlaceWorld:
     """Pick&Place Can in RoboSuite, seen through the §3.2 detector.
 
@@ -141,6 +158,7 @@ class PickPlaceWorld:
     def __init__(self, config: PickPlaceConfig | None = None, layout=None, seed: int | None = None):
         if config is not None and config.render:
             os.environ.setdefault("MUJOCO_GL", "osmesa")  # CPU offscreen rendering (Debian's libosmesa6)
+            _check_opengl_platform()
         from surmount.envs.pickplace.scene import SurmountPickPlace  # lazy: robosuite
 
         _quiet_robosuite()
