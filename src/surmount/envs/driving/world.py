@@ -73,6 +73,8 @@ class DrivingConfig:
     tasks_through_obstacles: bool = True
     """With an obstacle in the scene, draw only tasks whose route passes it (as the original
     reset at the obstacle's road, §7.4)."""
+    image_size: tuple[int, int] = (640, 480)
+    """Width and height (pixels) of :meth:`DrivingWorld.render`'s top-down map."""
 
     def __post_init__(self) -> None:
         if not self.map or set(self.map) - set("SXT"):
@@ -81,6 +83,10 @@ class DrivingConfig:
             raise ValidationError(
                 f"lane_num, horizon and decision_repeat must be > 0, got {self.lane_num}, "
                 f"{self.horizon}, {self.decision_repeat}"
+            )
+        if len(self.image_size) != 2 or min(self.image_size) < 1:
+            raise ValidationError(
+                f"image_size takes a width and a height of at least 1 pixel, got {self.image_size}"
             )
         for name in ("start_dir",):
             value = getattr(self, name)
@@ -96,6 +102,10 @@ def last_graph() -> rg.RoadGraph | None:
     return _LAST_GRAPH[-1] if _LAST_GRAPH else None
 
 
+_LIVE: list[DrivingWorld] = []
+"""The world whose MetaDrive engine runs (MetaDrive runs one engine per process)."""
+
+
 class DrivingWorld:
     """A MetaDrive town with a road-graph task per episode; see the module docstring.
 
@@ -107,7 +117,13 @@ class DrivingWorld:
 
     def __init__(self, config: DrivingConfig | None = None, seed: int | None = None):
         self.config = config or DrivingConfig()
+        # MetaDrive runs one engine per process: the world built last takes it over, and an
+        # earlier one says so when used (Gymnasium's check_env makes a second env of an id).
+        for old in list(_LIVE):
+            old._close(_SUPERSEDED)
+        self._closed: str | None = None
         self.env = make_metadrive_env(self.config)
+        _LIVE.append(self)
         self.env.reset()
         self._vehicle = self.env.agent
         self.graph = road_graph_of(self.env, self.config)
@@ -171,6 +187,7 @@ class DrivingWorld:
     # ------------------------------------------------------------------ World protocol
 
     def reset(self, seed: int | None = None) -> None:
+        self._check_open()
         if seed is not None:
             self.rng = np.random.default_rng(seed)
         self.start, self.start_dir, self.goal = self._draw_task()
@@ -188,6 +205,7 @@ class DrivingWorld:
         self.detector.invalidate()
 
     def step(self, action: np.ndarray) -> None:
+        self._check_open()
         if self.time_up:
             raise ValidationError(f"the episode is over ({self.config.horizon} steps); call reset()")
         a = np.clip(np.asarray(action, dtype=np.float64).reshape(-1), -1.0, 1.0)
@@ -259,16 +277,29 @@ class DrivingWorld:
         return out
 
     def render(self) -> np.ndarray:
+        """The top-down map (:meth:`render_top_down`) at the config's ``image_size``."""
         return self.render_top_down()
 
     def render_top_down(self, title: str | None = None) -> np.ndarray:
         """A top-down RGB picture (matplotlib, from the road network; MetaDrive's renderers need
-        its downloadable assets)."""
+        its downloadable assets), ``image_size`` pixels."""
 
-        return top_down(self, title)
+        return top_down(self, title, self.config.image_size)
 
     def close(self) -> None:
-        self.env.close()
+        """Close the MetaDrive engine (again: nothing)."""
+        self._close("it was closed")
+
+    def _close(self, why: str) -> None:
+        if self._closed is None:
+            self.env.close()
+            self._closed = why
+        if self in _LIVE:
+            _LIVE.remove(self)
+
+    def _check_open(self) -> None:
+        if self._closed is not None:
+            raise ValidationError(f"this Driving world cannot be used: {self._closed}")
 
     # ------------------------------------------------------------------ sensing
 
@@ -512,6 +543,12 @@ class DrivingWorld:
     @property
     def obstacle_positions(self) -> np.ndarray:
         return self._obstacle_xy.copy()
+
+
+_SUPERSEDED = (
+    "another Driving world was built after it, and MetaDrive runs one engine per process; "
+    "use one world at a time (close it and build it again, or pass the one you have)"
+)
 
 
 def _vec3(x: float, y: float, z: float):
