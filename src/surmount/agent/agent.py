@@ -31,7 +31,9 @@ from typing import Any
 from surmount.agent.events import EventLog
 from surmount.agent.transitions import Transition, TransitionLog
 from surmount.errors import ValidationError
-from surmount.executors.base import ExecutorLibrary, ExecutorResult
+from surmount.executors.base import Executor, ExecutorLibrary, ExecutorResult, ExecutorStatus
+from surmount.executors.selection import SELECTIONS, ExecutorRecord, ObservedSelection
+from surmount.executors.watch import StallWatch
 from surmount.planning.base import Planner, PlanResult
 from surmount.symbolic.structs import Atom, Domain, GroundOperator, State, Task
 from surmount.symbolic.transforms import restrict, restrict_ground
@@ -65,8 +67,21 @@ class AgentConfig:
     restriction: str = "first_argument"
     """After an impasse, forbid the failed operator with its first argument (the original's rule,
     §5.3: ``first_argument``) or only the failed ground operator (``ground``)."""
+    selection: str = "label"
+    """How an operator's executors are ranked: ``label``, the paper's rule (§5.2), by the novelty
+    the agent is told (``novelty_patterns``; the default, as every benchmark ran); ``observed``,
+    from I and this run's record of each executor alone, never a novelty's name
+    (:class:`~surmount.executors.selection.ObservedSelection`)."""
+    stall_steps: int = 0
+    """Early failure detection: fail a running executor after this many primitive steps without
+    progress toward β (:class:`~surmount.executors.watch.StallWatch`), so that the next executor is
+    tried from where the agent is; 0 (default): off, an executor runs to β, its give-up or its cap."""
 
     def __post_init__(self) -> None:
+        if self.selection not in SELECTIONS:
+            raise ValidationError(f"selection must be one of {', '.join(SELECTIONS)}, got {self.selection!r}")
+        if self.stall_steps < 0:
+            raise ValidationError(f"stall_steps must be >= 0 (0: off), got {self.stall_steps}")
         if self.restriction not in ("first_argument", "ground"):
             raise ValidationError(
                 f"restriction must be 'first_argument' or 'ground', got {self.restriction!r}"
@@ -208,6 +223,7 @@ class PlanningAgent:
         on_impasse: ImpasseHandler | None = None,
         task: Task | None = None,
         transitions: TransitionLog | None = None,
+        record: ExecutorRecord | None = None,
     ):
         """An agent that plans with ``planner`` and acts through ``library`` in ``world``.
 
@@ -220,16 +236,22 @@ class PlanningAgent:
                 cached).
             config: how it plans and re-plans (default: ``AgentConfig()``).
             events: where every decision is logged (default: nowhere).
-            novelty_patterns: the novelty names it is told, to pick the executors learned for them.
+            novelty_patterns: the novelty names it is told, to pick the executors learned for them
+                (the ``label`` selection only; the ``observed`` one refuses them).
             on_impasse: called with each :class:`Impasse` and the agent, e.g. by a learner.
             task: the task to plan on (default: the world's current task).
             transitions: where every executor run is recorded (default: a fresh log).
+            record: each executor's outcomes, by the context of where it started (default: a
+                fresh :class:`~surmount.executors.selection.ExecutorRecord` over whole states); the
+                ``observed`` selection ranks by it.
         """
         self.world = world
         self.library = library
         self.planner = planner
         self.config = config or AgentConfig()
         self.events = events or EventLog(None)
+        self.record = record if record is not None else ExecutorRecord()
+        self._observed = ObservedSelection(self.record) if self.config.selection == "observed" else None
         self.novelty_patterns = novelty_patterns
         self.on_impasse = on_impasse
         self._task = task
@@ -241,6 +263,26 @@ class PlanningAgent:
         self._stop_where: Callable[[State], bool] | None = None
         self._reached: GroundOperator | None = None
         self._snapshots = self.config.snapshots and isinstance(world, RestorableWorld)
+
+    @property
+    def novelty_patterns(self) -> frozenset[str]:
+        """The novelty names the agent is told (the ``label`` selection's input)."""
+        return self._novelty_patterns
+
+    @novelty_patterns.setter
+    def novelty_patterns(self, patterns: frozenset[str]) -> None:
+        if patterns and self._observed is not None:
+            raise ValidationError(
+                "the observed selection is told no novelty: leave novelty_patterns empty, or use selection=label"
+            )
+        self._novelty_patterns = frozenset(patterns)
+
+    def candidates(self, operator: str, state: State) -> list[Executor]:
+        """The executors of ``operator`` whose I holds in ``state``, in the order they are tried
+        (``AgentConfig.selection``)."""
+        if self._observed is not None:
+            return self._observed.rank(operator, state, self.library.applicable(operator, state))
+        return self.library.candidates(operator, state, self.novelty_patterns)
 
     # ------------------------------------------------------------------ the model
 
@@ -406,7 +448,7 @@ class PlanningAgent:
             before = self.world.detect()
             beta = self.world.expected_effects(op)
             tried: list[ExecutorResult] = []
-            candidates = self.library.candidates(op.name, before, self.novelty_patterns)
+            candidates = self.candidates(op.name, before)
             self.events.emit(
                 "operator_start",
                 operator=str(op),
@@ -414,9 +456,13 @@ class PlanningAgent:
                 candidates=[x.name for x in candidates],
             )
             for executor in candidates:
-                r = executor.execute(self.world, op, beta)
+                watch = (
+                    StallWatch(self.world, beta, self.config.stall_steps) if self.config.stall_steps else None
+                )
+                r = executor.execute(self.world, op, beta, watch=watch)
                 tried.append(r)
                 result.executed.append(r)
+                self._observe(r, op)
                 self.transitions.record(
                     Transition(
                         r.state_before, op, r.state_after, r.steps, r.executor, r.succeeded, result.episode
@@ -449,9 +495,20 @@ class PlanningAgent:
             return unexpected
         return None
 
+    def _observe(self, r: ExecutorResult, op: GroundOperator) -> None:
+        """Add a run to the record; one that never started, or that the episode's end cut short
+        (not its own failure), says nothing about the executor."""
+        if r.status is ExecutorStatus.NOT_APPLICABLE:
+            return
+        if r.status is ExecutorStatus.TIMED_OUT and self.world.time_up:
+            return
+        self.record.add(r.executor, op.name, r.state_before, r.succeeded)
+
     def _blame(self, unexpected: _Unexpected, result: EpisodeResult, why: str) -> Impasse:
         """The operator that left an unexpected state is the impasse (``why``)."""
         self.events.emit("blame", operator=str(unexpected.operator), why=why)
+        culprit = unexpected.tried[-1]  # it reached β, and deleted what the plan needed: a failure
+        self.record.add(culprit.executor, unexpected.operator.name, culprit.state_before, False)
         impasse = Impasse(
             unexpected.operator,
             unexpected.before,

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import enum
 import itertools
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
@@ -89,6 +89,10 @@ class Policy(Protocol):
 
 _counter = itertools.count()
 
+Watch = Callable[[World, int], str | None]
+"""Called with the world and the primitive steps just taken while an executor runs; a reason
+returned stops it as failed (early failure detection: :class:`~surmount.executors.watch.StallWatch`)."""
+
 
 @dataclass(eq=False)
 class Executor:
@@ -135,8 +139,10 @@ class Executor:
         operator: GroundOperator,
         beta: Conjunction[Atom],
         max_steps: int | None = None,
+        watch: Watch | None = None,
     ) -> ExecutorResult:
-        """Run π until β holds, π gives up, the step cap passes or the episode ends.
+        """Run π until β holds, π gives up, the step cap passes, the episode ends, or ``watch``
+        (called after each primitive step, a skill's after each option) says it failed.
 
         The cap is ``max_steps`` (given by a parent skill) or the executor's own, whichever is less.
         """
@@ -179,6 +185,11 @@ class Executor:
                     return self._result(
                         operator, ExecutorStatus.FAILED, steps, before, state, reason, children
                     )
+                stalled = watch(world, max(child.steps, 1)) if watch is not None else None
+                if stalled:
+                    return self._result(
+                        operator, ExecutorStatus.FAILED, steps, before, state, stalled, children
+                    )
                 continue
             self._check_kind("control", "a primitive action")
             world.step(decision)
@@ -186,6 +197,9 @@ class Executor:
             state = world.detect()
             if beta.holds(state):  # stop as soon as β holds (§11 quirk 1)
                 return self._result(operator, ExecutorStatus.SUCCEEDED, steps, before, state, "", children)
+            stalled = watch(world, 1) if watch is not None else None
+            if stalled:
+                return self._result(operator, ExecutorStatus.FAILED, steps, before, state, stalled, children)
         return self._result(
             operator,
             ExecutorStatus.TIMED_OUT,
@@ -244,6 +258,10 @@ class ExecutorLibrary:
     def executors(self, operator: str) -> list[Executor]:
         return list(self._by_operator.get(operator, []))
 
+    def applicable(self, operator: str, state: State) -> list[Executor]:
+        """Executors of ``operator`` whose I holds in ``state``, in the order they were added."""
+        return [x for x in self._by_operator.get(operator, []) if x.applicable(state)]
+
     def __iter__(self):
         seen: set[int] = set()
         for xs in self._by_operator.values():
@@ -262,10 +280,11 @@ class ExecutorLibrary:
 
         Best = the largest overlap between its novelty pattern and the currently known novelty
         patterns; ties go to the executor trained on fewer patterns (more general), then to the
-        one added first.
+        one added first. This is the paper's label rule (``AgentConfig.selection = "label"``); the
+        rule that uses only what the agent observed is
+        :class:`~surmount.executors.selection.ObservedSelection`.
         """
-        usable = [x for x in self._by_operator.get(operator, []) if x.applicable(state)]
         return sorted(
-            usable,
+            self.applicable(operator, state),
             key=lambda x: (-len(x.novelty_pattern & novelty_patterns), len(x.novelty_pattern), x.order),
         )

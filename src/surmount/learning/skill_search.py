@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 
 from surmount.envs.family import ParametrisedExecutor, SkillParameter
+from surmount.executors.watch import beta_distance
 from surmount.symbolic.structs import Atom, Conjunction
 
 STARTUPS = ("sparse", "uniform")
@@ -43,16 +44,7 @@ def fitness(world: Any, beta: Conjunction[Atom], succeeded: bool) -> float:
     """1.0 on success; else −(unmet literals of β) − Σ the detector's distances to β's positive atoms."""
     if succeeded:
         return 1.0
-    unmet = beta.unsatisfied(world.detect())
-    value = -float(len(unmet))
-    detector = getattr(world, "detector", None)
-    if detector is not None and hasattr(detector, "key_of"):
-        vector = world.goal_vector()
-        for atom in unmet.positive:
-            key = detector.key_of.get(atom)
-            if key is not None:
-                value -= min(float(vector[detector.table.index(key)]), MAX_DISTANCE_TERM)
-    return value
+    return -beta_distance(world, beta, MAX_DISTANCE_TERM)
 
 
 def _distribution(p: SkillParameter):
