@@ -41,7 +41,7 @@ def main(argv: list[str] | None = None) -> int:
 
     import torch
 
-    from surmount.cli.experiments import _overrides
+    from surmount.cli.settings import set_overrides as _overrides
     from surmount.errors import SurmountError
     from surmount.plugins import load_plugins
 

@@ -19,8 +19,9 @@ TRAINING_SEED_BASE = 2**30
 """Evaluation seeds lie below it, training seeds at or above it."""
 TRAINING_SEEDS = range(TRAINING_SEED_BASE, 2**31 - 2**16)
 """Training seeds (the top 2^16 are left free: a prefix retry adds its attempt to a drawn seed)."""
-STREAMS = ("meet", "discovery", "verification", "search")
-"""The named training streams; an RL learner's resets draw with :func:`training_seed_from`."""
+STREAMS = ("meet", "discovery", "verification", "search", "online")
+"""The named training streams (``online``: the checks of an executor learned during a deployment,
+:mod:`~surmount.experiments.online`); an RL learner's resets draw with :func:`training_seed_from`."""
 
 
 def training_seed(run_seed: int, stream: str, index: int) -> int:

@@ -113,3 +113,20 @@ class StepBudget(StepCap):
 
     def __init__(self, world: World, steps: int):
         super().__init__(world, lambda: steps)
+
+
+class LentWorld:
+    """A world lent to an adaptation agent (one that trains in the world it was given, not a new
+    one): everything passes through but ``close``, which leaves it open for its owner."""
+
+    def __init__(self, world: Any):
+        object.__setattr__(self, "_world", world)
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._world, name)
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        setattr(self._world, name, value)
+
+    def close(self) -> None:
+        pass

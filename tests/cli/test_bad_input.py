@@ -277,7 +277,8 @@ def test_an_option_of_another_family_is_said_not_to_apply(capsys, tmp_path, argv
 
 
 def test_set_with_a_dotted_key_sets_a_key_of_a_nested_mapping():
-    from surmount.cli.experiments import _overrides, merge_settings
+    from surmount.cli.settings import merge_settings
+    from surmount.cli.settings import set_overrides as _overrides
 
     dotted = _overrides(["residual_sac.gamma=0.9", "residual_sac.tau=0.01", "gamma=0.5"])
     assert dotted == {"residual_sac": {"gamma": 0.9, "tau": 0.01}, "gamma": 0.5}

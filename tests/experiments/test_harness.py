@@ -383,11 +383,11 @@ def test_progress_follows_steps_when_the_agent_reports_once_an_episode(tmp_path)
 def test_a_lent_world_passes_everything_through_but_close():
     from types import SimpleNamespace
 
-    from surmount.experiments.harness import _LentWorld
+    from surmount.world import LentWorld
 
     closed = []
     world = SimpleNamespace(steps=3, close=lambda: closed.append(1), reset=lambda seed: seed * 2)
-    lent = _LentWorld(world)
+    lent = LentWorld(world)
     assert lent.steps == 3 and lent.reset(4) == 8
     lent.gate = True
     assert world.gate is True

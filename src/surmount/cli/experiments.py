@@ -7,12 +7,11 @@ import dataclasses
 import sys
 from pathlib import Path
 
-import yaml
-
 from surmount.cli.family_options import add_family_options, world_overrides
+from surmount.cli.settings import merge_settings, set_overrides
 from surmount.config import from_dict, load_yaml
 from surmount.envs import DEFAULT_FAMILY
-from surmount.errors import ConfigError, ValidationError
+from surmount.errors import ValidationError
 from surmount.experiments import report as page
 from surmount.experiments.harness import AdaptConfig, run_adaptation, run_dir_name, status
 from surmount.experiments.protocol import ProtocolConfig as P
@@ -121,44 +120,10 @@ def add_adapt_parser(sub) -> None:
     p.set_defaults(func=adapt)
 
 
-def _overrides(pairs: list[str]) -> dict:
-    """``--set`` pairs as a dict; a dotted key sets a key of a nested mapping
-    (``residual_sac.gamma=0.9`` is ``residual_sac={gamma: 0.9}``), merged with the others."""
-
-    out: dict = {}
-    for pair in pairs:
-        key, sep, value = pair.partition("=")
-        path = [k.strip() for k in key.split(".")]
-        if not sep or not all(path):
-            raise ConfigError(f"--set takes KEY=VALUE (KEY.SUBKEY=VALUE for a nested one), got {pair!r}")
-        nested: object = yaml.safe_load(value)
-        for k in reversed(path[1:]):
-            nested = {k: nested}
-        merge_settings(out, {path[0]: nested}, where="--set ")
-    return out
-
-
-def merge_settings(base: dict, extra: dict, where: str = "") -> dict:
-    """Merge ``extra`` into ``base`` (in place): nested mappings key by key, any other value
-    replaced. A key set both as a value and as a mapping (``a=1 a.b=2``) is a :class:`ConfigError`."""
-
-    for key, value in extra.items():
-        old = base.get(key)
-        if isinstance(old, dict) and isinstance(value, dict):
-            merge_settings(old, value, f"{where}{key}.")
-        elif isinstance(old, dict) != isinstance(value, dict) and key in base:
-            raise ConfigError(
-                f"{where}{key} is given both as a value and as a mapping of keys; give it one way"
-            )
-        else:
-            base[key] = value
-    return base
-
-
 def adapt(args: argparse.Namespace) -> int:
 
     params = load_yaml(args.agent_config) if args.agent_config else {}
-    merge_settings(params, _overrides(args.set), where="--set ")
+    merge_settings(params, set_overrides(args.set), where="--set ")
     cfg = from_dict(
         AdaptConfig,
         {
@@ -365,7 +330,7 @@ def sequence(args: argparse.Namespace) -> int:
             "eval_every": args.eval_every,
             "eval_episodes": args.eval_episodes,
             "threshold": args.threshold,
-            "agent_params": _overrides(args.set),
+            "agent_params": set_overrides(args.set),
             "transfer": args.transfer,
         },
     )

@@ -1,6 +1,8 @@
 """``surmount run``: run the planning agent for N episodes and summarise them.
 
-Writes ``DIR/config.yaml`` (fully resolved), ``DIR/events.jsonl`` (every decision),
+A novelty may be injected at an episode and removed at a later one, unannounced; with ``--adapt``
+the agent adapts on the spot at an impasse (:mod:`surmount.experiments.online`, which runs the
+episodes). Writes ``DIR/config.yaml`` (fully resolved), ``DIR/events.jsonl`` (every decision),
 ``DIR/episodes.jsonl`` (one line per finished episode) and ``DIR/summary.json``. Rerunning the same
 command on a killed run resumes after its last finished episode; a finished run is not re-run.
 """
@@ -9,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import time
 from collections import Counter
 from dataclasses import dataclass, field
@@ -19,14 +22,24 @@ from tqdm import tqdm
 
 from surmount.agent import AgentConfig, EventLog, PlanningAgent
 from surmount.cli.family_options import add_family_options, world_overrides
+from surmount.cli.settings import merge_settings, set_overrides
 from surmount.config import dump_yaml, from_dict, load_yaml, to_dict
 from surmount.envs import DEFAULT_FAMILY
 from surmount.envs.family import family
 from surmount.errors import ConfigError, ValidationError
+from surmount.executors.selection import SELECTIONS, ExecutorRecord
 from surmount.executors.store import load_executor
 from surmount.experiments.evaluator import novelty_field
+from surmount.experiments.online import (
+    Deployment,
+    NoveltyPhase,
+    OnlineAdaptConfig,
+    OnlineAdapter,
+    record_context,
+    summarise_phases,
+)
 from surmount.io import JsonLines, atomic_write_json, read_jsonl
-from surmount.novelties import NoveltySpec, apply_novelties
+from surmount.novelties import NoveltySpec
 from surmount.planning import PLANNERS, make_planner
 
 
@@ -42,11 +55,15 @@ class RunConfig:
     """The novelty injected (its text parsed once, here; none by default, null in config.yaml)."""
     inject_at: int = 0
     """Episode index at which the novelty is injected (0: from the start)."""
+    remove_at: int | None = None
+    """Episode index at which the novelty is removed, unannounced (None: it stays to the end)."""
     agent: AgentConfig = field(default_factory=AgentConfig)
     world: dict[str, Any] = field(default_factory=dict)
     """Simulator settings of the environment family (e.g. robot, horizon)."""
     executors: tuple[str, ...] = ()
     """Learned executors (a run's ``executor/`` folder) added to the library, e.g. from ``adapt``."""
+    adapt: OnlineAdaptConfig | None = None
+    """Adapt on the spot at an impasse (``--adapt``); None: the agent only re-plans."""
 
     def __post_init__(self) -> None:
         if self.episodes <= 0:
@@ -66,6 +83,19 @@ class RunConfig:
                 f"--inject-at {self.inject_at} is at or past the last episode (episodes 0..{self.episodes - 1}); "
                 f"inject at an episode below --episodes {self.episodes}"
             )
+        if self.remove_at is not None:
+            if not self.novelty:
+                raise ValidationError("--remove-at needs --novelty")
+            if not self.inject_at < self.remove_at < self.episodes:
+                raise ValidationError(
+                    f"--remove-at {self.remove_at} must come after --inject-at {self.inject_at} "
+                    f"and before --episodes {self.episodes}"
+                )
+
+    @property
+    def phases(self) -> list[NoveltyPhase]:
+        """The novelty's phase (none without a novelty)."""
+        return [NoveltyPhase(self.novelty, self.inject_at, self.remove_at)] if self.novelty else []
 
 
 def add_parser(sub) -> None:
@@ -84,11 +114,53 @@ def add_parser(sub) -> None:
         "--inject-at", type=int, default=0, help="episode at which the novelty is injected (default 0)"
     )
     p.add_argument(
+        "--remove-at",
+        type=int,
+        default=None,
+        help="episode at which the novelty is removed, unannounced (default: it stays)",
+    )
+    p.add_argument(
         "--executor",
         action="append",
         default=[],
         metavar="DIR",
-        help="a learned executor (an adaptation run's executor/ folder) added to the library; the agent is then told the --novelty's name so that it picks the executor learned for it (repeatable)",
+        help="a learned executor (an adaptation run's executor/ folder) added to the library; with --selection label the agent is then told the --novelty's name so that it picks the executor learned for it (repeatable)",
+    )
+    p.add_argument(
+        "--selection",
+        choices=SELECTIONS,
+        default=None,
+        help="how an operator's executors are chosen: label, the paper's rule, by the novelty's name the agent is told "
+        "(default without --adapt); observed, from their initiation sets and this run's record of them, never a "
+        "novelty's name (default with --adapt)",
+    )
+    p.add_argument(
+        "--stall-steps",
+        type=int,
+        default=None,
+        metavar="N",
+        help="fail a running executor after N steps without progress toward its effects, so that the next one is "
+        "tried from where the agent is (default 0: off)",
+    )
+    p.add_argument(
+        "--adapt",
+        action="store_true",
+        help="adapt on the spot at an impasse: an adaptation agent trains in this world, its executor joins the library",
+    )
+    p.add_argument("--agent", default=None, help="with --adapt: the adaptation agent (default unified)")
+    p.add_argument(
+        "--adapt-steps",
+        type=int,
+        default=None,
+        metavar="N",
+        help="with --adapt: training steps per impasse (default 5000)",
+    )
+    p.add_argument(
+        "--set",
+        nargs="+",
+        default=[],
+        metavar="KEY=VALUE",
+        help="with --adapt: the adaptation agent's hyper-parameters (see `surmount agents -v`)",
     )
     p.add_argument("--planner", default=None, help="pyperplan (default) or fast-downward")
     add_family_options(p)
@@ -107,6 +179,7 @@ def resolve_config(args: argparse.Namespace) -> RunConfig:
         "seed": args.seed,
         "novelty": args.novelty,
         "inject_at": args.inject_at,
+        "remove_at": args.remove_at,
     }
     defaults = to_dict(RunConfig())
     for key, value in flags.items():
@@ -117,9 +190,35 @@ def resolve_config(args: argparse.Namespace) -> RunConfig:
     data.setdefault("world", {}).update(world_overrides(args, str(data["env"])))
     if args.executor:
         data["executors"] = [str(Path(d)) for d in args.executor]
+    _adapt_flags(args, data)
+    agent = data.setdefault("agent", {})
+    if args.selection:
+        agent["selection"] = args.selection
+    elif data.get("adapt") is not None:
+        agent.setdefault("selection", "observed")  # an online agent is told nothing
+    if args.stall_steps is not None:
+        agent["stall_steps"] = args.stall_steps
     cfg = from_dict(RunConfig, data)
     _validate_names(cfg)
     return cfg
+
+
+def _adapt_flags(args: argparse.Namespace, data: dict[str, Any]) -> None:
+    """``--adapt`` and its options into ``data["adapt"]`` (over a config file's)."""
+    given = {"--agent": args.agent, "--adapt-steps": args.adapt_steps, "--set": args.set or None}
+    if not args.adapt and data.get("adapt") is None:
+        for flag, value in given.items():
+            if value is not None:
+                raise ValidationError(f"{flag} needs --adapt")
+        return
+    adapt = data.get("adapt") or {}
+    if args.agent:
+        adapt["agent"] = args.agent
+    if args.adapt_steps is not None:
+        adapt["budget_steps"] = args.adapt_steps
+    if args.set:
+        adapt["agent_params"] = merge_settings(dict(adapt.get("agent_params") or {}), set_overrides(args.set))
+    data["adapt"] = adapt
 
 
 def _validate_names(cfg: RunConfig) -> None:
@@ -131,6 +230,8 @@ def _validate_names(cfg: RunConfig) -> None:
             raise ValidationError(
                 f"--executor {d}: no executor.json there (expected an adaptation run's executor/ folder)"
             )
+    if cfg.adapt is not None:
+        cfg.adapt.validate(family(cfg.env))
 
 
 def default_out(cfg: RunConfig) -> Path:
@@ -185,6 +286,7 @@ def _start_out(out: Path, cfg: RunConfig, overwrite: bool) -> list[dict]:
     if overwrite and out.exists():
         for name in ("config.yaml", "events.jsonl", "episodes.jsonl", "summary.json"):
             (out / name).unlink(missing_ok=True)
+        shutil.rmtree(out / "adapted", ignore_errors=True)
     out.mkdir(parents=True, exist_ok=True)
     dump_yaml(cfg, out / "config.yaml")
     return []
@@ -225,8 +327,16 @@ def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True, 
         for d in cfg.executors:
             library.add(load_executor(d, world.task, fam))
             events.emit("executor_loaded", path=d)
-    agent = PlanningAgent(world, library, planner, cfg.agent, events)
-    novelty_on = False
+    agent = PlanningAgent(
+        world, library, planner, cfg.agent, events, record=ExecutorRecord(record_context(fam))
+    )
+    adapter = None if cfg.adapt is None else OnlineAdapter(cfg.adapt, fam, world, cfg.seed, out, cfg.agent)
+    # Without learned executors the agent is not told (it meets the impasse); with them, under the
+    # label rule, it is told the novelty's name while it is on, as in the harness's evaluations (Q7:
+    # a supplied label), so that §5.2 picks the executor learned for it before the scripted one.
+    tell = bool(cfg.executors) and cfg.agent.selection == "label"
+    deployment = Deployment(agent, cfg.phases, cfg.seed, adapter, tell_label=tell)
+    deployment.resume(done)
     start_wall = time.perf_counter()
     prior_wall = sum(e.get("wall_s", 0.0) for e in done)
     bar = _progress(cfg.episodes, len(done), progress, cfg)
@@ -235,29 +345,12 @@ def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True, 
     successes = sum(e["success"] for e in done)
     try:
         for ep in range(len(done), cfg.episodes):
-            if cfg.novelty and not novelty_on and ep >= cfg.inject_at:
-                applied = apply_novelties(world, cfg.novelty, seed=cfg.seed)
-                # Without learned executors the agent is not told (it meets the impasse); with them it
-                # is told the novelty's name, as in the harness's evaluations (Q7: a supplied label),
-                # so that §5.2 picks the executor learned for it before the scripted one.
-                agent.novelty_patterns = frozenset(n.name for n in applied) if cfg.executors else frozenset()
-                events.emit("novelty_injected", episode=ep, novelties=[n.name for n in applied])
-                novelty_on = True
-            result = agent.run_episode(ep, seed=cfg.seed + ep)
-            rec = {
-                "episode": ep,
-                "seed": cfg.seed + ep,
-                "success": result.success,
-                "steps": result.steps,
-                "wall_s": round(result.wall_s, 4),
-                "novelty": cfg.novelty.to_config() if novelty_on else None,
-                "impasses": [i.operator.name for i in result.impasses],
-                "reason": result.reason,
-            }
+            rec = deployment.episode(ep)
+            result_steps, result_success = rec["steps"], rec["success"]
             records.write(rec)
             done.append(rec)
-            steps += result.steps
-            successes += result.success
+            steps += result_steps
+            successes += result_success
             if bar is not None:
                 elapsed = time.perf_counter() - start_wall
                 new_steps = (
@@ -311,10 +404,15 @@ def summarise(cfg: RunConfig, episodes: list[dict], wall_s: float, planner=None)
         "steps_per_s": round(steps / wall_s, 1) if wall_s > 0 else None,
     }
     if cfg.novelty and cfg.inject_at:
-        post = [e for e in episodes if e["episode"] >= cfg.inject_at]
+        post = [e for e in episodes if cfg.phases[0].on(e["episode"])]
         pre = [e for e in episodes if e["episode"] < cfg.inject_at]
         summary["success_rate_pre"] = round(sum(e["success"] for e in pre) / len(pre), 4) if pre else None
         summary["success_rate_post"] = round(sum(e["success"] for e in post) / len(post), 4) if post else None
+    if cfg.adapt is not None or cfg.remove_at is not None:
+        summary["remove_at"] = cfg.remove_at
+        summary["selection"] = cfg.agent.selection
+        summary["novelties"] = summarise_phases(cfg.phases, episodes)
+        summary["adaptations"] = [e["adaptation"] for e in episodes if "adaptation" in e]
     if planner is not None and hasattr(planner, "hits"):
         summary["planner"] = {
             "name": planner.name,
@@ -347,12 +445,41 @@ def print_summary(summary: dict, out: Path) -> None:
             else "none"
         )
     )
+    lines += [_phase_line(p) for p in summary.get("novelties") or ()]
     lines.append(
         f"steps         {summary['steps']} (mean {summary['mean_steps']} per episode, {summary.get('steps_per_s')} steps/s)"
     )
     lines.append(f"wall time     {summary['wall_s']} s")
     lines.append(f"written to    {out}/summary.json, events.jsonl, episodes.jsonl, config.yaml")
     print("\n".join(lines))
+
+
+def _phase_line(p: dict) -> str:
+    """One novelty phase of an online run: its impasse, the adaptation, the recovery, the removal."""
+    head = f"{'novelty ' + p['novelty']:<13} "
+    if p["impasse_episode"] is None:
+        text = f"no impasse in {p['episodes']} episodes"
+    else:
+        accepted = [a for a in p["adaptations"] if a["accepted"]]
+        adapted = (
+            f"adapted in {accepted[0]['train_steps']} steps ({accepted[0]['stage'] or accepted[0]['executor']})"
+            if accepted
+            else f"{len(p['adaptations'])} adaptations, none accepted"
+        )
+        first = (
+            f"first success at episode {p['first_success_episode']} ({p['steps_to_first_success']} steps)"
+            if p["first_success_episode"] is not None
+            else "no success after it"
+        )
+        text = (
+            f"impasse at episode {p['impasse_episode']} ({p['impasse_operator']}), {adapted}, {first}, "
+            f"success after {_rate(p['success_rate_after'])}"
+        )
+    if p.get("remove_at") is not None:
+        by = p.get("executors_after_removal", {}).get(p["impasse_operator"] or "", {})
+        used = ", ".join(f"{x} x{n}" for x, n in by.items()) or "none"
+        text += f"; removed at {p['remove_at']}: success {_rate(p['success_rate_after_removal'])} ({used})"
+    return head + text
 
 
 def _rate(value: float | None) -> str:

@@ -175,6 +175,20 @@ class _Outside:
         return not any(x.applicable(state) for x in self.learned)
 
 
+def alone_where_applicable(library: ExecutorLibrary, extra: Sequence[Executor]) -> ExecutorLibrary:
+    """``library`` (which holds ``extra``) changed in place so that, wherever one of ``extra``
+    applies (its I holds), it is the only executor of its operator; elsewhere the others stay."""
+    keep = {id(x) for x in extra}
+    for operator in {o for x in extra for o in x.operators}:
+        learned = tuple(x for x in extra if operator in x.operators)
+        for other in library.executors(operator):
+            if id(other) not in keep:
+                library.remove(other.name)
+                outside = _Outside(other.initiation, learned)
+                library.add(dataclasses.replace(other, initiation=outside))  # type: ignore[arg-type]
+    return library
+
+
 class Evaluator:
     """Builds the world, the planner and the prior executors of ``spec``, and evaluates libraries.
 
@@ -199,16 +213,7 @@ class Evaluator:
         agent's library: there the learned executor claims nothing.
         """
         library = self.priors.library(self._family.make_library, *extra)
-        if not self.spec.fallback:
-            keep = {id(x) for x in extra}
-            for operator in {o for x in extra for o in x.operators}:
-                learned = tuple(x for x in extra if operator in x.operators)
-                for other in library.executors(operator):
-                    if id(other) not in keep:
-                        library.remove(other.name)
-                        outside = _Outside(other.initiation, learned)
-                        library.add(dataclasses.replace(other, initiation=outside))  # type: ignore[arg-type]
-        return library
+        return library if self.spec.fallback else alone_where_applicable(library, extra)
 
     def evaluate(self, executor: Executor | None = None, operator: str | None = None) -> Scores:
         """The whole agent with ``executor`` added to the library, on every episode of the spec.

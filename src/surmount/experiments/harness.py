@@ -44,6 +44,7 @@ from surmount.experiments.protocol import ProtocolConfig
 from surmount.experiments.rundir import RunDir, run_metadata, status
 from surmount.novelties import NoveltySpec
 from surmount.seeds import training_seed
+from surmount.world import LentWorld
 
 __all__ = [
     "CSV_COLUMNS",
@@ -187,22 +188,6 @@ def meet_novelty(
     return None
 
 
-class _LentWorld:
-    """A world lent to an adaptation agent: everything passes through but ``close``."""
-
-    def __init__(self, world: Any):
-        object.__setattr__(self, "_world", world)
-
-    def __getattr__(self, name: str) -> Any:
-        return getattr(self._world, name)
-
-    def __setattr__(self, name: str, value: Any) -> None:
-        setattr(self._world, name, value)
-
-    def close(self) -> None:
-        pass
-
-
 class _Adaptation:
     """One run of :func:`run_adaptation`: meet, learn in slices, evaluate, checkpoint, finish."""
 
@@ -308,7 +293,7 @@ class _Adaptation:
     def _lend_world(self) -> Any:
         """The evaluator's world, for a family with one world per process: the agent trains and
         the harness evaluates in turns, each resetting it; the agent's ``close`` leaves it open."""
-        return _LentWorld(self.evaluator.world)
+        return LentWorld(self.evaluator.world)
 
     def _evaluate(self, agent: Any, progress: Progress) -> None:
         scores = self._scores(agent)

@@ -11,11 +11,11 @@ from surmount.envs import family
 from surmount.envs.driving.novelties import make_driving_novelties
 from surmount.errors import ValidationError
 from surmount.executors.base import ExecutorLibrary
-from surmount.experiments.harness import _LentWorld
 from surmount.learning.agents import AdaptContext
 from surmount.learning.agents.corrections import resolve_correction
 from surmount.learning.agents.residual import ResidualAgent, ResidualConfig
 from surmount.planning import make_planner
+from surmount.world import LentWorld
 
 SMALL = {"net_arch": (32, 32), "buffer_size": 2000, "batch_size": 32}
 
@@ -31,7 +31,7 @@ def _agent(world, tmp_path, **config) -> ResidualAgent:
             break
     op = turns[0]
     ctx = AdaptContext(
-        fam, op, world.detect(), None, 0, tmp_path, lambda: _LentWorld(world), world.task, "Ice"
+        fam, op, world.detect(), None, 0, tmp_path, lambda: LentWorld(world), world.task, "Ice"
     )
     agent = ResidualAgent(ResidualConfig(**SMALL, **config), ctx)
     agent.setup()
@@ -98,7 +98,7 @@ def test_the_hierarchy_gives_a_global_novelty_this_control_and_keeps_the_first_v
         fam.initiation(state),
         0,
         tmp_path,
-        lambda: _LentWorld(clean_world),
+        lambda: LentWorld(clean_world),
         clean_world.task,
         "Ice",
     )
