@@ -200,3 +200,4 @@ def test_the_search_hands_over_when_its_steps_are_spent(tmp_path):
     assert 300 <= s["steps_per_stage"]["search"] < 300 + 100
     assert s["steps_per_stage"]["residual"] > 0
     assert any("search trials" in str(e.get("outcome", "")) for e in s["story"]), s["story"]
+    assert s["search"]["trials"] >= 1 and s["search"]["best_fitness"] <= 1.0

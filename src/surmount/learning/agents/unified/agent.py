@@ -16,6 +16,7 @@ from surmount.learning.agents.unified.repairs import repair_executor
 from surmount.learning.agents.unified.residual import ResidualStage
 from surmount.learning.agents.unified.search import SearchStage
 from surmount.learning.agents.unified.stage import Outcome, Stage, StageContext, Status
+from surmount.learning.skill_search import as_json
 
 IDLE_EPISODES = 100
 """Episodes in a row without a step (the failed operator's situation not reached, an executor
@@ -141,7 +142,17 @@ class UnifiedAgent(AdaptationAgent):
             "repair": ctx.found,
             "learned_domain": "learned_domain.pddl" if ctx.learned is not None else None,
             "story": ctx.story,
+            "search": self._search_record(),
         }
+
+    def _search_record(self) -> dict[str, Any] | None:
+        """The search's trials and best fitness (None: no search ran)."""
+        search = next((s.search for s in self.stages if isinstance(s, SearchStage)), None)
+        if search is None or not search.history:
+            return None
+        best = search.best()
+        assert best is not None
+        return {"trials": len(search.history), "best_fitness": best[1], "best_params": as_json(best[0])}
 
     def save_executor(self, path: Path) -> None:
         """The repair through :mod:`surmount.executors.store` (reloadable) and the agent's sidecar."""

@@ -80,7 +80,8 @@ class SearchStage(Stage):
             return GOING_ON
         best = self.search.best()
         ctx.best_params = as_json(best[0] if best is not None else {})
-        return hand_over(f"no verified executor in {n} search trials ({steps} steps)")
+        value = f"; best fitness {best[1]:.2f}" if best is not None else ""
+        return hand_over(f"no verified executor in {n} search trials ({steps} steps{value})")
 
     def _trial(self, ctx: StageContext) -> tuple[dict[str, Any] | None, bool]:
         """One search trial (after stage 1's plan prefix, if any): its parameters if it succeeded,
