@@ -51,14 +51,29 @@ sections:
     runs: [results/unified_baselines, results/unified_baselines_hole, results/unified_baselines_obstacle]
   - title: The unified agent on Driving
     text: |
-      MetaDrive's town, Obstacle and Obstacle+Mist, seeds 0–1, on the protocol of the first
-      section. Ice, TireRain and Obstacle+Ice were not re-run this round: their runs go to the
-      cap (about 25 min each here), and before issue 32 none converged within 20 000 steps (lab
-      notes). The runs before the wheel fix, 7d1503e, are deleted. Every run here is on 3ca408a
-      or later: before it, an evaluation without the fallback left every road but the impasse's
-      without a goforward executor (Obstacle seed 0 ended at 0.05 after 30 000 steps).
+      MetaDrive's town, Obstacle and Obstacle+Mist, on the protocol of the first section, with the
+      search space of issue 33: a generic lateral-offset window beside the speeds and gain, where
+      the Obstacle oracle's own `avoid_obstacles` was before (its runs, 3 622 and 1 887 steps, are
+      in the lab notes). The search no longer finds a pass, hands over after its 10 000 steps,
+      and stage 3's residual learns the control. Ice, TireRain and Obstacle+Ice were not re-run
+      this round: their runs go to the cap (about 25 min each here), and before issue 32 none
+      converged within 20 000 steps (lab notes).
     command: surmount sweep sweeps/driving_unified.yaml --out results/driving_unified --workers 2
     runs: [results/driving_unified]
+  - title: Novelties beyond the paper's five, and stage 3 on the robot
+    text: |
+      Novelties that no re-plan and no point of an executor's search space repairs
+      (docs/novelties.md): the pre-novelty agent and a scripted oracle, 20 episodes each; then the
+      unified agent on two of them, one seed, cap 20 000, 10 evaluation episodes every 2 000
+      steps, threshold 0.9, the learned executor alone: the search spends its 10 000 steps, and
+      stage 3 learns a residual on the best searched executor with the sparse reward (the
+      default) or with the search's fitness as dense, potential-based shaping
+      (`residual_sac.shaping=fitness`).
+    command: |
+      python benchmarks/bench_new_novelties.py --episodes 20
+      surmount sweep sweeps/stage3_new_novelties.yaml --out results/stage3_new_novelties/sparse
+      surmount sweep sweeps/stage3_new_novelties_fitness.yaml --out results/stage3_new_novelties/fitness
+    script: benchmarks/new_novelties_table.py results/new_novelties results/stage3_new_novelties/sparse=sparse results/stage3_new_novelties/fitness=fitness
   - title: The nested hierarchy on Driving (code before issue 32)
     text: |
       Run after the wheel fix but before issue 32: evaluated with the scripted fallback, at a cap
