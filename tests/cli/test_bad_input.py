@@ -121,8 +121,9 @@ def test_a_robot_that_cannot_work_is_refused_in_one_line_and_robosuite_is_quiet(
     assert r.returncode == 2, r.stderr
     # exactly one line: robosuite's five start-up warnings (macro file, robosuite_models, mink) are gone
     assert r.stderr.strip().splitlines() == [
-        "surmount run: error: robot Jaco: its gripper JacoThreeFingerGripper has more than two fingers; "
-        "a parallel two-finger gripper is needed (e.g. Kinova3, Panda, Sawyer)"
+        "surmount run: error: robot Jaco is not offered: its gripper JacoThreeFingerGripper has three "
+        "fingers, and the detector and the scripted executors need a parallel two-finger gripper; "
+        "choices: Kinova3, Panda, Sawyer, IIWA, UR5e"
     ]
     assert not out.exists()
 

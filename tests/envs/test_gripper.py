@@ -29,14 +29,26 @@ def test_kinova3_keeps_its_threshold(world):
     assert world.detector.open_gap_m == pytest.approx(0.13, abs=0.002)
 
 
-def test_a_gripper_with_three_fingers_is_refused():
-    from surmount.envs.pickplace.world import PickPlaceConfig, PickPlaceWorld
+def test_a_gripper_with_three_fingers_is_not_offered():
+    from surmount.envs.pickplace.world import ROBOTS, PickPlaceConfig
+    from surmount.errors import ValidationError
+
+    assert "Jaco" not in ROBOTS
+    with pytest.raises(
+        ValidationError, match="robot Jaco is not offered: its gripper JacoThreeFingerGripper"
+    ):
+        PickPlaceConfig(robot="Jaco")
+
+
+def test_the_scene_still_refuses_a_gripper_with_three_fingers():
+    """Past the config (robosuite's own robot name given to the scene), the gripper check stands."""
+    from surmount.envs.pickplace.gripper import check_parallel_gripper
     from surmount.errors import ValidationError
 
     with pytest.raises(
         ValidationError, match="robot Jaco: its gripper JacoThreeFingerGripper has more than two"
     ):
-        PickPlaceWorld(PickPlaceConfig(robot="Jaco"), seed=0)
+        check_parallel_gripper("Jaco")
 
 
 def test_sawyer_starts_over_the_pick_bin_with_its_own_gripper_orientation():

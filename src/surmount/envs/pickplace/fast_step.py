@@ -164,7 +164,11 @@ class FastOSCStep:
         self._site = sim.model.site_name2id(osc.ref_name)
         self._center = sim.model.site_name2id(f"{osc.naming_prefix}{osc.part_name}_center")
         if m.body_weldid[m.site_bodyid[self._center]] != 0:
-            raise ValidationError("the fast step assumes a fixed-base arm (its base frame does not move)")
+            body = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, m.site_bodyid[self._center])
+            raise ValidationError(
+                "the fast step assumes a fixed base frame of the arm's controller, and its site "
+                f"{osc.naming_prefix}{osc.part_name}_center is on {body}, which moves"
+            )
         v = _contiguous(osc.qvel_index, "the arm's dofs")
         q = _contiguous(osc.qpos_index, "the arm's qpos")
         a = _contiguous(actuators, "the arm's actuators")

@@ -24,7 +24,14 @@ from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, 
 PACKAGE_DIR = Path(__file__).parent
 DOMAIN_FILE = PACKAGE_DIR / "domain.pddl"
 PROBLEM_FILE = PACKAGE_DIR / "problem.pddl"
-ROBOTS = ("Kinova3", "Panda", "Sawyer", "IIWA", "UR5e", "Jaco")
+ROBOTS = ("Kinova3", "Panda", "Sawyer", "IIWA", "UR5e")
+"""The robosuite arms offered: those with a parallel two-finger gripper (the detector's grasp is
+both pads on the object; :mod:`~surmount.envs.pickplace.gripper`)."""
+NOT_OFFERED = {
+    "Jaco": "its gripper JacoThreeFingerGripper has three fingers, and the detector and the scripted "
+    "executors need a parallel two-finger gripper",
+}
+"""robosuite arms that are not offered, and why (asked for, the error says so and names the choices)."""
 CAMERAS = ("frontview", "agentview", "birdview", "sideview")
 STEPPERS = ("robosuite", "fast")
 START_QPOS: dict[str, tuple[float, ...]] = {
@@ -65,6 +72,10 @@ class PickPlaceConfig:
     the equivalence benchmark, about 2x faster) or ``robosuite`` (its ``env.step``, the reference)."""
 
     def __post_init__(self) -> None:
+        if self.robot in NOT_OFFERED:
+            raise ValidationError(
+                f"robot {self.robot} is not offered: {NOT_OFFERED[self.robot]}; choices: {', '.join(ROBOTS)}"
+            )
         if self.robot not in ROBOTS:
             raise UnknownNameError("robot", self.robot, ROBOTS)
         if self.controller not in ("OSC_POSITION", "OSC_POSE"):
@@ -178,9 +189,7 @@ class PickPlaceWorld:
         self.reset(seed)
         self._fast_step = None
         if self.config.step == "fast":
-            from surmount.envs.pickplace.fast_step import FastOSCStep  # lazy: mujoco
-
-            self._fast_step = FastOSCStep(self.env)  # follows env.reset()/rebuild() by itself
+            self._fast_step = _fast_step_or_none(self.env, self.config.robot)
 
     # ------------------------------------------------------------------ World protocol
 
@@ -366,6 +375,24 @@ _SCENE_STATE = ("light_on", "door_locked", "door_removed", "_inside")
 
 def _copy(value: Any) -> Any:
     return dict(value) if isinstance(value, dict) else value
+
+
+_FAST_STEP_REFUSALS: set[tuple[str, str]] = set()
+
+
+def _fast_step_or_none(env, robot: str):
+    """The fast step for ``env``, or None (robosuite's own step) where it cannot reproduce
+    robosuite's (IIWA: its controller's base frame turns with the first joint); said once per
+    robot and reason in a process."""
+    from surmount.envs.pickplace.fast_step import FastOSCStep  # lazy: mujoco
+
+    try:
+        return FastOSCStep(env)  # follows env.reset()/rebuild() by itself
+    except ValidationError as e:
+        if (robot, str(e)) not in _FAST_STEP_REFUSALS:
+            _FAST_STEP_REFUSALS.add((robot, str(e)))
+            _LOG.warning("robot %s: %s; stepping with robosuite's own env.step", robot, e)
+        return None
 
 
 RESET_ATTEMPTS = 20
