@@ -89,8 +89,8 @@ class Lockstep:
 
 
 def _compare(a, b) -> dict:
-    ca = a.env.sim.data.body_xpos[a.detector.can_body]
-    cb = b.env.sim.data.body_xpos[b.detector.can_body]
+    ca = a.env.sim.data.body_xpos[a.detector.object_body]
+    cb = b.env.sim.data.body_xpos[b.detector.object_body]
     oa, ob = a.observation(), b.observation()
     rates = rate_entries(a)
     sa, sb = a.detect(), b.detect()

@@ -386,3 +386,11 @@ def test_every_command_has_a_description_in_its_help():
     commands = parser._subparsers._group_actions[0].choices  # type: ignore[union-attr]
     missing = [name for name, sub in commands.items() if not sub.description]
     assert not missing, f"no description= for: {', '.join(missing)}"
+
+
+@pytest.mark.parametrize("command", [["run"], ["adapt", "--novelty", "Door"], ["render"]])
+def test_an_unknown_object_is_one_line_with_the_choices(capsys, tmp_path, command):
+    out = tmp_path / ("o.png" if command == ["render"] else "o")
+    err = one_line_error(capsys, [*command, "--object", "box", "--out", str(out)], "unknown object 'box'")
+    assert "Known: bread, can, cereal, milk" in err
+    assert not out.exists()

@@ -43,7 +43,7 @@ def rate_entries(world) -> np.ndarray:
 
 
 def positions(world) -> np.ndarray:
-    can = world.env.sim.data.body_xpos[world.detector.can_body]
+    can = world.env.sim.data.body_xpos[world.detector.object_body]
     return np.concatenate([world.env.eef_pos, can])
 
 

@@ -1,9 +1,11 @@
-"""Task transformations used when an operator fails: the restricted domain of prior-work-notes §5.3."""
+"""Task transformations: the restricted domain of prior-work-notes §5.3 (when an operator fails), and
+an object renamed (a family whose task is written for one object and run with another)."""
 
 from __future__ import annotations
 
 from surmount.errors import ValidationError
 from surmount.symbolic.structs import (
+    Atom,
     Conjunction,
     Domain,
     GroundOperator,
@@ -11,6 +13,7 @@ from surmount.symbolic.structs import (
     LiftedOperator,
     Object,
     Predicate,
+    State,
     Task,
     Type,
     Variable,
@@ -107,3 +110,60 @@ def restrict_ground(task: Task, operator: GroundOperator) -> Task:
     domain = Domain(task.domain.name, task.domain.types, predicates, operators, task.domain.constants)
     static = task.static | {fact}
     return Task(domain, task.objects, task.init, task.goal, task.name, static)
+
+
+def rename_object(task: Task, name: str, new_name: str) -> Task:
+    """The same task with object (or domain constant) ``name`` called ``new_name`` everywhere: the
+    domain's constants and operators, the objects, the initial state, the goal and the static
+    facts. Renaming an object to its own name returns ``task`` itself."""
+    old = task.object(name)
+    if new_name == old.name:
+        return task
+    if any(o.name == new_name for o in task.all_objects):
+        raise ValidationError(
+            f"cannot rename {old.name!r} to {new_name!r}: the task has an object of that name"
+        )
+    new = Object(new_name, old.type)
+
+    def obj(o: Object) -> Object:
+        return new if o == old else o
+
+    def term(t):
+        return obj(t) if isinstance(t, Object) else t
+
+    def lifted(a: LiftedAtom) -> LiftedAtom:
+        return LiftedAtom(a.predicate, tuple(term(t) for t in a.terms))
+
+    def ground(a: Atom) -> Atom:
+        return Atom(a.predicate, tuple(obj(o) for o in a.objects))
+
+    def fix_op(o: LiftedOperator) -> LiftedOperator:
+        pre = Conjunction(
+            frozenset(map(lifted, o.precondition.positive)), frozenset(map(lifted, o.precondition.negative))
+        )
+        return LiftedOperator(
+            o.name,
+            o.parameters,
+            pre,
+            frozenset(map(lifted, o.add_effects)),
+            frozenset(map(lifted, o.delete_effects)),
+            o.cost,
+        )
+
+    d = task.domain
+    domain = Domain(
+        d.name,
+        d.types,
+        d.predicates,
+        tuple(fix_op(o) for o in d.operators),
+        tuple(obj(c) for c in d.constants),
+    )
+    goal = Conjunction(frozenset(map(ground, task.goal.positive)), frozenset(map(ground, task.goal.negative)))
+    return Task(
+        domain,
+        tuple(obj(o) for o in task.objects),
+        State(frozenset(map(ground, task.init.atoms))),
+        goal,
+        task.name,
+        frozenset(map(ground, task.static)),
+    )

@@ -14,15 +14,27 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from surmount.detection import PredicateRow, PredicateTable, TableDetector
+from surmount.envs.pickplace.geometry import OBJECTS
 from surmount.envs.pickplace.gripper import read_fingers
+from surmount.errors import ValidationError
 from surmount.goals import STEP_REWARD, SUCCESS_REWARD, GoalEncoding
-from surmount.symbolic.structs import Task
+from surmount.symbolic.structs import Object, Task
 
 AREA_RADIUS = {"pick": 0.3, "drop": 0.15, "activate": 0.15, "lightswitch": 0.1}
 OVER_XY = 0.02
 GRAB_LEVEL_Z = 0.005
 PICKED_UP_ABOVE_BIN1 = 0.10
+DROPPED_BELOW = 0.10
+"""``dropped_off``: the object's position less than this above bin 2's base (robosuite's test)."""
 DOOR_OPEN_FRACTION = 0.10
+
+
+def task_object(task: Task) -> Object:
+    """The object the task moves: the subject of its goal's ``at`` (the can: ``(at can drop)``)."""
+    for atom in sorted(task.goal.positive, key=str):
+        if atom.predicate.name == "at":
+            return atom.objects[0]
+    raise ValidationError(f"the task's goal places no object at an area: {task.goal}")
 
 
 def _area(name: str, subject: str, area: str) -> PredicateRow:
@@ -31,50 +43,87 @@ def _area(name: str, subject: str, area: str) -> PredicateRow:
     )
 
 
-# §3.3: sorted keys; index 0, at(can,drop), is the predicate of the original HyGOAL reward.
-# ``goal``: the plan's vocabulary and the lasting scene conditions; fleeting readings (over,
-# at_grab_level, contacts, dropped_off) are left free. ``maskable``: blinded with the light off.
-TABLE = PredicateTable(
-    (
-        _area("at", "can", "drop"),
-        _area("at", "can", "pick"),
-        PredicateRow(
-            "at_grab_level", ("gripper", "can"), GRAB_LEVEL_Z, below=True, has_distance=True, goal=False
-        ),
-        _area("at_gripper", "gripper", "activate"),
-        _area("at_gripper", "gripper", "drop"),
-        _area("at_gripper", "gripper", "lightswitch"),
-        _area("at_gripper", "gripper", "pick"),
-        PredicateRow("door_collision", goal=False),
-        PredicateRow("dropped_off", goal=False),
-        PredicateRow("grasped", ("can",), maskable=True),
-        PredicateRow("light_off"),
-        PredicateRow("locked", ("door",), maskable=True, masked_truth=True),
-        PredicateRow("open", ("door",), DOOR_OPEN_FRACTION, has_distance=True, maskable=True),
-        PredicateRow("open", ("gripper",)),
-        PredicateRow(
-            "over", ("gripper", "can"), OVER_XY, below=True, has_distance=True, maskable=True, goal=False
-        ),
-        PredicateRow("picked_up", ("can",)),
+GRASP_TOP_REACH = 0.045
+"""How far above the grasp point an object's top may stand between the fingers (m): the can's top
+stands 4.0 cm above its position, where every arm grasps it; Kinova3's Robotiq 85 has its inner
+knuckles 4.0 cm and its palm 5.3 cm above that point. A taller object (milk: its top 8.3 cm above
+its position; cereal: 7.5 cm) is grasped this far below its top (:func:`grasp_offset`)."""
+PICKED_UP_BOTTOM = 0.05
+"""``picked_up`` also needs the object's bottom this far above the pick bin's base (its floor is
+2 cm above it): for a tall object the 10 cm of :data:`PICKED_UP_ABOVE_BIN1` on its centre is
+nearly its resting height (the cereal box rests with its centre 9.5 cm above the base)."""
+
+
+def grasp_offset(top: float) -> float:
+    """Height of the grasp point above the object's position (m), from its top (m above it): the
+    object's position itself (0.0: the can, bread), unless its top would then stand more than
+    :data:`GRASP_TOP_REACH` above the grasp (milk, cereal)."""
+    return max(0.0, top - GRASP_TOP_REACH)
+
+
+def rest_limit(bottom: float, base_margin: float) -> float:
+    """Height above a bin's base below which the object's position counts as resting in it (or,
+    above the pick bin, not yet picked up): ``base_margin``, or more for an object whose bottom
+    (m below its position, negative) would otherwise stand less than :data:`PICKED_UP_BOTTOM`
+    above the base."""
+    return max(base_margin, PICKED_UP_BOTTOM - bottom)
+
+
+def predicate_table(obj: str = OBJECTS[0]) -> PredicateTable:
+    """The detector's 16 grounded predicates for a task that moves ``obj`` (a PDDL object name)."""
+    # §3.3: sorted keys; index 0, at(can,drop), is the predicate of the original HyGOAL reward.
+    # ``goal``: the plan's vocabulary and the lasting scene conditions; fleeting readings (over,
+    # at_grab_level, contacts, dropped_off) are left free. ``maskable``: blinded with the light off.
+    return PredicateTable(
+        (
+            _area("at", obj, "drop"),
+            _area("at", obj, "pick"),
+            PredicateRow(
+                "at_grab_level", ("gripper", obj), GRAB_LEVEL_Z, below=True, has_distance=True, goal=False
+            ),
+            _area("at_gripper", "gripper", "activate"),
+            _area("at_gripper", "gripper", "drop"),
+            _area("at_gripper", "gripper", "lightswitch"),
+            _area("at_gripper", "gripper", "pick"),
+            PredicateRow("door_collision", goal=False),
+            PredicateRow("dropped_off", goal=False),
+            PredicateRow("grasped", (obj,), maskable=True),
+            PredicateRow("light_off"),
+            PredicateRow("locked", ("door",), maskable=True, masked_truth=True),
+            PredicateRow("open", ("door",), DOOR_OPEN_FRACTION, has_distance=True, maskable=True),
+            PredicateRow("open", ("gripper",)),
+            PredicateRow(
+                "over", ("gripper", obj), OVER_XY, below=True, has_distance=True, maskable=True, goal=False
+            ),
+            PredicateRow("picked_up", (obj,)),
+        )
     )
-)
+
+
+TABLE = predicate_table()
+"""The table of the default object (the can); the keys of another object's name that object."""
 KEYS = TABLE.keys
 
 
 def goal_encoding(
-    mode: str = "mask", reward_success: float = SUCCESS_REWARD, reward_step: float = STEP_REWARD
+    mode: str = "mask",
+    reward_success: float = SUCCESS_REWARD,
+    reward_step: float = STEP_REWARD,
+    obj: str = OBJECTS[0],
 ) -> GoalEncoding:
-    """The symbolic goal encoding over the 16 predicates (see :mod:`surmount.goals`)."""
-    return TABLE.goal_encoding(mode, reward_success, reward_step)
+    """The symbolic goal encoding over the 16 predicates of ``obj`` (see :mod:`surmount.goals`)."""
+    return predicate_table(obj).goal_encoding(mode, reward_success, reward_step)
 
 
 class PickPlaceDetector(TableDetector):
-    """Computes the predicates of §3.2 from a :class:`SurmountPickPlace` simulator."""
-
-    table = TABLE
+    """Computes the predicates of §3.2 from a :class:`SurmountPickPlace` simulator, for the object
+    that ``task`` moves (:func:`task_object`; the simulator's ``object_type``)."""
 
     def __init__(self, env, task: Task):
         self.env = env
+        self.obj = task_object(task).name
+        """The PDDL name of the object (the can: ``can``)."""
+        self.table = predicate_table(self.obj)
         super().__init__(task)
         self.bind()
 
@@ -82,8 +131,14 @@ class PickPlaceDetector(TableDetector):
         """Look up simulator ids once (call again after the model is rebuilt)."""
         env = self.env
         m = env.sim.model
-        self.can_body = env.obj_body_id["Can"]
-        self.can_geoms = frozenset(env.obj_geom_id["Can"])
+        self.object_body = env.target_body_id
+        self.object_geoms = frozenset(env.target_geom_ids)
+        self.object_bottom, self.object_top = env.target_z_extent()
+        """The object's extent along z below and above its position (m; the can: -0.040, 0.040)."""
+        self.grasp_dz = grasp_offset(self.object_top)
+        """Height of the grasp point above the object's position (0.0 for the can)."""
+        self._picked_above = rest_limit(self.object_bottom, PICKED_UP_ABOVE_BIN1)
+        self._rest_above = rest_limit(self.object_bottom, DROPPED_BELOW)
         # From robosuite's gripper model (its finger pads and the bodies holding them), so that
         # every arm with a parallel gripper works, not only Kinova3's Robotiq 85.
 
@@ -163,40 +218,40 @@ class PickPlaceDetector(TableDetector):
     def compute(self) -> Mapping[str, tuple[bool, float]]:
         env = self.env
         data = env.sim.data
-        can = data.body_xpos[self.can_body]
+        obj, sym = data.body_xpos[self.object_body], self.obj
         eef = env.eef_pos
         areas = self.area_positions()
-        d_can = {k: float(np.linalg.norm(can - p)) for k, p in areas.items() if k in ("pick", "drop")}
+        d_obj = {k: float(np.linalg.norm(obj - p)) for k, p in areas.items() if k in ("pick", "drop")}
         d_eef = {k: float(np.linalg.norm(eef - p)) for k, p in areas.items()}
         grasped, door_collision = self.contacts()
-        xy = float(np.linalg.norm(eef[:2] - can[:2]))
-        dz = abs(float(eef[2] - can[2]))
+        xy = float(np.linalg.norm(eef[:2] - obj[:2]))
+        dz = abs(float(eef[2] - (obj[2] + self.grasp_dz)))
         aperture = env.door_aperture()
         locked = bool(env.door_locked)
         door_open = (not locked) and aperture > DOOR_OPEN_FRACTION
-        # Above the bin the can is over (§3.2 uses bin 1 everywhere, which makes a can resting in
-        # the raised bin of Elevated read as picked up).
-        floor_z = env.bin2_pos[2] if self._over_bin2(can) else env.bin1_pos[2]
-        picked = float(can[2]) > floor_z + PICKED_UP_ABOVE_BIN1
-        dropped = self._dropped_off(can, eef)
+        # Above the bin the object is over (§3.2 uses bin 1 everywhere, which makes a can resting
+        # in the raised bin of Elevated read as picked up).
+        floor_z = env.bin2_pos[2] if self._over_bin2(obj) else env.bin1_pos[2]
+        picked = float(obj[2]) > floor_z + self._picked_above
+        dropped = self._dropped_off(obj, eef)
         gripper_open = self.finger_gap() > self.open_gap_m
         values: dict[str, tuple[bool, float]] = {
             f"{p}({s},{a})": (d[a] < AREA_RADIUS[a], d[a])
-            for p, s, d in (("at", "can", d_can), ("at_gripper", "gripper", d_eef))
+            for p, s, d in (("at", sym, d_obj), ("at_gripper", "gripper", d_eef))
             for a in d
         }
         return {
             **values,
-            "at_grab_level(gripper,can)": (dz < GRAB_LEVEL_Z, dz),
+            f"at_grab_level(gripper,{sym})": (dz < GRAB_LEVEL_Z, dz),
             "door_collision": (door_collision, float(door_collision)),
             "dropped_off": (dropped, float(dropped)),
-            "grasped(can)": (grasped, float(grasped)),
+            f"grasped({sym})": (grasped, float(grasped)),
             "light_off": (not env.light_on, float(not env.light_on)),
             "locked(door)": (locked and not door_open, float(locked and not door_open)),
             "open(door)": (door_open, aperture),
             "open(gripper)": (gripper_open, float(gripper_open)),
-            "over(gripper,can)": (xy < OVER_XY, xy),
-            "picked_up(can)": (picked, float(picked)),
+            f"over(gripper,{sym})": (xy < OVER_XY, xy),
+            f"picked_up({sym})": (picked, float(picked)),
         }
 
     def finger_gap(self) -> float:
@@ -205,7 +260,7 @@ class PickPlaceDetector(TableDetector):
         return float(np.linalg.norm(x[self.left_finger] - x[self.right_finger]))
 
     def contacts(self) -> tuple[bool, bool]:
-        """(both finger pads touch the can, a pad touches the door), unmasked."""
+        """(both finger pads touch the object, a pad touches the door), unmasked."""
         return self._contacts(self.env.sim.data)
 
     def _contacts(self, data) -> tuple[bool, bool]:
@@ -223,22 +278,22 @@ class PickPlaceDetector(TableDetector):
             if pad is None:
                 continue
             other = g2 if pad == g1 else g1
-            if other in self.can_geoms:
+            if other in self.object_geoms:
                 left |= pad in self.left_pad
                 right |= pad in self.right_pad
             elif other in self.door_geoms:
                 door = True
         return left and right, door
 
-    def _over_bin2(self, can: np.ndarray) -> bool:
+    def _over_bin2(self, obj: np.ndarray) -> bool:
         half = np.asarray(self.env.bin_size[:2]) / 2
         centre = np.asarray(self.env.bin2_pos[:2])
-        return bool(np.all(np.abs(can[:2] - centre) < half))
+        return bool(np.all(np.abs(obj[:2] - centre) < half))
 
-    def _dropped_off(self, can: np.ndarray, eef: np.ndarray) -> bool:
+    def _dropped_off(self, obj: np.ndarray, eef: np.ndarray) -> bool:
         # robosuite's _check_success logic on the whole bin-2 footprint (its quadrant dividers are
-        # removed in this scene): can inside bin 2 and the gripper away from it.
+        # removed in this scene): the object inside bin 2 and the gripper away from it.
         env = self.env
-        inside = self._over_bin2(can) and env.bin2_pos[2] < can[2] < env.bin2_pos[2] + 0.1
-        far = 1.0 - np.tanh(10.0 * float(np.linalg.norm(eef - can))) < 0.6
+        inside = self._over_bin2(obj) and env.bin2_pos[2] < obj[2] < env.bin2_pos[2] + self._rest_above
+        far = 1.0 - np.tanh(10.0 * float(np.linalg.norm(eef - obj))) < 0.6
         return inside and far

@@ -17,7 +17,8 @@ from surmount.symbolic.structs import GroundOperator
 OPEN, CLOSE = -1.0, 1.0
 TRANSPORT_Z = 1.05
 """End-effector height of the transport: the held can's bottom clears the bin walls (0.9 m) and a
-plate over bin 2 (0.95 m), but not the walls of a raised bin (1.05 m)."""
+plate over bin 2 (0.95 m), but not the walls of a raised bin (1.05 m). Every object of robosuite's
+PickPlace, grasped at its grasp point, clears the walls too (its bottom at 0.96-1.01 m)."""
 MAX_SPEED = 0.6
 """Largest action component during transport (1.0 is 5 cm per step with OSC_POSITION)."""
 STALL_M = 0.005
@@ -40,12 +41,14 @@ def goto(
 
 
 class PickPolicy:
-    """Open, hover over the can, descend to grab level, close until grasped, lift (§2.4).
+    """Open, hover over the object, descend to grab level, close until grasped, lift (§2.4).
 
-    Its generic parameters (the search space :data:`PICK_PARAMETERS`; the defaults are the
-    pre-novelty pick, step for step): the hover height and speed, the alignment tolerances that
-    end the approach, the descent speed, the grasp height (relative to the can's centre) and its
-    tolerance, the closing steps, and the lift's height and speed."""
+    Heights are relative to the object's grasp point (``world.grasp_dz`` above its position, from
+    its geometry: the can's centre). Its generic parameters (the search space
+    :data:`PICK_PARAMETERS`; the defaults are the pre-novelty pick, step for step): the hover
+    height and speed, the alignment tolerances that end the approach, the descent speed, the grasp
+    height (relative to the grasp point) and its tolerance, the closing steps, and the lift's
+    height and speed."""
 
     PHASE_LIMIT = 200
 
@@ -69,6 +72,7 @@ class PickPolicy:
 
     def reset(self, world, operator: GroundOperator) -> None:
         self.phase, self.t = "approach", 0
+        self._grasp_dz = float(world.grasp_dz)
 
     def _next(self, phase: str) -> None:
         self.phase, self.t = phase, 0
@@ -79,16 +83,16 @@ class PickPolicy:
         if self.t > self.PHASE_LIMIT:
             return None
         if self.phase == "approach":
-            target = s.can + np.array([0.0, 0.0, self.hover_dz])
+            target = s.obj + np.array([0.0, 0.0, self._grasp_dz + self.hover_dz])
             if (
-                np.linalg.norm(s.eef[:2] - s.can[:2]) < self.align_xy
+                np.linalg.norm(s.eef[:2] - s.obj[:2]) < self.align_xy
                 and abs(s.eef[2] - target[2]) < self.align_z
                 and s.finger_gap > world.detector.open_gap_m
             ):
                 self._next("descend")
             return goto(s.eef, target, OPEN, max_speed=self.approach_speed)
         if self.phase == "descend":
-            grasp = s.can + np.array([0.0, 0.0, self.grasp_dz])
+            grasp = s.obj + np.array([0.0, 0.0, self._grasp_dz + self.grasp_dz])
             dz = abs(s.eef[2] - grasp[2])
             if dz < self.grasp_tolerance or (self.t > 60 and dz < 3 * self.grasp_tolerance):
                 self._next("close")
@@ -127,8 +131,8 @@ class MovePolicy:
         centre = world.area_position(to) + np.array([*self.release_offset, 0.0])
         self.target = centre + np.array([0.0, 0.0, DESCEND_Z[to]]) if to in DESCEND_Z else centre
         self._vias = [np.array(v, dtype=float) for v in self.vias]
-        # Holding the can keeps the gripper closed: Sawyer's fingers around the can are nearly as
-        # far apart as when open, so the gap alone cannot tell.
+        # Holding the object keeps the gripper closed: Sawyer's fingers around the can are nearly
+        # as far apart as when open, so the gap alone cannot tell.
         s = world.sensors()
         self.gripper = CLOSE if s.grasped or s.finger_gap < world.detector.open_gap_m else OPEN
         self.phase, self.t = "lift", 0

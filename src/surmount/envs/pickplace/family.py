@@ -1,4 +1,11 @@
-"""The Pick&Place Can family: what the generic code needs to know about this domain."""
+"""The Pick&Place family (the can by default, or another robosuite PickPlace object: ``--object``):
+what the generic code needs to know about this domain.
+
+The detector's table names the world's object (``at(milk,drop)``), so the goal encoding is the
+table of the object of the last world built in the process (the can before any; as Driving's is
+its last map's): a process that trains or evaluates learners on one object at a time, as every
+command does, gets that object's.
+"""
 
 from __future__ import annotations
 
@@ -7,14 +14,16 @@ from typing import Any
 import numpy as np
 
 from surmount.envs.family import CliOption, EnvFamily, ImaginationGoal, RewardConstants
-from surmount.envs.pickplace.detector import TABLE, goal_encoding
+from surmount.envs.pickplace.detector import TABLE, goal_encoding, task_object
 from surmount.envs.pickplace.executors import parametrised_executors, scripted_library
+from surmount.envs.pickplace.geometry import OBJECTS
 from surmount.envs.pickplace.world import (
     CAMERAS,
     ROBOTS,
     PickPlaceConfig,
     PickPlaceWorld,
     initiation_from_failure,
+    last_object,
 )
 from surmount.goals import STEP_REWARD, SUCCESS_REWARD
 from surmount.symbolic.structs import Conjunction, GroundOperator, State, Task
@@ -25,6 +34,7 @@ NOVELTY_ORDER = ("Hole", "Elevated", "Obstacle", "Door", "Lightoff")
 """The paper's sequence (prior-work-notes §5.5) and the column order of its Table I."""
 CLI_OPTIONS = (
     CliOption("robot", ROBOTS, "robosuite arm with a parallel gripper (default Kinova3)"),
+    CliOption("object", OBJECTS, "robosuite PickPlace object to pick and place (default can)"),
     CliOption("camera", CAMERAS, "robosuite camera for images (default agentview)"),
 )
 
@@ -56,6 +66,11 @@ def _gym_ids() -> dict[str, tuple[dict[str, Any], str]]:
             "the move operator's MDP with symbolic goals",
         ),
     }
+    for obj in OBJECTS[1:]:
+        ids[f"surmount/PickPlace{obj.capitalize()}-v0"] = (
+            {"config": {"object": obj}},
+            f"RoboSuite Pick&Place with the {obj} in place of the can: the full task, sparse reward",
+        )
     for name, text in _NOVELTY_TEXT.items():
         ids[f"surmount/PickPlaceCan-{name}-v0"] = (
             {"novelty": name},
@@ -75,38 +90,41 @@ def _make_world(config, seed: int | None = None):
 def _goal_encoding(
     mode: str = "mask", reward_success: float = SUCCESS_REWARD, reward_step: float = STEP_REWARD
 ):
-    return goal_encoding(mode, reward_success, reward_step)
+    """The goal encoding of the last world's object (see the module docstring)."""
+    return goal_encoding(mode, reward_success, reward_step, last_object())
 
 
 def _held_actions(operator: str) -> dict[int, float]:
-    """§2.1: the learned MOVE holds the can (gripper command 0: it keeps its state); only the
+    """§2.1: the learned MOVE holds the object (gripper command 0: it keeps its state); only the
     scripted pick and drop use the gripper."""
     return {3: 0.0} if operator == "move" else {}
 
 
 def _raw_goal(world, operator: GroundOperator) -> tuple[np.ndarray, np.ndarray]:
-    """The ``her`` baseline's goal (§5.4): the can's position and the destination area's centre."""
-    return world.sensors().can.astype(np.float32), world.area_position(operator.objects[1].name).astype(
+    """The ``her`` baseline's goal (§5.4): the object's position and the destination area's centre."""
+    return world.sensors().obj.astype(np.float32), world.area_position(operator.objects[1].name).astype(
         np.float32
     )
 
 
 def _env_success(world, operator: GroundOperator, state: State) -> bool | None:
-    """§6.1 ReachWrapper: a move succeeds when the can is at the destination area."""
+    """§6.1 ReachWrapper: a move succeeds when the object is at the destination area."""
     if operator.name != "move":
         return None
-    return world.task.atom("at", "can", operator.objects[1].name) in state
+    return world.task.atom("at", task_object(world.task).name, operator.objects[1].name) in state
 
 
 def _imagination(operator: GroundOperator, task: Task) -> ImaginationGoal | None:
-    """§3.5/§6.4: the learned *move* plans toward ``at(can, drop)`` within one 5 cm cell with the
-    can grasped; losing the grasp is the −2 violation. The original lifts pick, drop, gripper."""
+    """§3.5/§6.4: the learned *move* plans toward ``at(can, drop)`` (the task's object) within one
+    5 cm cell with it grasped; losing the grasp is the −2 violation. The original lifts pick, drop,
+    gripper."""
     if operator.name != "move":
         return None
-    grasped = task.atom("grasped", "can")
+    obj = task_object(task).name
+    grasped = task.atom("grasped", obj)
     return ImaginationGoal(
         goal=Conjunction(frozenset({grasped})),
-        distances={task.atom("at", "can", operator.objects[1].name): (0.0, 0.10)},
+        distances={task.atom("at", obj, operator.objects[1].name): (0.0, 0.10)},
         required=frozenset({grasped}),
         generalisable=frozenset({"pick", "drop", "gripper"}),
     )

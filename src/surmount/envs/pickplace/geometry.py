@@ -18,9 +18,12 @@ ACTIVATE_POS = (0.15, -0.05, 1.25)
 LIGHTSWITCH_POS = (-0.15, -0.05, 1.12)  # bin1 + (-0.25, 0.20, 0.32)
 ACTIVATE_RADIUS = 0.15
 LIGHTSWITCH_RADIUS = 0.10
-# Can spawn area (§2.2): x in bin1.x + [-0.145, 0], y in bin1.y + [-0.0975, 0.195].
-CAN_X_RANGE = (-0.145, 0.0)
-CAN_Y_RANGE = (-0.0975, 0.195)
+# Spawn area of the object (§2.2, the can's): x in bin1.x + [-0.145, 0], y in bin1.y + [-0.0975, 0.195].
+OBJECT_X_RANGE = (-0.145, 0.0)
+OBJECT_Y_RANGE = (-0.0975, 0.195)
+OBJECTS = ("can", "milk", "bread", "cereal")
+"""The objects of robosuite's PickPlace (its ``object_type``), one per world; the first, the can,
+is the paper's and the default. Each is also the task's PDDL object of that name."""
 FAR_AWAY = (-10.0, -0.5, 0.9)
 
 

@@ -1,4 +1,5 @@
-"""The RoboSuite scene: stock ``PickPlace`` (can only) with the novelty props always present.
+"""The RoboSuite scene: stock ``PickPlace`` (one object, the can by default) with the novelty props
+always present.
 
 Geometry follows prior-work-notes §2.2 (offsets there are relative to bin 1; here they are world
 coordinates). Every prop that a novelty uses (door, cylinder, plate with a hole) is in the model of
@@ -28,20 +29,22 @@ from surmount.envs.pickplace.geometry import (
     ACTIVATE_POS,
     ACTIVATE_RADIUS,
     BIN1_POS,
-    CAN_X_RANGE,
-    CAN_Y_RANGE,
     FAR_AWAY,
     LIGHTSWITCH_POS,
     LIGHTSWITCH_RADIUS,
+    OBJECT_X_RANGE,
+    OBJECT_Y_RANGE,
+    OBJECTS,
     SceneLayout,
 )
 from surmount.envs.pickplace.gripper import check_parallel_gripper
 
 
 class SurmountPickPlace(PickPlace):
-    """``PickPlace`` with one can, the novelty props, the two areas and their mechanics."""
+    """``PickPlace`` with one object (``object_type``: one of :data:`OBJECTS`, robosuite's
+    ``single_object_mode=2``), the novelty props, the two areas and their mechanics."""
 
-    def __init__(self, layout: SceneLayout | None = None, **kwargs):
+    def __init__(self, layout: SceneLayout | None = None, object_type: str = OBJECTS[0], **kwargs):
         self.model_editors: list = []
         """Callables that edit the MJCF task model after it is built (MJCF-level novelties)."""
         self.layout = layout or SceneLayout()
@@ -53,7 +56,7 @@ class SurmountPickPlace(PickPlace):
         kwargs.setdefault("bin2_pos", self.layout.bin2_pos)
         if isinstance(kwargs.get("robots"), str):  # before robosuite builds it: one line, no warnings
             check_parallel_gripper(kwargs["robots"])
-        super().__init__(single_object_mode=2, object_type="can", **kwargs)
+        super().__init__(single_object_mode=2, object_type=object_type, **kwargs)
 
     # ------------------------------------------------------------------------------ model
 
@@ -92,7 +95,7 @@ class SurmountPickPlace(PickPlace):
 
     @staticmethod
     def _remove_bin2_dividers(arena) -> None:
-        # Stock bin 2 is split in four quadrants for the four-object task. With one can, the drop
+        # Stock bin 2 is split in four quadrants for the four-object task. With one object, the drop
         # area of §3.2 is a 0.15 m sphere around the bin centre, which the dividers would block.
         bin2 = arena.worldbody.find("./body[@name='bin2']")
         for geom in list(bin2.findall("geom")):
@@ -102,7 +105,7 @@ class SurmountPickPlace(PickPlace):
     def _get_placement_initializer(self):
         super()._get_placement_initializer()
         sampler = self.placement_initializer.samplers["CollisionObjectSampler"]
-        sampler.x_range, sampler.y_range = list(CAN_X_RANGE), list(CAN_Y_RANGE)
+        sampler.x_range, sampler.y_range = list(OBJECT_X_RANGE), list(OBJECT_Y_RANGE)
 
     def _setup_references(self):
         super()._setup_references()
@@ -115,6 +118,10 @@ class SurmountPickPlace(PickPlace):
         self.activate_pos = np.array(ACTIVATE_POS)
         self.lightswitch_pos = np.array(LIGHTSWITCH_POS)
         self.eef_body_id = m.body_name2id(self.robots[0].gripper["right"].naming_prefix + "eef")
+        self.target = self.objects[self.object_id]
+        """The robosuite object of this task (``object_type``); the others are cleared away."""
+        self.target_body_id = self.obj_body_id[self.target.name]
+        self.target_geom_ids = tuple(self.obj_geom_id[self.target.name])
         # Captured once per compiled model: references are set up again at every reset, possibly
         # with the light off.
         if getattr(self, "_light_model", None) is not m:
@@ -210,6 +217,22 @@ class SurmountPickPlace(PickPlace):
             self.light_on = not self.light_on
             self._set_lights(self.light_on)
         self._inside = {"activate": in_activate, "lightswitch": in_switch}
+
+    def target_z_extent(self) -> tuple[float, float]:
+        """(bottom, top) of the object's contact geoms along its own z axis, relative to the
+        position the detector reads (its root body), in metres: from MuJoCo's bounding boxes of
+        the compiled geoms (the can: -0.040, +0.040; milk: -0.061, +0.083), whatever the pose."""
+        m, d = self.sim.model, self.sim.data
+        body = self.target_body_id
+        rot = d.body_xmat[body].reshape(3, 3)
+        corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
+        zs = []
+        for g in self.target_geom_ids:
+            centre, half = m._model.geom_aabb[g][:3], m._model.geom_aabb[g][3:]
+            local = centre + corners * half  # the geom's frame
+            world = d.geom_xpos[g] + local @ d.geom_xmat[g].reshape(3, 3).T
+            zs.extend(((world - d.body_xpos[body]) @ rot)[:, 2])
+        return float(min(zs)), float(max(zs))
 
     def door_aperture(self) -> float:
         """Relative hinge opening in [0, 1] (1 when the door has been removed)."""

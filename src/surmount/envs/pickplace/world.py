@@ -2,7 +2,9 @@
 
 Faithful settings (prior-work-notes §2.1): Kinova3 with an OSC_POSITION arm controller (action
 ``[dx, dy, dz, gripper]`` in [-1, 1]^4), 20 Hz, horizon 1000, ``hard_reset=False`` (a reset takes
-3 ms instead of 210 ms; measured-dependencies §1).
+3 ms instead of 210 ms; measured-dependencies §1). The object is the can by default, or another
+of robosuite's PickPlace objects (``object``): the task, the detector and the scripted executors
+read it from the config.
 """
 
 from __future__ import annotations
@@ -16,10 +18,12 @@ from typing import Any
 
 import numpy as np
 
-from surmount.envs.pickplace.detector import PickPlaceDetector
+from surmount.envs.pickplace.detector import PickPlaceDetector, task_object
+from surmount.envs.pickplace.geometry import OBJECTS
 from surmount.errors import UnknownNameError, ValidationError
 from surmount.symbolic.pddl_io import read_task
 from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
+from surmount.symbolic.transforms import rename_object
 
 PACKAGE_DIR = Path(__file__).parent
 DOMAIN_FILE = PACKAGE_DIR / "domain.pddl"
@@ -54,6 +58,9 @@ class PickPlaceConfig:
 
     robot: str = "Kinova3"
     """RoboSuite robot; Kinova3 as in the paper."""
+    object: str = OBJECTS[0]
+    """The object to pick and place: one of robosuite's PickPlace objects (:data:`OBJECTS`); the
+    can, as in the paper."""
     controller: str = "OSC_POSITION"
     """Arm controller; OSC_POSITION gives the 4-D action of §2.1."""
     horizon: int = 1000
@@ -78,6 +85,8 @@ class PickPlaceConfig:
             )
         if self.robot not in ROBOTS:
             raise UnknownNameError("robot", self.robot, ROBOTS)
+        if self.object not in OBJECTS:
+            raise UnknownNameError("object", self.object, OBJECTS)
         if self.controller not in ("OSC_POSITION", "OSC_POSE"):
             raise ValidationError(f"controller must be OSC_POSITION or OSC_POSE, got {self.controller!r}")
         if self.camera not in CAMERAS:
@@ -90,19 +99,21 @@ class PickPlaceConfig:
             )
 
 
-def base_task() -> Task:
-    """The Pick&Place Can task of §3.4, read from the package's PDDL files."""
-    return read_task(DOMAIN_FILE, PROBLEM_FILE)
+def base_task(obj: str = OBJECTS[0]) -> Task:
+    """The Pick&Place task of §3.4 for object ``obj`` (a name of :data:`OBJECTS`): the package's
+    PDDL files, written for the paper's object, with that object renamed ``obj``."""
+    task = read_task(DOMAIN_FILE, PROBLEM_FILE)
+    return rename_object(task, task_object(task).name, obj)
 
 
 def expected_effects(op: GroundOperator, task: Task) -> Conjunction[Atom]:
     """What each operator must bring about, as the detector sees it (β and the monitor's test).
 
     - ``pick``: ``picked_up(obj)`` (§3.4, synapses.py); the PDDL delete ``¬at(obj, loc)`` is not
-      observable: the pick area (0.3 m) still contains the lifted can.
+      observable: the pick area (0.3 m) still contains the lifted object.
     - ``move``: its PDDL effects, the gripper at ``?to`` and no longer at ``?from``. (The original
-      hard-codes ``at(can, ?to)``; with the can grasped at its centre the two coincide, and these
-      also hold for moves to the activate or light-switch area in a re-plan.)
+      hard-codes ``at(can, ?to)``; with the object grasped near its centre the two coincide, and
+      these also hold for moves to the activate or light-switch area in a re-plan.)
     - ``drop``: its PDDL effects (``at(obj, loc)``, ``¬picked_up(obj)``) and ``¬grasped(obj)`` of
       the original: released, fallen, in the bin.
     - any other (learned) operator: its PDDL effects.
@@ -128,10 +139,11 @@ def initiation_from_failure(state: State) -> Conjunction[Atom]:
 
 @dataclass(frozen=True)
 class Sensors:
-    """What a scripted controller reads: end-effector and can positions, grasp, finger gap."""
+    """What a scripted controller reads: end-effector and object positions, grasp, finger gap."""
 
     eef: np.ndarray
-    can: np.ndarray
+    obj: np.ndarray
+    """The object's position (its root body, as the detector reads it)."""
     grasped: bool
     finger_gap: float
 
@@ -144,7 +156,7 @@ CONSTRUCTION_DRAWS = 5
 
 
 class PickPlaceWorld:
-    """Pick&Place Can in RoboSuite, seen through the §3.2 detector.
+    """Pick&Place in RoboSuite (the can, or the configured object), seen through the §3.2 detector.
 
     ``layout`` places the novelty props (pre-novelty by default). The raw robosuite environment is
     ``self.env``; scripted executors read privileged positions through :attr:`env` as a real
@@ -163,7 +175,7 @@ class PickPlaceWorld:
         from robosuite.utils.errors import RandomizationError  # lazy: robosuite
 
         self.config = config or PickPlaceConfig()
-        self.task = base_task()
+        self.task = base_task(self.config.object)
         # The construction's draws are seeded too: without a seed, one is drawn and recorded.
         # robosuite's placement cannot place the scene for a few seeds (318 of 0-647; it raises
         # RandomizationError in the constructor): a drawn seed is then drawn again, a given one
@@ -172,7 +184,9 @@ class PickPlaceWorld:
         for attempt in range(draws):
             drawn = int(np.random.SeedSequence().generate_state(1)[0]) if seed is None else seed
             try:
-                self.env = SurmountPickPlace(layout=layout, **_robosuite_kwargs(self.config, drawn))
+                self.env = SurmountPickPlace(
+                    layout=layout, object_type=self.config.object, **_robosuite_kwargs(self.config, drawn)
+                )
                 break
             except RandomizationError:
                 if attempt + 1 == draws:
@@ -181,6 +195,7 @@ class PickPlaceWorld:
         if self.config.robot in START_QPOS:  # robosuite reads it at every reset, hard or not
             self.env.robots[0].init_qpos = np.array(START_QPOS[self.config.robot])
         self.detector = PickPlaceDetector(self.env, self.task)
+        _LAST_OBJECT[:] = [self.config.object]
         self.action_transforms: list[ActionTransform] = []
         """What happens to an action between the executor and the robot's controllers, in order
         (novelties of the action path: :class:`~surmount.envs.pickplace.novelties.ActionNovelty`)."""
@@ -285,8 +300,19 @@ class PickPlaceWorld:
     def goal_literals(self, conjunction: Conjunction[Atom]) -> dict[str, bool | float]:
         return self.detector.goal_literals(conjunction)
 
+    @property
+    def object_name(self) -> str:
+        """The PDDL name of the object the task moves (the can: ``can``)."""
+        return self.detector.obj
+
+    @property
+    def grasp_dz(self) -> float:
+        """Height of the object's grasp point above its position (m; 0.0 for the can), from its
+        geometry (:func:`~surmount.envs.pickplace.detector.grasp_offset`)."""
+        return self.detector.grasp_dz
+
     def observation(self) -> np.ndarray:
-        """Proprioception, the can's state and the six area distances of §2.3 (float32)."""
+        """Proprioception, the object's state and the six area distances of §2.3 (float32)."""
         o = self._obs
         return np.concatenate([o["robot0_proprio-state"], o["object-state"], self.area_distances()]).astype(
             np.float32
@@ -320,8 +346,8 @@ class PickPlaceWorld:
         """Privileged readings for scripted controllers (never masked by the light)."""
         det = self.detector
         grasped, _ = det.contacts()
-        can = self.env.sim.data.body_xpos[det.can_body]
-        return Sensors(np.array(self.env.eef_pos), np.array(can), grasped, det.finger_gap())
+        obj = self.env.sim.data.body_xpos[det.object_body]
+        return Sensors(np.array(self.env.eef_pos), np.array(obj), grasped, det.finger_gap())
 
     def area_position(self, name: str) -> np.ndarray:
         """Centre of a named area (pick, drop, activate, lightswitch)."""
@@ -375,6 +401,14 @@ _SCENE_STATE = ("light_on", "door_locked", "door_removed", "_inside")
 
 def _copy(value: Any) -> Any:
     return dict(value) if isinstance(value, dict) else value
+
+
+_LAST_OBJECT: list[str] = []
+
+
+def last_object() -> str:
+    """The object of the last world built in this process (the default, the can, before any)."""
+    return _LAST_OBJECT[-1] if _LAST_OBJECT else OBJECTS[0]
 
 
 _FAST_STEP_REFUSALS: set[tuple[str, str]] = set()
