@@ -47,6 +47,9 @@ def test_the_geometry_rules_keep_the_cans_constants():
     # the can: 4.0 cm above and below its position, as robosuite's mesh compiles
     assert grasp_offset(0.0398) == 0.0 and grasp_offset(GRASP_TOP_REACH) == 0.0
     assert grasp_offset(0.083) == pytest.approx(0.083 - GRASP_TOP_REACH)
+    # a palm lower than the reach (Panda's, 2.1 cm) holds a tall object's top, never the can's
+    assert grasp_offset(0.075, palm=0.0212) == pytest.approx(0.075 - 0.0212)
+    assert grasp_offset(0.0398, palm=0.0212) == 0.0
     assert rest_limit(-0.0404, 0.10) == 0.10 and rest_limit(-0.075, 0.10) == pytest.approx(0.125)
 
 

@@ -47,18 +47,25 @@ GRASP_TOP_REACH = 0.045
 """How far above the grasp point an object's top may stand between the fingers (m): the can's top
 stands 4.0 cm above its position, where every arm grasps it; Kinova3's Robotiq 85 has its inner
 knuckles 4.0 cm and its palm 5.3 cm above that point. A taller object (milk: its top 8.3 cm above
-its position; cereal: 7.5 cm) is grasped this far below its top (:func:`grasp_offset`)."""
+its position; cereal: 7.5 cm) is grasped this far below its top, or with its top at the palm where
+the palm is lower (Panda's, 2.1 cm; :func:`grasp_offset`)."""
 PICKED_UP_BOTTOM = 0.05
 """``picked_up`` also needs the object's bottom this far above the pick bin's base (its floor is
 2 cm above it): for a tall object the 10 cm of :data:`PICKED_UP_ABOVE_BIN1` on its centre is
 nearly its resting height (the cereal box rests with its centre 9.5 cm above the base)."""
 
 
-def grasp_offset(top: float) -> float:
-    """Height of the grasp point above the object's position (m), from its top (m above it): the
-    object's position itself (0.0: the can, bread), unless its top would then stand more than
-    :data:`GRASP_TOP_REACH` above the grasp (milk, cereal)."""
-    return max(0.0, top - GRASP_TOP_REACH)
+def grasp_offset(top: float, palm: float = float("inf")) -> float:
+    """Height of the grasp point above the object's position (m), from its top (m above it) and the
+    gripper's palm (m above the end effector): the object's position itself (0.0: the can, bread),
+    unless its top would then stand more than :data:`GRASP_TOP_REACH` above the grasp (milk,
+    cereal); then its top stands that far above the grasp, or at the palm if the palm is lower.
+
+    (The can on Panda stays at 0.0: its top reaches past Panda's palm, which stops the descent
+    about 1 cm high, and the pick closes there, as it always did.)"""
+    if top <= GRASP_TOP_REACH:
+        return 0.0
+    return top - min(GRASP_TOP_REACH, palm)
 
 
 def rest_limit(bottom: float, base_margin: float) -> float:
@@ -135,8 +142,6 @@ class PickPlaceDetector(TableDetector):
         self.object_geoms = frozenset(env.target_geom_ids)
         self.object_bottom, self.object_top = env.target_z_extent()
         """The object's extent along z below and above its position (m; the can: -0.040, 0.040)."""
-        self.grasp_dz = grasp_offset(self.object_top)
-        """Height of the grasp point above the object's position (0.0 for the can)."""
         self._picked_above = rest_limit(self.object_bottom, PICKED_UP_ABOVE_BIN1)
         self._rest_above = rest_limit(self.object_bottom, DROPPED_BELOW)
         # From robosuite's gripper model (its finger pads and the bodies holding them), so that
@@ -147,6 +152,8 @@ class PickPlaceDetector(TableDetector):
         self.left_finger, self.right_finger = fingers.left_body, fingers.right_body
         self.open_gap_m = fingers.open_gap_m
         """Finger distance above which ``open(gripper)`` holds (0.13 m on Kinova3)."""
+        self.grasp_dz = grasp_offset(self.object_top, fingers.palm_m)
+        """Height of the grasp point above the object's position (0.0 for the can)."""
         self.door_geoms = frozenset(m.geom_name2id(g) for g in env.door.contact_geoms)
         self.invalidate()
 

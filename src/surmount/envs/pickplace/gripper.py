@@ -34,6 +34,10 @@ class Fingers:
     right_body: int
     open_gap_m: float
     """Distance between the finger bodies above which ``open(gripper)`` holds."""
+    palm_m: float = float("inf")
+    """Height of the palm above the end effector (m), the gripper pointing down as at a reset: the
+    lowest point of the collision geoms on the bodies that carry both fingers (Kinova3's Robotiq 85:
+    5.3 cm; Panda's hand: 2.1 cm; inf: none)."""
 
 
 def check_parallel_gripper(robot: str) -> None:
@@ -63,7 +67,36 @@ def read_fingers(env) -> Fingers:
         raise ValidationError(
             f"robot {robot.name}: its gripper {type(gripper).__name__} does not open its fingers apart"
         )
-    return Fingers(left, right, left_body, right_body, closed + OPEN_FRACTION * (opened - closed))
+    palm = _palm_height(env, gripper, left_body, right_body)
+    return Fingers(left, right, left_body, right_body, closed + OPEN_FRACTION * (opened - closed), palm)
+
+
+def _palm_height(env, gripper, left_body: int, right_body: int) -> float:
+    """The lowest point, above the end effector, of the collision geoms on the gripper's bodies
+    that carry both fingers (their common ancestors up to the gripper's root), from MuJoCo's
+    bounding boxes in the current pose."""
+    m, d = env.sim.model, env.sim.data
+    model = m._model
+    root = m.body_name2id(gripper.root_body)
+
+    def carriers(body: int) -> set[int]:
+        out = set()
+        while body > 0:
+            out.add(body)
+            if body == root:
+                break
+            body = int(model.body_parentid[body])
+        return out
+
+    palm = carriers(left_body) & carriers(right_body)
+    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
+    lowest = float("inf")
+    for g in range(model.ngeom):
+        if model.geom_bodyid[g] in palm and (model.geom_contype[g] or model.geom_conaffinity[g]):
+            box = model.geom_aabb[g][:3] + corners * model.geom_aabb[g][3:]
+            z = d.geom_xpos[g][2] + box @ d.geom_xmat[g].reshape(3, 3)[2]
+            lowest = min(lowest, float(z.min()))
+    return lowest - float(env.eef_pos[2])
 
 
 _PADS = ("left_fingerpad", "right_fingerpad")
