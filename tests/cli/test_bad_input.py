@@ -121,8 +121,9 @@ def test_a_robot_that_cannot_work_is_refused_in_one_line_and_robosuite_is_quiet(
     assert r.returncode == 2, r.stderr
     # exactly one line: robosuite's five start-up warnings (macro file, robosuite_models, mink) are gone
     assert r.stderr.strip().splitlines() == [
-        "surmount run: error: robot Jaco: its gripper JacoThreeFingerGripper has more than two fingers; "
-        "a parallel two-finger gripper is needed (e.g. Kinova3, Panda, Sawyer)"
+        "surmount run: error: robot Jaco is not offered: its gripper JacoThreeFingerGripper has three "
+        "fingers, and the detector and the scripted executors need a parallel two-finger gripper; "
+        "choices: Kinova3, Panda, Sawyer, IIWA, UR5e"
     ]
     assert not out.exists()
 
@@ -386,3 +387,11 @@ def test_every_command_has_a_description_in_its_help():
     commands = parser._subparsers._group_actions[0].choices  # type: ignore[union-attr]
     missing = [name for name, sub in commands.items() if not sub.description]
     assert not missing, f"no description= for: {', '.join(missing)}"
+
+
+@pytest.mark.parametrize("command", [["run"], ["adapt", "--novelty", "Door"], ["render"]])
+def test_an_unknown_object_is_one_line_with_the_choices(capsys, tmp_path, command):
+    out = tmp_path / ("o.png" if command == ["render"] else "o")
+    err = one_line_error(capsys, [*command, "--object", "box", "--out", str(out)], "unknown object 'box'")
+    assert "Known: bread, can, cereal, milk" in err
+    assert not out.exists()
