@@ -57,7 +57,7 @@ sections:
       in the lab notes). Seed 1's search finds a window that passes the parked car (3 714 steps
       under both novelties); seed 0's does not in 40 trials, hands over after its 10 087 steps,
       and stage 3's residual then learns Obstacle in 17 769 more (28 000) but not Obstacle+Mist
-      within the cap (0.20 at 30 000; its evaluations peaked at 0.90). Ice, TireRain and Obstacle+Ice were not re-run
+      within the cap (0.20 at 30 000; its evaluations peaked at 0.80). Ice, TireRain and Obstacle+Ice were not re-run
       this round: their runs go to the cap (about 25 min each here), and before issue 32 none
       converged within 20 000 steps (lab notes).
     command: surmount sweep sweeps/driving_unified.yaml --out results/driving_unified --workers 2
