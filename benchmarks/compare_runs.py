@@ -35,8 +35,17 @@ def compare(before: Path, after: Path) -> list[str]:
                 problems.append(f"missing: {a}")
                 continue
             load = _summary if name == "summary.json" else _rows
-            if load(a) != load(b):
-                problems.append(f"differs: {b.relative_to(before)}\n  before {load(b)}\n  after  {load(a)}")
+            old, new = load(b), load(a)
+            if name == "summary.json":  # a field the later code added is reported, not a difference
+                added = sorted(set(new) - set(old))
+                if added:
+                    print(f"{a.relative_to(after)}: fields added after: {', '.join(added)}")
+                new = {k: v for k, v in new.items() if k in old}
+            if new != old:
+                problems.append(f"differs: {b.relative_to(before)}\n  before {old}\n  after  {new}")
+        for a in sorted(after.rglob(name)):  # a run the baseline did not finish compares nothing
+            if "checkpoints" not in a.parts and not (before / a.relative_to(after)).exists():
+                problems.append(f"missing before: {before / a.relative_to(after)}")
     return problems
 
 
