@@ -53,9 +53,9 @@ def _stage3(specs: list[str]) -> None:
                 n, steps, best = record["trials"], d["steps_per_stage"]["search"], record["best_fitness"]
                 search = f"{n} / {steps:,} / {best:.2f}".replace(",", " ")
             steps = " / ".join(
-                f"{d['steps_per_stage'].get(k, 0):,}" for k in ("discovery", "search", "residual")
+                _n(d["steps_per_stage"].get(k, 0)) for k in ("discovery", "search", "residual")
             )
-            t = f"{d['T_adapt']:,}" if d["converged"] else f"> {d['T_adapt']:,}"
+            t = _n(d["T_adapt"]) if d["converged"] else f"> {_n(d['T_adapt'])}"
             cells = [
                 f"{d['novelty']} seed {d['seed']}",
                 label or "default",
@@ -64,7 +64,11 @@ def _stage3(specs: list[str]) -> None:
                 t,
                 _last_success(f.parent),
             ]
-            print("| " + " | ".join(cells).replace(",", " ") + " |")
+            print("| " + " | ".join(cells) + " |")
+
+
+def _n(x: int) -> str:
+    return f"{x:,}".replace(",", " ")
 
 
 def main(args: list[str]) -> None:
