@@ -28,12 +28,13 @@ def _gl_backend_left_as_it_was():
     """A test that runs ``surmount render`` in this process sets ``MUJOCO_GL=osmesa``; left set,
     the next first import of robosuite in the process (a test worker's, under ``-n 2``) asks
     MuJoCo for OSMesa after PyOpenGL chose its platform, and fails."""
-    before = os.environ.get("MUJOCO_GL")
+    before = {k: os.environ.get(k) for k in ("MUJOCO_GL", "PYOPENGL_PLATFORM")}
     yield
-    if before is None:
-        os.environ.pop("MUJOCO_GL", None)
-    else:
-        os.environ["MUJOCO_GL"] = before
+    for key, value in before.items():  # a Driving world sets both (envs/driving/sim.py)
+        if value is None:
+            os.environ.pop(key, None)
+        else:
+            os.environ[key] = value
 
 
 @pytest.fixture

@@ -38,6 +38,8 @@ def test_driving_chooses_the_platform_of_mujocos_rendering_before_metadrive(no_o
         no_opengl.setenv("MUJOCO_GL", mujoco_gl)
     sim.choose_opengl_platform()
     assert os.environ.get("PYOPENGL_PLATFORM") == expected
+    if expected is not None:  # the two agree, for this process and its children
+        assert os.environ["MUJOCO_GL"] == expected
 
 
 def test_driving_leaves_a_chosen_platform_and_an_imported_opengl_alone(no_opengl):

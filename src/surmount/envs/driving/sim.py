@@ -88,13 +88,16 @@ def choose_opengl_platform() -> None:
     MuJoCo's offscreen rendering (a Pick&Place ``rgb_array`` or ``surmount render`` later in the
     process) then fails: it needs the platform of ``MUJOCO_GL``, osmesa unless set (the Pick&Place
     world's default). Nothing is changed when PyOpenGL is imported already, a platform is set, or
-    that platform's library is not installed."""
+    that platform's library is not installed. ``MUJOCO_GL`` is set to the same platform where it
+    was unset: robosuite would otherwise set it to egl at its import, and a child process that
+    inherits the two variables disagreeing cannot import MuJoCo."""
     if "OpenGL" in sys.modules or os.environ.get("PYOPENGL_PLATFORM"):
         return
     platform = os.environ.get("MUJOCO_GL", "osmesa").strip().lower()
     library = {"osmesa": "OSMesa", "egl": "EGL"}.get(platform)
     if library is not None and ctypes.util.find_library(library):
         os.environ["PYOPENGL_PLATFORM"] = platform
+        os.environ.setdefault("MUJOCO_GL", platform)
 
 
 def make_metadrive_env(config: DrivingConfig):
