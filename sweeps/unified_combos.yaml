@@ -5,7 +5,7 @@ name: unified-combos
 env: PickPlaceCan
 agents: [unified]
 novelties: [Door+Elevated, Obstacle+Lightoff]
-seeds: [0]
+seeds: [0, 1, 2, 3, 4]
 max_steps: 30000
 eval_every: 1000
 eval_episodes: 20
