@@ -70,14 +70,15 @@ sections:
       steps, threshold 0.9, the learned executor alone: the search spends its 10 000 steps, and
       stage 3 learns a residual on the best searched executor with the sparse reward (the
       default) or with the search's fitness as dense, potential-based shaping
-      (`residual_sac.shaping=fitness`); RotatedFrame's two runs then extended to a cap of 30 000
+      (`residual_sac.shaping=fitness`, deleted after this miss; it runs at 6be2f57, see
+      docs/notes/2026-12-24-deleted-switches.md); RotatedFrame's two runs then extended to a cap of 30 000
       (`surmount adapt ... --max-steps 30000 --extend`). Runs on a71a1db: the final code's
       behaviour check (results/behaviour) and the reward refactor's (identical PointRooms residual
       runs) leave them standing.
     command: |
       python benchmarks/bench_new_novelties.py --episodes 20
       surmount sweep sweeps/stage3_new_novelties.yaml --out results/stage3_new_novelties/sparse
-      surmount sweep sweeps/stage3_new_novelties_fitness.yaml --out results/stage3_new_novelties/fitness
+      git checkout 6be2f57 && surmount sweep sweeps/stage3_new_novelties_fitness.yaml --out results/stage3_new_novelties/fitness
     script: benchmarks/new_novelties_table.py results/new_novelties results/stage3_new_novelties/sparse=sparse results/stage3_new_novelties/fitness=fitness "results/stage3_new_novelties/sparse30k=sparse, --extend to 30 000" "results/stage3_new_novelties/fitness30k=fitness, --extend to 30 000"
   - title: The nested hierarchy on Driving (code before issue 32)
     text: |

@@ -151,35 +151,6 @@ def test_layer_norm_networks_train_and_the_executor_reloads(tmp_path):
     assert any(isinstance(m, LayerNormReLU) for m in y.policy.model.modules())
 
 
-def test_fitness_shaping_is_a_potential_difference_that_telescopes(tmp_path):
-    """shaping=fitness: each step adds scale·(γΦ(s') − Φ(s)) with Φ the search's fitness of the
-    state (0 where β holds); with γ = 1 an episode's terms sum to scale·(Φ(end) − Φ(start))."""
-    from surmount.learning.shaping import FitnessShaping
-
-    ctx = adapt_context("Mirror", tmp_path)
-    agent = ResidualAgent(ResidualConfig(**SMALL, shaping="fitness", shaping_scale=10.0, gamma=1.0), ctx)
-    agent.setup()
-    shaping = _find(agent.env, FitnessShaping)
-    env = agent.env
-    env.reset(seed=2)
-    start, total = shaping.potential(), 0.0
-    assert start < 0.0  # β does not hold where the operator starts
-    for _ in range(15):
-        *_, terminated, truncated, info = env.step(env.action_space.sample())
-        total += info["rewards"]["shaping/fitness"]
-        if terminated or truncated:
-            break
-    assert total == pytest.approx(10.0 * (shaping.potential() - start), abs=1e-6)
-    with pytest.raises(Exception, match="shaping"):
-        ResidualConfig(**SMALL, shaping="plan")
-
-
-def _find(env, cls):
-    while not isinstance(env, cls):
-        env = env.env
-    return env
-
-
 def test_the_search_hands_over_when_its_steps_are_spent(tmp_path):
     """search_steps binds before search_trials: stage 3 starts once the search spent its steps."""
     from surmount.experiments.harness import AdaptConfig, run_adaptation

@@ -90,10 +90,8 @@ from surmount.learning.agents.corrections import (
 )
 from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent
 from surmount.learning.prior_buffer import PriorReplayBuffer
-from surmount.learning.shaping import FitnessShaping
 
 CORRECTIONS = ("action", "parameters", "auto")
-SHAPINGS = ("none", "fitness")
 OPERATOR_SCOPES = ("failed", "family")
 
 
@@ -132,14 +130,6 @@ class ResidualConfig(SACConfig):
     ``pass_offset``). The first version set the searchable ones alone (Driving's five speeds and
     gains)."""
 
-    shaping: str = "none"
-    """``fitness``: a dense, potential-based term of the search's fitness (the detector's distances
-    to β, :mod:`surmount.learning.shaping`) on top of the sparse reward; ``none``: the sparse
-    reward alone (the first version)."""
-    shaping_scale: float = 100.0
-    """The shaping term's scale: a gripper carried 1 m nearer β's area earns about this much (the
-    success reward is 1000, a step −1)."""
-
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.residual_scale <= 0:
@@ -152,10 +142,6 @@ class ResidualConfig(SACConfig):
             raise UnknownNameError("operators", self.operators, OPERATOR_SCOPES)
         if self.correction not in CORRECTIONS:
             raise UnknownNameError("correction", self.correction, CORRECTIONS)
-        if self.shaping not in SHAPINGS:
-            raise UnknownNameError("shaping", self.shaping, SHAPINGS)
-        if self.shaping_scale <= 0:
-            raise ValidationError(f"shaping_scale must be > 0, got {self.shaping_scale}")
         if self.prior_steps >= self.buffer_size:
             raise ValidationError(
                 f"prior_steps ({self.prior_steps}) must be below buffer_size ({self.buffer_size})"
@@ -168,8 +154,6 @@ def _residual_wrap(env, agent: SB3Agent):
     step = None
     if c.end_on_give_up:
         step = agent.context.family.rewards.step if c.reward_step is None else c.reward_step
-    if c.shaping == "fitness":
-        env = FitnessShaping(env, c.shaping_scale, c.gamma)
     return ResidualAction(
         env,
         agent.make_base,
