@@ -128,6 +128,7 @@ def test_run_writes_summary_and_resumes(capsys, tmp_path):
         and summary["impasses"] == {}
     )
     assert (out / "config.yaml").exists() and (out / "events.jsonl").read_text().count('"episode_end"') == 1
+    assert "git_commit" in json.loads((out / "meta.json").read_text())  # provenance, as adapt's
     # more episodes: the finished one is kept, one more runs
     code, _, _ = run_cli(capsys, "run", "--episodes", "2", "--seed", "5", "--out", str(out), "--quiet")
     assert code == 0 and json.loads((out / "summary.json").read_text())["episodes"] == 2

@@ -3,7 +3,8 @@
 A novelty may be injected at an episode and removed at a later one, unannounced; with ``--adapt``
 the agent adapts on the spot at an impasse (:mod:`surmount.experiments.online`, which runs the
 episodes). Writes ``DIR/config.yaml`` (fully resolved), ``DIR/events.jsonl`` (every decision),
-``DIR/episodes.jsonl`` (one line per finished episode) and ``DIR/summary.json``. Rerunning the same
+``DIR/episodes.jsonl`` (one line per finished episode), ``DIR/summary.json`` and ``DIR/meta.json``
+(commit, versions, host). Rerunning the same
 command on a killed run resumes after its last finished episode; a finished run is not re-run.
 """
 
@@ -38,6 +39,7 @@ from surmount.experiments.online import (
     record_context,
     summarise_phases,
 )
+from surmount.experiments.rundir import run_metadata
 from surmount.io import JsonLines, atomic_write_json, read_jsonl
 from surmount.novelties import NoveltySpec
 from surmount.planning import PLANNERS, make_planner
@@ -284,11 +286,12 @@ def _resumed(out: Path, cfg: RunConfig, overwrite: bool) -> list[dict] | None:
 def _start_out(out: Path, cfg: RunConfig, overwrite: bool) -> list[dict]:
     """Start a new run in ``out``: its resolved config, and no episodes yet."""
     if overwrite and out.exists():
-        for name in ("config.yaml", "events.jsonl", "episodes.jsonl", "summary.json"):
+        for name in ("config.yaml", "meta.json", "events.jsonl", "episodes.jsonl", "summary.json"):
             (out / name).unlink(missing_ok=True)
         shutil.rmtree(out / "adapted", ignore_errors=True)
     out.mkdir(parents=True, exist_ok=True)
     dump_yaml(cfg, out / "config.yaml")
+    atomic_write_json(out / "meta.json", run_metadata())  # the commit and versions, as adapt's
     return []
 
 
@@ -450,7 +453,7 @@ def print_summary(summary: dict, out: Path) -> None:
         f"steps         {summary['steps']} (mean {summary['mean_steps']} per episode, {summary.get('steps_per_s')} steps/s)"
     )
     lines.append(f"wall time     {summary['wall_s']} s")
-    lines.append(f"written to    {out}/summary.json, events.jsonl, episodes.jsonl, config.yaml")
+    lines.append(f"written to    {out}/summary.json, events.jsonl, episodes.jsonl, config.yaml, meta.json")
     print("\n".join(lines))
 
 
