@@ -21,7 +21,8 @@ from surmount.agent import AgentConfig, PlanningAgent
 from surmount.envs import family
 from surmount.errors import ValidationError
 from surmount.executors import Executor, ExecutorRecord
-from surmount.experiments.online import Deployment, NoveltyPhase, record_context
+from surmount.executors.selection import record_context
+from surmount.experiments.online import Deployment, NoveltyPhase
 from surmount.novelties import NoveltySpec, apply_novelties
 from surmount.planning import make_planner
 from tests.families.pointrooms import MovePolicy, register

@@ -259,14 +259,16 @@ def test_scores_use_the_family_reward_constants():
         success, step = 10.0, -0.5
 
     outcomes = [
-        EpisodeOutcome(True, True, 4),
-        EpisodeOutcome(False, True, 6, failed_where_evaluated=True),
+        EpisodeOutcome(True, True, 4, executors=("pick", "repair")),
+        EpisodeOutcome(False, True, 6, failed_where_evaluated=True, executors=("pick",)),
         EpisodeOutcome(False, False, 3),
     ]
     scores = Scores.of(outcomes, Rewards())
     # returns: 10 - 0.5 * 3, -0.5 * 6, -0.5 * 3; one of the two failed episodes failed where the
-    # evaluated executor applies
-    assert scores == Scores(0.3333, 0.6667, round((8.5 - 3.0 - 1.5) / 3, 2), 4.3, 0.5)
+    # evaluated executor applies; each executor counted once per episode it ran in
+    assert scores == Scores(
+        0.3333, 0.6667, round((8.5 - 3.0 - 1.5) / 3, 2), 4.3, 0.5, (("pick", 2), ("repair", 1))
+    )
     assert Evaluation.at(80, scores, 12.345).row() == {
         "steps": 80,
         "success_rate": 0.3333,

@@ -287,21 +287,25 @@ def test_novelty_sequence_writes_phases_and_forgetting(tmp_path, capsys):
         "1",
         "--out",
         str(tmp_path / "seq"),
+        "--selection",
+        "label,observed",
         "--quiet",
         *tiny,
     ]
     assert main(argv) == 0
     with open(tmp_path / "seq" / "sequence.csv") as f:
         rows = list(csv.DictReader(f))
-    phases = [(r["novelty"], r["phase"], r["evaluated_on"]) for r in rows]
+    phases = [(r["novelty"], r["phase"], r["evaluated_on"], r["selection"], r["library_size"]) for r in rows]
+    both = [("label",), ("observed",)]
     assert phases == [
-        ("Elevated", "pre_novelty", "none"),
-        ("Elevated", "post_injection", "Elevated"),
-        ("Elevated", "post_training", "Elevated"),
-        ("Door", "pre_novelty", "none"),
-        ("Door", "post_injection", "Door"),
-        ("Door", "post_training", "Door"),
-        ("Door", "forgetting", "Elevated"),
+        *[("Elevated", "pre_novelty", "none", *s, "0") for s in both],
+        *[("Elevated", "post_injection", "Elevated", *s, "0") for s in both],
+        ("Elevated", "post_training", "Elevated", "label", "1"),
+        *[("Door", "pre_novelty", "none", *s, "1") for s in both],
+        *[("Door", "post_injection", "Door", *s, "1") for s in both],
+        ("Door", "post_training", "Door", "label", "2"),
+        *[("Door", "forgetting", "Elevated", *s, "2") for s in both],
+        *[("Door", "forgetting", "none", *s, "2") for s in both],
     ]
     assert float(rows[0]["success_rate"]) == 1.0  # before any novelty the scripted agent succeeds
     # the second adaptation starts with the first one's executor in its library

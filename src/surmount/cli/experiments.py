@@ -311,6 +311,12 @@ def add_sequence_parser(sub) -> None:
     _add_protocol_args(
         p, transfer_help="warm start each new executor from the closest earlier one (default: from scratch)"
     )
+    p.add_argument(
+        "--selection",
+        default="label",
+        help="comma-separated rules each phase is evaluated under: label (the paper's, told the "
+        "novelty), observed (told nothing); default label",
+    )
     p.add_argument("--out", required=True)
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=sequence)
@@ -332,12 +338,18 @@ def sequence(args: argparse.Namespace) -> int:
             "threshold": args.threshold,
             "agent_params": set_overrides(args.set),
             "transfer": args.transfer,
+            "selections": [s.strip() for s in args.selection.split(",") if s.strip()],
         },
     )
     rows = run_sequence(cfg, Path(args.out), progress=not args.quiet)
-    print(f"{'novelty':<10} {'phase':<15} {'evaluated on':<12} success")
+    print(
+        f"{'novelty':<10} {'phase':<15} {'evaluated on':<12} {'selection':<9} success  learned executors used"
+    )
     for r in rows:
-        print(f"{r['novelty']:<10} {r['phase']:<15} {r['evaluated_on']:<12} {float(r['success_rate']):.2f}")
+        print(
+            f"{r['novelty']:<10} {r['phase']:<15} {r['evaluated_on']:<12} {r['selection']:<9} "
+            f"{float(r['success_rate']):.2f}     {r['executors'] or '-'}"
+        )
     print(f"written to {args.out}/sequence.csv")
     return 0
 

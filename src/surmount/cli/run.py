@@ -28,7 +28,7 @@ from surmount.config import dump_yaml, from_dict, load_yaml, to_dict
 from surmount.envs import DEFAULT_FAMILY
 from surmount.envs.family import family
 from surmount.errors import ConfigError, ValidationError
-from surmount.executors.selection import SELECTIONS, ExecutorRecord
+from surmount.executors.selection import SELECTIONS, ExecutorRecord, record_context
 from surmount.executors.store import load_executor
 from surmount.experiments.evaluator import novelty_field
 from surmount.experiments.online import (
@@ -36,7 +36,6 @@ from surmount.experiments.online import (
     NoveltyPhase,
     OnlineAdaptConfig,
     OnlineAdapter,
-    record_context,
     summarise_phases,
 )
 from surmount.experiments.rundir import run_metadata

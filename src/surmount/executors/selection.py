@@ -43,6 +43,17 @@ def whole_state(state: State) -> list[str]:
     return state.literals()
 
 
+def record_context(family: Any) -> ContextFn:
+    """The context of a state for the record: the family's stable literals, those a learned
+    executor's I is made of (``EnvFamily.initiation``), not the detector's fleeting readings."""
+
+    def context(state: State) -> list[str]:
+        conjunction = family.initiation(state)
+        return state.literals() if conjunction is None else conjunction.literals()
+
+    return context
+
+
 @dataclass(frozen=True)
 class Trial:
     """One executor run the agent observed: which executor, for which operator, where it started

@@ -15,14 +15,16 @@ index. So a later change can spread the episodes over worker processes — each 
 from __future__ import annotations
 
 import dataclasses
+from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
-from surmount.agent import EventLog, PlanningAgent
+from surmount.agent import AgentConfig, EventLog, PlanningAgent
 from surmount.config import from_dict
 from surmount.envs.family import FAMILIES, family
 from surmount.executors.base import Executor, ExecutorLibrary
+from surmount.executors.selection import ExecutorRecord, record_context
 from surmount.experiments.library import PriorExecutors
 from surmount.novelties import NoveltySpec, apply_novelties
 from surmount.planning import make_planner
@@ -60,6 +62,8 @@ class EpisodeOutcome:
     failed_where_evaluated: bool = False
     """The episode failed, and its first failure was where the executor under evaluation applies
     (its operator, its I holding before the step), not elsewhere in the task."""
+    executors: tuple[str, ...] = ()
+    """The executors that ran in the episode (each once, in the order first run)."""
 
 
 @dataclass(frozen=True)
@@ -75,6 +79,9 @@ class Scores:
     """Of the failed episodes, the share whose first failure was where the evaluated executor
     applies (None: none failed; 0 for the pre-novelty agent). Not in ``results.csv``: the
     hierarchy's ``escalate_on=where`` reads it."""
+    executors: tuple[tuple[str, int], ...] = ()
+    """Each executor that ran, with the number of episodes it ran in (most first; not in
+    ``results.csv``: the sequence's ``executors`` column reads it)."""
 
     @classmethod
     def of(cls, outcomes: Sequence[EpisodeOutcome], rewards: Rewards) -> Scores:
@@ -88,6 +95,7 @@ class Scores:
             round(sum(returns) / n, 2),
             round(sum(o.steps for o in outcomes) / n, 1),
             round(sum(o.failed_where_evaluated for o in failed) / len(failed), 4) if failed else None,
+            tuple(Counter(x for o in outcomes for x in o.executors).most_common()),
         )
 
 
@@ -161,6 +169,10 @@ class EvaluationSpec:
     fallback: bool = False
     """The evaluated executor's operator keeps its other executors, tried after it (see
     :attr:`~surmount.experiments.protocol.ProtocolConfig.eval_fallback`)."""
+    selection: str = "label"
+    """How the agent ranks an operator's executors (:attr:`~surmount.agent.AgentConfig.selection`):
+    ``label`` by ``novelty_patterns``; ``observed`` without them, from I and the record of the
+    evaluation's earlier episodes (the record starts empty at each :meth:`Evaluator.evaluate`)."""
 
 
 class _Outside:
@@ -243,9 +255,21 @@ class Evaluator:
         self.close()
 
     def _agent(self, library: ExecutorLibrary) -> PlanningAgent:
-        patterns = self.spec.novelty_patterns
+        if self.spec.selection == "label":
+            return PlanningAgent(
+                self.world,
+                library,
+                self.planner,
+                novelty_patterns=self.spec.novelty_patterns,
+                events=EventLog(None),
+            )
         return PlanningAgent(
-            self.world, library, self.planner, novelty_patterns=patterns, events=EventLog(None)
+            self.world,
+            library,
+            self.planner,
+            AgentConfig(selection=self.spec.selection),
+            EventLog(None),
+            record=ExecutorRecord(record_context(self._family)),
         )
 
     def _episode(
@@ -261,4 +285,5 @@ class Evaluator:
             first = failures[0]
             name = first.operator.strip("(").split()[0]
             where = name in evaluated.operators and evaluated.applicable(first.state_before)
-        return EpisodeOutcome(bool(r.success), bool(op_ok), r.steps, where)
+        ran = tuple(dict.fromkeys(x.executor for x in r.executed))
+        return EpisodeOutcome(bool(r.success), bool(op_ok), r.steps, where, ran)

@@ -41,7 +41,6 @@ from surmount.experiments.library import agent_class, load_executor
 from surmount.novelties import NoveltySpec, apply_novelties, revert_novelties
 from surmount.planning import make_planner
 from surmount.seeds import training_seed
-from surmount.symbolic.structs import State
 from surmount.world import LentWorld
 
 STALL_SLICES = 3
@@ -102,17 +101,6 @@ class NoveltyPhase:
 
     def on(self, episode: int) -> bool:
         return episode >= self.inject_at and (self.remove_at is None or episode < self.remove_at)
-
-
-def record_context(family: Any):
-    """The context of a state for the record: the family's stable literals, those a learned
-    executor's I is made of (``EnvFamily.initiation``), not the detector's fleeting readings."""
-
-    def context(state: State) -> list[str]:
-        conjunction = family.initiation(state)
-        return state.literals() if conjunction is None else conjunction.literals()
-
-    return context
 
 
 class OnlineAdapter:
