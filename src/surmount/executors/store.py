@@ -11,6 +11,14 @@ A saved executor is a folder with ``executor.json``; its ``type`` says who reads
   ``surmount.learning`` registers.
 
 ``surmount run --executor DIR`` loads any of them.
+
+**Another task's objects.** A run records the objects of the task its executor was learned in
+(:func:`record_task_objects`: ``task_objects`` in ``executor.json``). Loaded into a task that lacks
+some of them (the can's repair for the milk), each missing object is bound by analogy to the one
+object of the same type that the new task has and the old one had not: the executor's I is read
+relative to that object (``(at can pick)`` becomes ``(at milk pick)``), and its policy reads its
+operator's arguments anyway. A missing object with no such partner, or several, is an error that
+names them.
 """
 
 from __future__ import annotations
@@ -56,7 +64,8 @@ def save_executor(executor: Executor, path: str | Path) -> None:
 
 
 def load_executor(path: str | Path, task: Task, family: Any) -> Executor:
-    """Read back an executor saved by :func:`save_executor` or by an adaptation run."""
+    """Read back an executor saved by :func:`save_executor` or by an adaptation run (learned in
+    ``task`` or, through :func:`bind_objects`, in a task of other objects of the same types)."""
     p = Path(path)
     if not (p / "executor.json").exists():
         raise ValidationError(f"no saved executor at {p} (expected {p / 'executor.json'})")
@@ -66,9 +75,61 @@ def load_executor(path: str | Path, task: Task, family: Any) -> Executor:
         raise ValidationError(
             f"{p / 'executor.json'}: unknown executor type {kind!r}; known: {sorted(LOADERS)}"
         )
-    executor = LOADERS[kind](p, meta, task, family)
+    binding = bind_objects(meta.get("task_objects") or {}, task, where=str(p))
+    executor = LOADERS[kind](p, meta, BoundTask(task, binding) if binding else task, family)  # type: ignore[arg-type]
     executor.meta["path"] = str(p)  # where it was read from: a warm start reads its other parts
+    if binding:
+        executor.meta["bound"] = binding
     return executor
+
+
+def record_task_objects(path: str | Path, task: Task) -> None:
+    """Add the objects of ``task`` (name: type), where the executor saved in ``path`` was learned,
+    to its ``executor.json``: what :func:`load_executor` binds another task's objects by."""
+    p = Path(path) / "executor.json"
+    meta = json.loads(p.read_text())
+    meta["task_objects"] = {o.name: o.type.name for o in task.all_objects}
+    atomic_write_json(p, meta)
+
+
+def bind_objects(saved: dict[str, str], task: Task, where: str = "executor") -> dict[str, str]:
+    """The new task's partner of each object of ``saved`` (name: type) that ``task`` lacks: the one
+    object of the same type that ``task`` has and ``saved`` had not (see the module docstring)."""
+    names = {o.name for o in task.all_objects}
+    binding: dict[str, str] = {}
+    for name, type_name in sorted(saved.items()):
+        if name in names:
+            continue
+        taken = set(saved) | set(binding.values())
+        partners = sorted(o.name for o in task.all_objects if o.type.name == type_name and o.name not in taken)
+        if len(partners) != 1:
+            found = f"several ({', '.join(partners)})" if partners else "none"
+            raise ValidationError(
+                f"{where}: learned with object {name!r} ({type_name}), which this task lacks; an executor "
+                f"carries over when the task has one new object of that type in its place, it has {found}"
+            )
+        binding[name] = partners[0]
+    return binding
+
+
+class BoundTask:
+    """``task`` read through ``binding`` (old object name -> new): what a loader builds a carried
+    executor's I and operators from. Everything else is the task's own."""
+
+    def __init__(self, task: Task, binding: dict[str, str]):
+        self._task, self._binding = task, binding
+
+    def object(self, name: str) -> Any:
+        return self._task.object(self._binding.get(name, name))
+
+    def atom(self, predicate: str, *object_names: str) -> Any:
+        return self._task.atom(predicate, *(self._binding.get(n, n) for n in object_names))
+
+    def ground_operator(self, name: str, *object_names: str) -> Any:
+        return self._task.ground_operator(name, *(self._binding.get(n, n) for n in object_names))
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._task, name)
 
 
 def _common(executor: Executor) -> dict[str, Any]:

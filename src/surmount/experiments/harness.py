@@ -28,6 +28,7 @@ from surmount.config import from_dict
 from surmount.envs import DEFAULT_FAMILY
 from surmount.envs.family import family
 from surmount.errors import ValidationError
+from surmount.executors.store import record_task_objects
 from surmount.experiments.checkpointer import Checkpointer
 from surmount.experiments.evaluator import (
     CSV_COLUMNS,
@@ -362,6 +363,7 @@ class _Adaptation:
         self.events.close()
         shutil.rmtree(self.run.executor, ignore_errors=True)
         agent.save_executor(self.run.executor)
+        record_task_objects(self.run.executor, self.evaluator.world.task)  # what another task binds by
         self.run.write_summary(summary)
         return summary
 

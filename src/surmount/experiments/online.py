@@ -36,6 +36,7 @@ from surmount.agent import AgentConfig, EventLog, Impasse, PlanningAgent
 from surmount.config import from_dict
 from surmount.errors import ValidationError
 from surmount.executors.base import Executor, ExecutorLibrary
+from surmount.executors.store import record_task_objects
 from surmount.experiments.evaluator import alone_where_applicable
 from surmount.experiments.library import agent_class, load_executor
 from surmount.novelties import NoveltySpec, apply_novelties, revert_novelties
@@ -152,6 +153,7 @@ class OnlineAdapter:
                 path = self.out / record["path"]
                 shutil.rmtree(path, ignore_errors=True)
                 learner.save_executor(path)
+                record_task_objects(path, self.world.task)
         finally:
             learner.close()
         return record, accepted
