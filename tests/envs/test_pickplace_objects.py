@@ -97,7 +97,8 @@ def test_the_can_is_grasped_and_detected_as_before(world):
     assert world.object_name == "can" and world.grasp_dz == 0.0
     assert det.object_bottom == pytest.approx(-0.0404, abs=5e-4)
     assert det.object_top == pytest.approx(0.0398, abs=5e-4)
-    assert det._picked_above == 0.10 and det._rest_above == 0.10  # the old constants, exactly
+    can = det.geometry["can"]
+    assert can.picked_above == 0.10 and can.rest_above == 0.10  # the old constants, exactly
 
 
 @pytest.mark.integration

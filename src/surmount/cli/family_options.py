@@ -20,7 +20,8 @@ def _options() -> dict[str, str]:
     for name in family_names():
         for opt in family_cli_options(name):
             choices = f" ({', '.join(opt.choices)})" if opt.choices else ""
-            out.setdefault(opt.field, f"{name}: {opt.help}{choices}")
+            listed = "; a comma-separated list" if opt.many else ""
+            out.setdefault(opt.field, f"{name}: {opt.help}{choices}{listed}")
     return out
 
 
@@ -40,7 +41,8 @@ def world_overrides(args: argparse.Namespace, env: str) -> dict[str, Any]:
     refused in one line that says so, rather than as an unknown key of the family's config."""
 
     given = {k[len("world_") :]: v for k, v in vars(args).items() if k.startswith("world_") and v is not None}
-    offered = [opt.field for opt in family_cli_options(env)]  # an unknown family: "did you mean"
+    options = {opt.field: opt for opt in family_cli_options(env)}  # an unknown family: "did you mean"
+    offered = list(options)
     env = next(n for n in family_names() if n.lower() == env.lower())
     for name in given:
         if name not in offered:
@@ -49,4 +51,6 @@ def world_overrides(args: argparse.Namespace, env: str) -> dict[str, Any]:
                 f"its options: {flags}" if flags else "it takes no simulator options on the command line"
             )
             raise ValidationError(f"--{name.replace('_', '-')} does not apply to family {env}; {accepted}")
+        if options[name].many:
+            given[name] = [item.strip() for item in str(given[name]).split(",")]
     return given

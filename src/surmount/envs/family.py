@@ -60,6 +60,9 @@ class CliOption:
     choices: tuple[str, ...] = ()
     """Accepted values (empty: any)."""
     help: str = ""
+    many: bool = False
+    """The flag takes a comma-separated list (``--objects can,milk``), given to the field as a list
+    (each item one of ``choices``; the family's config validates them)."""
 
 
 @dataclass(frozen=True)

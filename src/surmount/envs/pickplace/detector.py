@@ -10,11 +10,12 @@ the light off the detector is blinded: ``at``, ``at_gripper``, ``grasped``, ``ov
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
 from surmount.detection import PredicateRow, PredicateTable, TableDetector
-from surmount.envs.pickplace.geometry import OBJECTS
+from surmount.envs.pickplace.geometry import OBJECTS, drop_cells
 from surmount.envs.pickplace.gripper import read_fingers
 from surmount.errors import ValidationError
 from surmount.goals import STEP_REWARD, SUCCESS_REWARD, GoalEncoding
@@ -29,18 +30,28 @@ DROPPED_BELOW = 0.10
 DOOR_OPEN_FRACTION = 0.10
 
 
+def task_objects(task: Task) -> tuple[Object, ...]:
+    """The objects the task moves: the subjects of its goal's ``at`` (the can: ``(at can drop)``),
+    the domain's constant first (the first object a config names), then the problem's by name."""
+    placed = {a.objects[0] for a in task.goal.positive if a.predicate.name == "at"}
+    objects = tuple(o for o in (*task.domain.constants, *task.objects) if o in placed)
+    if not objects:
+        raise ValidationError(f"the task's goal places no object at an area: {task.goal}")
+    return objects
+
+
 def task_object(task: Task) -> Object:
-    """The object the task moves: the subject of its goal's ``at`` (the can: ``(at can drop)``)."""
-    for atom in sorted(task.goal.positive, key=str):
-        if atom.predicate.name == "at":
-            return atom.objects[0]
-    raise ValidationError(f"the task's goal places no object at an area: {task.goal}")
+    """The first object the task moves (the only one of a one-object task; :func:`task_objects`)."""
+    return task_objects(task)[0]
 
 
-def _area(name: str, subject: str, area: str) -> PredicateRow:
-    return PredicateRow(
-        name, (subject, area), AREA_RADIUS[area], below=True, has_distance=True, maskable=True
-    )
+def area_radii(n_objects: int = 1) -> dict[str, float]:
+    """Each area's radius (m): the four of §3.2 and, with two or more objects, bin 2's cells."""
+    return {**AREA_RADIUS, **{k: r for k, (_, r) in drop_cells(n_objects).items()}}
+
+
+def _area(name: str, subject: str, area: str, radius: float) -> PredicateRow:
+    return PredicateRow(name, (subject, area), radius, below=True, has_distance=True, maskable=True)
 
 
 GRASP_TOP_REACH = 0.045
@@ -76,35 +87,40 @@ def rest_limit(bottom: float, base_margin: float) -> float:
     return max(base_margin, PICKED_UP_BOTTOM - bottom)
 
 
-def predicate_table(obj: str = OBJECTS[0]) -> PredicateTable:
-    """The detector's 16 grounded predicates for a task that moves ``obj`` (a PDDL object name)."""
-    # §3.3: sorted keys; index 0, at(can,drop), is the predicate of the original HyGOAL reward.
+def predicate_table(objects: str | Sequence[str] = OBJECTS[0]) -> PredicateTable:
+    """The detector's grounded predicates for a task that moves ``objects`` (PDDL object names; one
+    name: the 16 of §3.3). Two or more objects add bin 2's cells (:func:`area_radii`), each
+    object's rows and ``holding(gripper)``: one of them is picked up."""
+    objs = (objects,) if isinstance(objects, str) else tuple(objects)
+    radii = area_radii(len(objs))
+    obj_areas = ("drop", "pick", *(a for a in radii if a not in AREA_RADIUS))
     # ``goal``: the plan's vocabulary and the lasting scene conditions; fleeting readings (over,
     # at_grab_level, contacts, dropped_off) are left free. ``maskable``: blinded with the light off.
-    return PredicateTable(
-        (
-            _area("at", obj, "drop"),
-            _area("at", obj, "pick"),
+    rows = [
+        *(_area("at", o, a, radii[a]) for o in objs for a in obj_areas),
+        *(_area("at_gripper", "gripper", a, r) for a, r in radii.items()),
+        PredicateRow("door_collision", goal=False),
+        PredicateRow("dropped_off", goal=False),
+        PredicateRow("light_off"),
+        PredicateRow("locked", ("door",), maskable=True, masked_truth=True),
+        PredicateRow("open", ("door",), DOOR_OPEN_FRACTION, has_distance=True, maskable=True),
+        PredicateRow("open", ("gripper",)),
+    ]
+    for o in objs:
+        rows += [
             PredicateRow(
-                "at_grab_level", ("gripper", obj), GRAB_LEVEL_Z, below=True, has_distance=True, goal=False
+                "at_grab_level", ("gripper", o), GRAB_LEVEL_Z, below=True, has_distance=True, goal=False
             ),
-            _area("at_gripper", "gripper", "activate"),
-            _area("at_gripper", "gripper", "drop"),
-            _area("at_gripper", "gripper", "lightswitch"),
-            _area("at_gripper", "gripper", "pick"),
-            PredicateRow("door_collision", goal=False),
-            PredicateRow("dropped_off", goal=False),
-            PredicateRow("grasped", (obj,), maskable=True),
-            PredicateRow("light_off"),
-            PredicateRow("locked", ("door",), maskable=True, masked_truth=True),
-            PredicateRow("open", ("door",), DOOR_OPEN_FRACTION, has_distance=True, maskable=True),
-            PredicateRow("open", ("gripper",)),
+            PredicateRow("grasped", (o,), maskable=True),
             PredicateRow(
-                "over", ("gripper", obj), OVER_XY, below=True, has_distance=True, maskable=True, goal=False
+                "over", ("gripper", o), OVER_XY, below=True, has_distance=True, maskable=True, goal=False
             ),
-            PredicateRow("picked_up", (obj,)),
-        )
-    )
+            PredicateRow("picked_up", (o,)),
+        ]
+    if len(objs) > 1:  # one object: picked_up(obj) alone already rules out a second pick
+        rows.append(PredicateRow("holding", ("gripper",)))
+    # §3.3: sorted keys; index 0, at(can,drop), is the predicate of the original HyGOAL reward.
+    return PredicateTable(sorted(rows, key=lambda r: r.key))
 
 
 TABLE = predicate_table()
@@ -116,21 +132,43 @@ def goal_encoding(
     mode: str = "mask",
     reward_success: float = SUCCESS_REWARD,
     reward_step: float = STEP_REWARD,
-    obj: str = OBJECTS[0],
+    obj: str | Sequence[str] = OBJECTS[0],
 ) -> GoalEncoding:
-    """The symbolic goal encoding over the 16 predicates of ``obj`` (see :mod:`surmount.goals`)."""
+    """The symbolic goal encoding over the predicates of ``obj`` (one object: the 16 of §3.3; see
+    :mod:`surmount.goals`)."""
     return predicate_table(obj).goal_encoding(mode, reward_success, reward_step)
 
 
+@dataclass(frozen=True)
+class ObjectGeometry:
+    """What the detector and the scripted executors know of one task object (world frame, m)."""
+
+    body: int
+    """Its root body's id in the simulator (its position is that body's)."""
+    geoms: frozenset[int]
+    bottom: float
+    """Its extent along z below (negative) and above its position (the can: -0.040, 0.040)."""
+    top: float
+    grasp_dz: float
+    """Height of its grasp point above its position (0.0 for the can; :func:`grasp_offset`)."""
+    picked_above: float
+    rest_above: float
+
+
 class PickPlaceDetector(TableDetector):
-    """Computes the predicates of §3.2 from a :class:`SurmountPickPlace` simulator, for the object
-    that ``task`` moves (:func:`task_object`; the simulator's ``object_type``)."""
+    """Computes the predicates of §3.2 from a :class:`SurmountPickPlace` simulator, for the objects
+    that ``task`` moves (:func:`task_objects`; the simulator's ``object_types``)."""
 
     def __init__(self, env, task: Task):
         self.env = env
-        self.obj = task_object(task).name
-        """The PDDL name of the object (the can: ``can``)."""
-        self.table = predicate_table(self.obj)
+        self.objects = tuple(o.name for o in task_objects(task))
+        """The PDDL names of the task's objects (the can's task: ``("can",)``)."""
+        self.obj = self.objects[0]
+        """The first of them (the can: ``can``)."""
+        self.area_radius = area_radii(len(self.objects))
+        self.table = predicate_table(self.objects)
+        self.predicates = frozenset(r.name for r in self.table.rows)
+        """The predicates it reads (one object: not ``holding``)."""
         super().__init__(task)
         self.bind()
 
@@ -138,24 +176,38 @@ class PickPlaceDetector(TableDetector):
         """Look up simulator ids once (call again after the model is rebuilt)."""
         env = self.env
         m = env.sim.model
-        self.object_body = env.target_body_id
-        self.object_geoms = frozenset(env.target_geom_ids)
-        self.object_bottom, self.object_top = env.target_z_extent()
-        """The object's extent along z below and above its position (m; the can: -0.040, 0.040)."""
-        self._picked_above = rest_limit(self.object_bottom, PICKED_UP_ABOVE_BIN1)
-        self._rest_above = rest_limit(self.object_bottom, DROPPED_BELOW)
         # From robosuite's gripper model (its finger pads and the bodies holding them), so that
         # every arm with a parallel gripper works, not only Kinova3's Robotiq 85.
-
         fingers = read_fingers(env)
+        self.geometry = {o: self._geometry(o, fingers.palm_m) for o in self.objects}
+        """Each task object's body, geoms and heights, by PDDL name."""
+        first = self.geometry[self.obj]
+        self.object_body, self.object_geoms = first.body, first.geoms
+        self.object_bottom, self.object_top = first.bottom, first.top
+        """The first object's extent along z below and above its position (m; the can: -0.040, 0.040)."""
         self.left_pad, self.right_pad = fingers.left_pads, fingers.right_pads
         self.left_finger, self.right_finger = fingers.left_body, fingers.right_body
         self.open_gap_m = fingers.open_gap_m
         """Finger distance above which ``open(gripper)`` holds (0.13 m on Kinova3)."""
-        self.grasp_dz = grasp_offset(self.object_top, fingers.palm_m)
-        """Height of the grasp point above the object's position (0.0 for the can)."""
+        self.grasp_dz = first.grasp_dz
+        """Height of the first object's grasp point above its position (0.0 for the can)."""
         self.door_geoms = frozenset(m.geom_name2id(g) for g in env.door.contact_geoms)
+        self._geom_owner = {g: o for o, geo in self.geometry.items() for g in geo.geoms}
+        self._obj_rows = {(r.args[1], r.args[0]) for r in self.table.rows if r.name == "at"}
         self.invalidate()
+
+    def _geometry(self, name: str, palm_m: float) -> ObjectGeometry:
+        env = self.env
+        bottom, top = env.target_z_extent(name)
+        return ObjectGeometry(
+            body=env.target_body_ids[name],
+            geoms=frozenset(env.target_geom_id_sets[name]),
+            bottom=bottom,
+            top=top,
+            grasp_dz=grasp_offset(top, palm_m),
+            picked_above=rest_limit(bottom, PICKED_UP_ABOVE_BIN1),
+            rest_above=rest_limit(bottom, DROPPED_BELOW),
+        )
 
     # ----------------------------------------------------------------------------- public
 
@@ -208,57 +260,73 @@ class PickPlaceDetector(TableDetector):
         out: dict[str, tuple[bool, float]] = {}
         for area, centre in landmarks.items():
             d = float(np.linalg.norm(eef - np.asarray(centre)))
-            out[f"at_gripper(gripper,{area})"] = (d < AREA_RADIUS[area], d)
+            out[f"at_gripper(gripper,{area})"] = (d < self.area_radius[area], d)
         return out
 
     def area_positions(self) -> dict[str, np.ndarray]:
         env = self.env
+        bin2 = np.asarray(env.bin2_pos)
+        cells = {k: bin2 + np.array(offset) for k, (offset, _) in drop_cells(len(self.objects)).items()}
         return {
             "pick": np.asarray(env.bin1_pos),
-            "drop": np.asarray(env.bin2_pos),
+            "drop": bin2,
             "activate": env.activate_pos,
             "lightswitch": env.lightswitch_pos,
+            **cells,
         }
 
     # ----------------------------------------------------------------------------- compute
 
     def compute(self) -> Mapping[str, tuple[bool, float]]:
         env = self.env
-        data = env.sim.data
-        obj, sym = data.body_xpos[self.object_body], self.obj
         eef = env.eef_pos
         areas = self.area_positions()
-        d_obj = {k: float(np.linalg.norm(obj - p)) for k, p in areas.items() if k in ("pick", "drop")}
         d_eef = {k: float(np.linalg.norm(eef - p)) for k, p in areas.items()}
-        grasped, door_collision = self.contacts()
-        xy = float(np.linalg.norm(eef[:2] - obj[:2]))
-        dz = abs(float(eef[2] - (obj[2] + self.grasp_dz)))
+        held, door_collision = self.touched()
         aperture = env.door_aperture()
         locked = bool(env.door_locked)
         door_open = (not locked) and aperture > DOOR_OPEN_FRACTION
-        # Above the bin the object is over (§3.2 uses bin 1 everywhere, which makes a can resting
-        # in the raised bin of Elevated read as picked up).
-        floor_z = env.bin2_pos[2] if self._over_bin2(obj) else env.bin1_pos[2]
-        picked = float(obj[2]) > floor_z + self._picked_above
-        dropped = self._dropped_off(obj, eef)
         gripper_open = self.finger_gap() > self.open_gap_m
         values: dict[str, tuple[bool, float]] = {
-            f"{p}({s},{a})": (d[a] < AREA_RADIUS[a], d[a])
-            for p, s, d in (("at", sym, d_obj), ("at_gripper", "gripper", d_eef))
-            for a in d
+            f"at_gripper(gripper,{a})": (d < self.area_radius[a], d) for a, d in d_eef.items()
         }
+        picked_any = False
+        for name in self.objects:
+            obj_values = self._object_values(name, areas, eef, name in held)
+            picked_any |= obj_values[f"picked_up({name})"][0]
+            values.update(obj_values)
+        if len(self.objects) > 1:
+            values["holding(gripper)"] = (picked_any, float(picked_any))
+        dropped = self._dropped_off(eef)
         return {
             **values,
-            f"at_grab_level(gripper,{sym})": (dz < GRAB_LEVEL_Z, dz),
             "door_collision": (door_collision, float(door_collision)),
             "dropped_off": (dropped, float(dropped)),
-            f"grasped({sym})": (grasped, float(grasped)),
             "light_off": (not env.light_on, float(not env.light_on)),
             "locked(door)": (locked and not door_open, float(locked and not door_open)),
             "open(door)": (door_open, aperture),
             "open(gripper)": (gripper_open, float(gripper_open)),
-            f"over(gripper,{sym})": (xy < OVER_XY, xy),
-            f"picked_up({sym})": (picked, float(picked)),
+        }
+
+    def _object_values(
+        self, name: str, areas: Mapping[str, np.ndarray], eef: np.ndarray, grasped: bool
+    ) -> dict[str, tuple[bool, float]]:
+        """The rows of object ``name``: where it is, where the gripper is to it, held or not."""
+        env, geo = self.env, self.geometry[name]
+        obj = env.sim.data.body_xpos[geo.body]
+        d_obj = {a: float(np.linalg.norm(obj - areas[a])) for a in areas if (a, name) in self._obj_rows}
+        xy = float(np.linalg.norm(eef[:2] - obj[:2]))
+        dz = abs(float(eef[2] - (obj[2] + geo.grasp_dz)))
+        # Above the bin the object is over (§3.2 uses bin 1 everywhere, which makes a can resting
+        # in the raised bin of Elevated read as picked up).
+        floor_z = env.bin2_pos[2] if self._over_bin2(obj) else env.bin1_pos[2]
+        picked = float(obj[2]) > floor_z + geo.picked_above
+        return {
+            **{f"at({name},{a})": (d < self.area_radius[a], d) for a, d in d_obj.items()},
+            f"at_grab_level(gripper,{name})": (dz < GRAB_LEVEL_Z, dz),
+            f"grasped({name})": (grasped, float(grasped)),
+            f"over(gripper,{name})": (xy < OVER_XY, xy),
+            f"picked_up({name})": (picked, float(picked)),
         }
 
     def finger_gap(self) -> float:
@@ -266,12 +334,18 @@ class PickPlaceDetector(TableDetector):
         x = self.env.sim.data.body_xpos
         return float(np.linalg.norm(x[self.left_finger] - x[self.right_finger]))
 
-    def contacts(self) -> tuple[bool, bool]:
-        """(both finger pads touch the object, a pad touches the door), unmasked."""
-        return self._contacts(self.env.sim.data)
+    def contacts(self, name: str | None = None) -> tuple[bool, bool]:
+        """(both finger pads touch object ``name``, default: any task object; a pad touches the
+        door), unmasked."""
+        held, door = self.touched()
+        return (bool(held) if name is None else name in held), door
 
-    def _contacts(self, data) -> tuple[bool, bool]:
-        left = right = door = False
+    def touched(self) -> tuple[frozenset[str], bool]:
+        """(the task objects both finger pads touch, a pad touches the door), unmasked."""
+        data = self.env.sim.data
+        left: set[str] = set()
+        right: set[str] = set()
+        door = False
         for i in range(data.ncon):
             c = data.contact[i]
             g1, g2 = c.geom1, c.geom2
@@ -285,22 +359,26 @@ class PickPlaceDetector(TableDetector):
             if pad is None:
                 continue
             other = g2 if pad == g1 else g1
-            if other in self.object_geoms:
-                left |= pad in self.left_pad
-                right |= pad in self.right_pad
+            owner = self._geom_owner.get(other)
+            if owner is not None:
+                (left if pad in self.left_pad else right).add(owner)
             elif other in self.door_geoms:
                 door = True
-        return left and right, door
+        return frozenset(left & right), door
 
     def _over_bin2(self, obj: np.ndarray) -> bool:
         half = np.asarray(self.env.bin_size[:2]) / 2
         centre = np.asarray(self.env.bin2_pos[:2])
         return bool(np.all(np.abs(obj[:2] - centre) < half))
 
-    def _dropped_off(self, obj: np.ndarray, eef: np.ndarray) -> bool:
+    def _dropped_off(self, eef: np.ndarray) -> bool:
         # robosuite's _check_success logic on the whole bin-2 footprint (its quadrant dividers are
-        # removed in this scene): the object inside bin 2 and the gripper away from it.
+        # removed in this scene): every object inside bin 2 and the gripper away from it.
         env = self.env
-        inside = self._over_bin2(obj) and env.bin2_pos[2] < obj[2] < env.bin2_pos[2] + self._rest_above
-        far = 1.0 - np.tanh(10.0 * float(np.linalg.norm(eef - obj))) < 0.6
-        return inside and far
+        for geo in self.geometry.values():
+            obj = env.sim.data.body_xpos[geo.body]
+            inside = self._over_bin2(obj) and env.bin2_pos[2] < obj[2] < env.bin2_pos[2] + geo.rest_above
+            far = 1.0 - np.tanh(10.0 * float(np.linalg.norm(eef - obj))) < 0.6
+            if not (inside and far):
+                return False
+        return True

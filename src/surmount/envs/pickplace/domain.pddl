@@ -11,6 +11,7 @@
     (at_gripper ?g - gripper ?loc - location)
     (grasped ?obj - object)
     (picked_up ?obj - object)
+    (holding ?g - gripper) ; it holds an object: one at a time where a task has several
     (over ?g - gripper ?obj - object)
     (at_grab_level ?g - gripper ?obj - object)
     (open ?obj - object) ; the gripper or the door
@@ -24,9 +25,10 @@
     :effect (and (at_gripper ?gripper ?to) (not (at_gripper ?gripper ?from))))
   (:action pick
     :parameters (?obj - object ?location - location ?gripper - gripper)
-    :precondition (and (at ?obj ?location) (at_gripper ?gripper ?location) (not (picked_up ?obj)))
-    :effect (and (picked_up ?obj) (not (at ?obj ?location))))
+    :precondition (and (at ?obj ?location) (at_gripper ?gripper ?location) (not (picked_up ?obj))
+                       (not (holding ?gripper)))
+    :effect (and (picked_up ?obj) (holding ?gripper) (not (at ?obj ?location))))
   (:action drop
     :parameters (?obj - object ?location - location ?gripper - gripper)
     :precondition (and (picked_up ?obj) (at_gripper ?gripper ?location))
-    :effect (and (at ?obj ?location) (not (picked_up ?obj)))))
+    :effect (and (at ?obj ?location) (not (picked_up ?obj)) (not (holding ?gripper)))))

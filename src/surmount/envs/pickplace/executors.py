@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from surmount.envs.family import ParametrisedExecutor, SkillParameter
+from surmount.envs.pickplace.geometry import target_area
 from surmount.executors.base import Executor, ExecutorLibrary
 from surmount.symbolic.structs import GroundOperator
 
@@ -26,7 +27,8 @@ STALL_M = 0.005
 this over its ``stall_steps``: blocked (a plate, a wall), it would only run out its phase limit."""
 STALL_STEPS = 15
 DESCEND_Z = {"drop": 0.12, "pick": 0.15}
-"""Approach height above a bin's base for a move that ends at a bin; other areas: their centre."""
+"""Approach height above a bin's base for a move that ends at a bin (or a cell of bin 2: the
+drop's); other areas: their centre."""
 
 
 def goto(
@@ -43,8 +45,8 @@ def goto(
 class PickPolicy:
     """Open, hover over the object, descend to grab level, close until grasped, lift (§2.4).
 
-    Heights are relative to the object's grasp point (``world.grasp_dz`` above its position, from
-    its geometry: the can's centre). Its generic parameters (the search space
+    The object is the operator's first argument; heights are relative to its grasp point
+    (``world.object_grasp_dz`` above its position, from its geometry: the can's centre). Its generic parameters (the search space
     :data:`PICK_PARAMETERS`; the defaults are the pre-novelty pick, step for step): the hover
     height and speed, the alignment tolerances that end the approach, the descent speed, the grasp
     height (relative to the grasp point) and its tolerance, the closing steps, and the lift's
@@ -72,13 +74,14 @@ class PickPolicy:
 
     def reset(self, world, operator: GroundOperator) -> None:
         self.phase, self.t = "approach", 0
-        self._grasp_dz = float(world.grasp_dz)
+        self._obj = operator.objects[0].name
+        self._grasp_dz = float(world.object_grasp_dz(self._obj))
 
     def _next(self, phase: str) -> None:
         self.phase, self.t = phase, 0
 
     def act(self, world):
-        s = world.sensors()
+        s = world.sensors(self._obj)
         self.t += 1
         if self.t > self.PHASE_LIMIT:
             return None
@@ -129,7 +132,8 @@ class MovePolicy:
     def reset(self, world, operator: GroundOperator) -> None:
         to = operator.objects[1].name
         centre = world.area_position(to) + np.array([*self.release_offset, 0.0])
-        self.target = centre + np.array([0.0, 0.0, DESCEND_Z[to]]) if to in DESCEND_Z else centre
+        kind = target_area(to)
+        self.target = centre + np.array([0.0, 0.0, DESCEND_Z[kind]]) if kind in DESCEND_Z else centre
         self._vias = [np.array(v, dtype=float) for v in self.vias]
         # Holding the object keeps the gripper closed: Sawyer's fingers around the can are nearly
         # as far apart as when open, so the gap alone cannot tell.

@@ -16,14 +16,14 @@ import numpy as np
 from surmount.envs.family import CliOption, EnvFamily, ImaginationGoal, RewardConstants
 from surmount.envs.pickplace.detector import TABLE, goal_encoding, task_object
 from surmount.envs.pickplace.executors import parametrised_executors, scripted_library
-from surmount.envs.pickplace.geometry import OBJECTS
+from surmount.envs.pickplace.geometry import MAX_OBJECTS, OBJECTS
 from surmount.envs.pickplace.world import (
     CAMERAS,
     ROBOTS,
     PickPlaceConfig,
     PickPlaceWorld,
     initiation_from_failure,
-    last_object,
+    last_objects,
 )
 from surmount.goals import STEP_REWARD, SUCCESS_REWARD
 from surmount.symbolic.structs import Conjunction, GroundOperator, State, Task
@@ -35,6 +35,12 @@ NOVELTY_ORDER = ("Hole", "Elevated", "Obstacle", "Door", "Lightoff")
 CLI_OPTIONS = (
     CliOption("robot", ROBOTS, "robosuite arm with a parallel gripper (default Kinova3)"),
     CliOption("object", OBJECTS, "robosuite PickPlace object to pick and place (default can)"),
+    CliOption(
+        "objects",
+        OBJECTS,
+        f"several objects in one task, each into its own cell of bin 2 (at most {MAX_OBJECTS}, each once)",
+        many=True,
+    ),
     CliOption("camera", CAMERAS, "robosuite camera for images (default agentview)"),
 )
 
@@ -90,8 +96,8 @@ def _make_world(config, seed: int | None = None):
 def _goal_encoding(
     mode: str = "mask", reward_success: float = SUCCESS_REWARD, reward_step: float = STEP_REWARD
 ):
-    """The goal encoding of the last world's object (see the module docstring)."""
-    return goal_encoding(mode, reward_success, reward_step, last_object())
+    """The goal encoding of the last world's objects (see the module docstring)."""
+    return goal_encoding(mode, reward_success, reward_step, last_objects())
 
 
 def _held_actions(operator: str) -> dict[int, float]:

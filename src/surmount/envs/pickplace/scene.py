@@ -1,5 +1,5 @@
-"""The RoboSuite scene: stock ``PickPlace`` (one object, the can by default) with the novelty props
-always present.
+"""The RoboSuite scene: stock ``PickPlace`` (one object, the can by default, or the task's objects)
+with the novelty props always present.
 
 Geometry follows prior-work-notes §2.2 (offsets there are relative to bin 1; here they are world
 coordinates). Every prop that a novelty uses (door, cylinder, plate with a hole) is in the model of
@@ -23,6 +23,7 @@ from surmount.envs.pickplace import robosuite_log  # noqa: F401  (before robosui
 # isort: split
 from robosuite.environments.manipulation.pick_place import PickPlace
 from robosuite.models.objects import CylinderObject, DoorObject, PlateWithHoleObject
+from robosuite.utils.errors import RandomizationError
 from robosuite.utils.mjcf_utils import array_to_string, new_site
 
 from surmount.envs.pickplace.geometry import (
@@ -32,6 +33,7 @@ from surmount.envs.pickplace.geometry import (
     FAR_AWAY,
     LIGHTSWITCH_POS,
     LIGHTSWITCH_RADIUS,
+    MIN_SEPARATION_M,
     OBJECT_X_RANGE,
     OBJECT_Y_RANGE,
     OBJECTS,
@@ -40,11 +42,28 @@ from surmount.envs.pickplace.geometry import (
 from surmount.envs.pickplace.gripper import check_parallel_gripper
 
 
-class SurmountPickPlace(PickPlace):
-    """``PickPlace`` with one object (``object_type``: one of :data:`OBJECTS`, robosuite's
-    ``single_object_mode=2``), the novelty props, the two areas and their mechanics."""
+PLACEMENT_DRAWS = 50
+"""Placements a reset of a several-object scene draws before it gives up (about 1 in 3 of the
+§2.2 spawn area's keeps two objects :data:`MIN_SEPARATION_M` apart)."""
 
-    def __init__(self, layout: SceneLayout | None = None, object_type: str = OBJECTS[0], **kwargs):
+
+class SurmountPickPlace(PickPlace):
+    """``PickPlace`` with the task's objects (``object_types``, names of :data:`OBJECTS`; default:
+    ``object_type`` alone), the novelty props, the two areas and their mechanics.
+
+    robosuite's ``single_object_mode=2`` with the first object: its sampler places all four objects
+    in the spawn area, then clears away those the task does not use (:meth:`clear_objects`), so a
+    one-object scene is robosuite's own, and the objects of a larger task never overlap."""
+
+    def __init__(
+        self,
+        layout: SceneLayout | None = None,
+        object_type: str = OBJECTS[0],
+        object_types: tuple[str, ...] = (),
+        **kwargs,
+    ):
+        self.object_types = tuple(object_types) or (object_type,)
+        """The task's objects, in the task's order (the first is robosuite's ``object_type``)."""
         self.model_editors: list = []
         """Callables that edit the MJCF task model after it is built (MJCF-level novelties)."""
         self.layout = layout or SceneLayout()
@@ -56,7 +75,13 @@ class SurmountPickPlace(PickPlace):
         kwargs.setdefault("bin2_pos", self.layout.bin2_pos)
         if isinstance(kwargs.get("robots"), str):  # before robosuite builds it: one line, no warnings
             check_parallel_gripper(kwargs["robots"])
-        super().__init__(single_object_mode=2, object_type=object_type, **kwargs)
+        super().__init__(single_object_mode=2, object_type=self.object_types[0], **kwargs)
+
+    def clear_objects(self, object_names):
+        """robosuite's, sparing the task's objects: it clears all but ``object_type``."""
+        keep = {self.objects[self.object_to_id[t]].name for t in self.object_types}
+        names = {object_names} if isinstance(object_names, str) else set(object_names)
+        super().clear_objects(sorted(names - keep))
 
     # ------------------------------------------------------------------------------ model
 
@@ -118,10 +143,15 @@ class SurmountPickPlace(PickPlace):
         self.activate_pos = np.array(ACTIVATE_POS)
         self.lightswitch_pos = np.array(LIGHTSWITCH_POS)
         self.eef_body_id = m.body_name2id(self.robots[0].gripper["right"].naming_prefix + "eef")
-        self.target = self.objects[self.object_id]
-        """The robosuite object of this task (``object_type``); the others are cleared away."""
-        self.target_body_id = self.obj_body_id[self.target.name]
-        self.target_geom_ids = tuple(self.obj_geom_id[self.target.name])
+        self.targets = {t: self.objects[self.object_to_id[t]] for t in self.object_types}
+        """The robosuite objects of this task by PDDL name (``object_types``); the others are
+        cleared away."""
+        self.target_body_ids = {t: self.obj_body_id[o.name] for t, o in self.targets.items()}
+        self.target_geom_id_sets = {t: tuple(self.obj_geom_id[o.name]) for t, o in self.targets.items()}
+        self.target = self.targets[self.object_types[0]]
+        """The first of them (the only one of a one-object task)."""
+        self.target_body_id = self.target_body_ids[self.object_types[0]]
+        self.target_geom_ids = self.target_geom_id_sets[self.object_types[0]]
         # Captured once per compiled model: references are set up again at every reset, possibly
         # with the light off.
         if getattr(self, "_light_model", None) is not m:
@@ -187,9 +217,26 @@ class SurmountPickPlace(PickPlace):
             self.hard_reset = hard
 
     def _reset_internal(self):
-        super()._reset_internal()
+        # Several objects: robosuite's placement drawn again until they stand apart (the draws
+        # come from the seeded generator, so a seeded episode stays reproducible).
+        for _ in range(PLACEMENT_DRAWS):
+            super()._reset_internal()
+            if self._separated():
+                break
+        else:
+            raise RandomizationError(
+                f"no placement of {', '.join(self.object_types)} in {PLACEMENT_DRAWS} draws with "
+                f"{MIN_SEPARATION_M} m between them"
+            )
         self._apply_layout()
         self._inside = {"activate": False, "lightswitch": False}
+
+    def _separated(self) -> bool:
+        """Every two task objects stand at least :data:`MIN_SEPARATION_M` apart (x, y)."""
+        xy = [self.sim.data.get_joint_qpos(o.joints[0])[:2] for o in self.targets.values()]
+        return all(
+            float(np.linalg.norm(a - b)) >= MIN_SEPARATION_M for i, a in enumerate(xy) for b in xy[i + 1 :]
+        )
 
     # ------------------------------------------------------------------------------ mechanics
 
@@ -218,16 +265,18 @@ class SurmountPickPlace(PickPlace):
             self._set_lights(self.light_on)
         self._inside = {"activate": in_activate, "lightswitch": in_switch}
 
-    def target_z_extent(self) -> tuple[float, float]:
-        """(bottom, top) of the object's contact geoms along its own z axis, relative to the
-        position the detector reads (its root body), in metres: from MuJoCo's bounding boxes of
-        the compiled geoms (the can: -0.040, +0.040; milk: -0.061, +0.083), whatever the pose."""
+    def target_z_extent(self, name: str | None = None) -> tuple[float, float]:
+        """(bottom, top) of object ``name``'s contact geoms (default: the first) along its own z
+        axis, relative to the position the detector reads (its root body), in metres: from
+        MuJoCo's bounding boxes of the compiled geoms (the can: -0.040, +0.040; milk: -0.061,
+        +0.083), whatever the pose."""
         m, d = self.sim.model, self.sim.data
-        body = self.target_body_id
+        name = name or self.object_types[0]
+        body = self.target_body_ids[name]
         rot = d.body_xmat[body].reshape(3, 3)
         corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
         zs = []
-        for g in self.target_geom_ids:
+        for g in self.target_geom_id_sets[name]:
             centre, half = m._model.geom_aabb[g][:3], m._model.geom_aabb[g][3:]
             local = centre + corners * half  # the geom's frame
             world = d.geom_xpos[g] + local @ d.geom_xmat[g].reshape(3, 3).T

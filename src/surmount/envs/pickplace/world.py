@@ -20,9 +20,9 @@ from typing import Any
 import numpy as np
 
 from surmount.envs.pickplace.detector import PickPlaceDetector, task_object
-from surmount.envs.pickplace.geometry import OBJECTS
+from surmount.envs.pickplace.geometry import MAX_OBJECTS, OBJECTS, drop_cells
 from surmount.errors import UnknownNameError, ValidationError
-from surmount.symbolic.pddl_io import read_task
+from surmount.symbolic.pddl_io import parse_problem, read_task
 from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
 from surmount.symbolic.transforms import rename_object
 
@@ -62,6 +62,11 @@ class PickPlaceConfig:
     object: str = OBJECTS[0]
     """The object to pick and place: one of robosuite's PickPlace objects (:data:`OBJECTS`); the
     can, as in the paper."""
+    objects: tuple[str, ...] = ()
+    """Several objects to pick and place in one task, each into its own cell of bin 2 (``drop1``,
+    ``drop2``, ...: :func:`~surmount.envs.pickplace.geometry.drop_cells`), in this order; at most
+    :data:`~surmount.envs.pickplace.geometry.MAX_OBJECTS`, each once. Empty (default): ``object``
+    alone. Given, it replaces ``object`` (which must then be left at its default or name the first)."""
     controller: str = "OSC_POSITION"
     """Arm controller; OSC_POSITION gives the 4-D action of §2.1."""
     horizon: int = 1000
@@ -88,6 +93,7 @@ class PickPlaceConfig:
             raise UnknownNameError("robot", self.robot, ROBOTS)
         if self.object not in OBJECTS:
             raise UnknownNameError("object", self.object, OBJECTS)
+        self._check_objects()
         if self.controller not in ("OSC_POSITION", "OSC_POSE"):
             raise ValidationError(f"controller must be OSC_POSITION or OSC_POSE, got {self.controller!r}")
         if self.camera not in CAMERAS:
@@ -100,15 +106,62 @@ class PickPlaceConfig:
             )
 
 
-def base_task(obj: str = OBJECTS[0]) -> Task:
+    def _check_objects(self) -> None:
+        for name in self.objects:
+            if name not in OBJECTS:
+                raise UnknownNameError("object", name, OBJECTS)
+        if len(set(self.objects)) != len(self.objects):
+            twice = sorted({o for o in self.objects if self.objects.count(o) > 1})
+            raise ValidationError(f"objects names {', '.join(twice)} twice; each object may be moved once")
+        if len(self.objects) > MAX_OBJECTS:
+            raise ValidationError(
+                f"objects names {len(self.objects)} objects; the scene has target cells for at most {MAX_OBJECTS}"
+            )
+        if self.objects and self.object not in (OBJECTS[0], self.objects[0]):
+            raise ValidationError(
+                f"give object ({self.object}) or objects ({', '.join(self.objects)}), not both"
+            )
+
+    @property
+    def task_objects(self) -> tuple[str, ...]:
+        """The objects the task moves: ``objects``, or ``object`` alone."""
+        return self.objects or (self.object,)
+
+
+def base_task(obj: str | tuple[str, ...] = OBJECTS[0]) -> Task:
     """The Pick&Place task of §3.4 for object ``obj`` (a name of :data:`OBJECTS`): the package's
-    PDDL files, written for the paper's object, with that object renamed ``obj``."""
+    PDDL files, written for the paper's object, with that object renamed ``obj``.
+
+    Several objects (a tuple): the first renamed as one is, the others added to the problem, each
+    starting in bin 1 and bound for its own cell of bin 2 (the i-th for ``drop<i>``)."""
+    objs = (obj,) if isinstance(obj, str) else tuple(obj)
     task = read_task(DOMAIN_FILE, PROBLEM_FILE)
-    return rename_object(task, task_object(task).name, obj)
+    task = rename_object(task, task_object(task).name, objs[0])
+    if len(objs) == 1:
+        return task
+    return parse_problem(problem_text(objs), task.domain, source=f"<pickplace {' '.join(objs)}>")
 
 
-def expected_effects(op: GroundOperator, task: Task) -> Conjunction[Atom]:
-    """What each operator must bring about, as the detector sees it (β and the monitor's test).
+def problem_text(objs: tuple[str, ...]) -> str:
+    """The PDDL problem that moves ``objs`` (two or more), the i-th into cell ``drop<i>``."""
+    cells = list(drop_cells(len(objs)))
+    init = " ".join(f"(at {o} pick)" for o in objs)
+    goal = " ".join(f"(at {o} {c}) (not (picked_up {o}))" for o, c in zip(objs, cells, strict=True))
+    return (
+        f"(define (problem pickplace-{'-'.join(objs)})\n"
+        "  (:domain pickplace)\n"
+        f"  (:objects {' '.join(objs[1:])} - object {' '.join(cells)} - location)\n"
+        f"  (:init {init} (at_gripper gripper pick) (open gripper))\n"
+        f"  (:goal (and {goal})))\n"
+    )
+
+
+def expected_effects(
+    op: GroundOperator, task: Task, detected: frozenset[str] | None = None
+) -> Conjunction[Atom]:
+    """What each operator must bring about, as the detector sees it (β and the monitor's test):
+    of the predicates ``detected`` (default: all) only; ``holding(gripper)`` is read only where a
+    task has several objects.
 
     - ``pick``: ``picked_up(obj)`` (§3.4, synapses.py); the PDDL delete ``¬at(obj, loc)`` is not
       observable: the pick area (0.3 m) still contains the lifted object.
@@ -119,6 +172,16 @@ def expected_effects(op: GroundOperator, task: Task) -> Conjunction[Atom]:
       the original: released, fallen, in the bin.
     - any other (learned) operator: its PDDL effects.
     """
+    effects = _beta(op, task)
+    if detected is None:
+        return effects
+    return Conjunction(
+        frozenset(a for a in effects.positive if a.predicate.name in detected),
+        frozenset(a for a in effects.negative if a.predicate.name in detected),
+    )
+
+
+def _beta(op: GroundOperator, task: Task) -> Conjunction[Atom]:
     if op.name == "pick":
         return Conjunction(frozenset(a for a in op.add_effects if a.predicate.name == "picked_up"))
     if op.name == "drop":
@@ -193,7 +256,7 @@ class PickPlaceWorld:
         from robosuite.utils.errors import RandomizationError  # lazy: robosuite
 
         self.config = config or PickPlaceConfig()
-        self.task = base_task(self.config.object)
+        self.task = base_task(self.config.task_objects)
         # The construction's draws are seeded too: without a seed, one is drawn and recorded.
         # robosuite's placement cannot place the scene for a few seeds (318 of 0-647; it raises
         # RandomizationError in the constructor): a drawn seed is then drawn again, a given one
@@ -203,7 +266,9 @@ class PickPlaceWorld:
             drawn = int(np.random.SeedSequence().generate_state(1)[0]) if seed is None else seed
             try:
                 self.env = SurmountPickPlace(
-                    layout=layout, object_type=self.config.object, **_robosuite_kwargs(self.config, drawn)
+                    layout=layout,
+                    object_types=self.config.task_objects,
+                    **_robosuite_kwargs(self.config, drawn),
                 )
                 break
             except RandomizationError:
@@ -213,7 +278,7 @@ class PickPlaceWorld:
         if self.config.robot in START_QPOS:  # robosuite reads it at every reset, hard or not
             self.env.robots[0].init_qpos = np.array(START_QPOS[self.config.robot])
         self.detector = PickPlaceDetector(self.env, self.task)
-        _LAST_OBJECT[:] = [self.config.object]
+        _LAST_OBJECTS[:] = [self.config.task_objects]
         self.action_transforms: list[ActionTransform] = []
         """What happens to an action between the executor and the robot's controllers, in order
         (novelties of the action path: :class:`~surmount.envs.pickplace.novelties.ActionNovelty`)."""
@@ -337,7 +402,7 @@ class PickPlaceWorld:
         )
 
     def expected_effects(self, operator: GroundOperator) -> Conjunction[Atom]:
-        return expected_effects(operator, self.task)
+        return expected_effects(operator, self.task, self.detector.predicates)
 
     @property
     def steps(self) -> int:
@@ -360,12 +425,20 @@ class PickPlaceWorld:
 
     # ------------------------------------------------------------------ extras
 
-    def sensors(self) -> Sensors:
-        """Privileged readings for scripted controllers (never masked by the light)."""
+    def sensors(self, obj: str | None = None) -> Sensors:
+        """Privileged readings for scripted controllers (never masked by the light), of object
+        ``obj`` (a PDDL name), or by default of the one in the gripper, else the first."""
         det = self.detector
-        grasped, _ = det.contacts()
-        obj = self.env.sim.data.body_xpos[det.object_body]
-        return Sensors(np.array(self.env.eef_pos), np.array(obj), grasped, det.finger_gap())
+        held, _ = det.touched()
+        name = obj if obj is not None else next((o for o in det.objects if o in held), det.obj)
+        if name not in det.geometry:
+            raise UnknownNameError("task object", name, det.objects)
+        pos = self.env.sim.data.body_xpos[det.geometry[name].body]
+        return Sensors(np.array(self.env.eef_pos), np.array(pos), name in held, det.finger_gap())
+
+    def object_grasp_dz(self, obj: str) -> float:
+        """Height of object ``obj``'s grasp point above its position (m), from its geometry."""
+        return self.detector.geometry[obj].grasp_dz
 
     def area_position(self, name: str) -> np.ndarray:
         """Centre of a named area (pick, drop, activate, lightswitch)."""
@@ -421,12 +494,12 @@ def _copy(value: Any) -> Any:
     return dict(value) if isinstance(value, dict) else value
 
 
-_LAST_OBJECT: list[str] = []
+_LAST_OBJECTS: list[tuple[str, ...]] = []
 
 
-def last_object() -> str:
-    """The object of the last world built in this process (the default, the can, before any)."""
-    return _LAST_OBJECT[-1] if _LAST_OBJECT else OBJECTS[0]
+def last_objects() -> tuple[str, ...]:
+    """The objects of the last world built in this process (the default, the can, before any)."""
+    return _LAST_OBJECTS[-1] if _LAST_OBJECTS else (OBJECTS[0],)
 
 
 _FAST_STEP_REFUSALS: set[tuple[str, str]] = set()
