@@ -129,7 +129,9 @@ def test_the_scripted_pick_takes_its_operators_object(pair_world):
     w = pair_world
     w.reset(1)
     pick = w.task.ground_operator("pick", "milk", "pick", "gripper")
-    result = family("PickPlaceCan").make_library().executors("pick")[0].execute(w, pick, w.expected_effects(pick))
+    result = (
+        family("PickPlaceCan").make_library().executors("pick")[0].execute(w, pick, w.expected_effects(pick))
+    )
     assert result.succeeded, result
     after = set(w.detect().literals())
     assert {"(picked_up milk)", "(grasped milk)", "(holding gripper)", "(at can pick)"} <= after

@@ -2,9 +2,11 @@
 what the generic code needs to know about this domain.
 
 The detector's table names the world's object (``at(milk,drop)``), so the goal encoding is the
-table of the object of the last world built in the process (the can before any; as Driving's is
+table of the objects of the last world built in the process (the can before any; as Driving's is
 its last map's): a process that trains or evaluates learners on one object at a time, as every
-command does, gets that object's.
+command does, gets that object's. A task of several objects (``--objects can,milk``) plans, acts
+and is monitored on all of them; the learners' hooks below (``env_success``, ``imagination``,
+``raw_goal``) still name its first object only.
 """
 
 from __future__ import annotations

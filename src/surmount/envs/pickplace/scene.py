@@ -41,7 +41,6 @@ from surmount.envs.pickplace.geometry import (
 )
 from surmount.envs.pickplace.gripper import check_parallel_gripper
 
-
 PLACEMENT_DRAWS = 50
 """Placements a reset of a several-object scene draws before it gives up (about 1 in 3 of the
 §2.2 spawn area's keeps two objects :data:`MIN_SEPARATION_M` apart)."""

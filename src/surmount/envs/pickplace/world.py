@@ -105,7 +105,6 @@ class PickPlaceConfig:
                 f"horizon and control_freq must be > 0, got {self.horizon}, {self.control_freq}"
             )
 
-
     def _check_objects(self) -> None:
         for name in self.objects:
             if name not in OBJECTS:
