@@ -2,9 +2,11 @@
 what the generic code needs to know about this domain.
 
 The detector's table names the world's object (``at(milk,drop)``), so the goal encoding is the
-table of the object of the last world built in the process (the can before any; as Driving's is
+table of the objects of the last world built in the process (the can before any; as Driving's is
 its last map's): a process that trains or evaluates learners on one object at a time, as every
-command does, gets that object's.
+command does, gets that object's. A task of several objects (``--objects can,milk``) plans, acts
+and is monitored on all of them; the learners' hooks below (``env_success``, ``imagination``,
+``raw_goal``) still name its first object only.
 """
 
 from __future__ import annotations
@@ -16,14 +18,14 @@ import numpy as np
 from surmount.envs.family import CliOption, EnvFamily, ImaginationGoal, RewardConstants
 from surmount.envs.pickplace.detector import TABLE, goal_encoding, task_object
 from surmount.envs.pickplace.executors import parametrised_executors, scripted_library
-from surmount.envs.pickplace.geometry import OBJECTS
+from surmount.envs.pickplace.geometry import MAX_OBJECTS, OBJECTS
 from surmount.envs.pickplace.world import (
     CAMERAS,
     ROBOTS,
     PickPlaceConfig,
     PickPlaceWorld,
     initiation_from_failure,
-    last_object,
+    last_objects,
 )
 from surmount.goals import STEP_REWARD, SUCCESS_REWARD
 from surmount.symbolic.structs import Conjunction, GroundOperator, State, Task
@@ -35,6 +37,12 @@ NOVELTY_ORDER = ("Hole", "Elevated", "Obstacle", "Door", "Lightoff")
 CLI_OPTIONS = (
     CliOption("robot", ROBOTS, "robosuite arm with a parallel gripper (default Kinova3)"),
     CliOption("object", OBJECTS, "robosuite PickPlace object to pick and place (default can)"),
+    CliOption(
+        "objects",
+        OBJECTS,
+        f"several objects in one task, each into its own cell of bin 2 (at most {MAX_OBJECTS}, each once)",
+        many=True,
+    ),
     CliOption("camera", CAMERAS, "robosuite camera for images (default agentview)"),
 )
 
@@ -90,8 +98,8 @@ def _make_world(config, seed: int | None = None):
 def _goal_encoding(
     mode: str = "mask", reward_success: float = SUCCESS_REWARD, reward_step: float = STEP_REWARD
 ):
-    """The goal encoding of the last world's object (see the module docstring)."""
-    return goal_encoding(mode, reward_success, reward_step, last_object())
+    """The goal encoding of the last world's objects (see the module docstring)."""
+    return goal_encoding(mode, reward_success, reward_step, last_objects())
 
 
 def _held_actions(operator: str) -> dict[int, float]:
