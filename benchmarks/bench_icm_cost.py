@@ -71,7 +71,7 @@ def fill(buffer) -> None:
 def plan_machine_step() -> Callable[[], object]:
     """One online step of a 10-label machine on a 20-atom state (the label match)."""
     from surmount.learning.reward_machine import PlanMachine
-    from surmount.symbolic.structs import Conjunction, Object, Predicate, State, Type
+    from surmount.symbolic.atoms import Conjunction, Object, Predicate, State, Type
 
     cell = Type("cell")
     cells = [Object(f"c{i}", cell) for i in range(20)]

@@ -246,7 +246,7 @@ def pickplace_grid_task(max_cells: int, gripper_cells: int, can_cells: int):
         NumericCondition,
         NumericEffect,
     )
-    from surmount.symbolic.structs import OBJECT, Conjunction, Object, Predicate, Type, Variable
+    from surmount.symbolic.atoms import OBJECT, Conjunction, Object, Predicate, Type, Variable
 
     obj, loc, grip = Type("obj", OBJECT), Type("location", OBJECT), Type("gripper", OBJECT)
     can, pick, drop, g = Object("can", obj), Object("pick", loc), Object("drop", loc), Object("gripper", grip)

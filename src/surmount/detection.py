@@ -16,7 +16,8 @@ import numpy as np
 
 from surmount.errors import UnknownNameError, ValidationError
 from surmount.goals import STEP_REWARD, SUCCESS_REWARD, GoalEncoding, PredicateSpec
-from surmount.symbolic.structs import Atom, State, Task
+from surmount.symbolic.atoms import Atom, State
+from surmount.symbolic.structs import Task
 
 MAX_DISTANCE = 10.0
 

@@ -13,7 +13,8 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
+from surmount.symbolic.atoms import Atom, Conjunction, State
+from surmount.symbolic.structs import GroundOperator, Task
 
 
 @runtime_checkable

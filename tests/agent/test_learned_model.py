@@ -7,8 +7,9 @@ from surmount.agent import PlanningAgent
 from surmount.envs import family
 from surmount.novelties import apply_novelties
 from surmount.planning import make_planner
+from surmount.symbolic.atoms import Conjunction, LiftedAtom, Variable
 from surmount.symbolic.pddl_io import domain_to_pddl, parse_domain, parse_problem, task_to_pddl
-from surmount.symbolic.structs import Conjunction, Domain, LiftedAtom, LiftedOperator, Variable
+from surmount.symbolic.structs import Domain, LiftedOperator
 from tests.families.pointrooms import register
 
 register()

@@ -37,8 +37,9 @@ from surmount.envs.family import (
 from surmount.errors import ValidationError
 from surmount.executors import Executor, ExecutorLibrary
 from surmount.novelties import NOVELTIES, Novelty, register_novelty
+from surmount.symbolic.atoms import Atom, Conjunction, State
 from surmount.symbolic.pddl_io import parse_domain, parse_problem
-from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State
+from surmount.symbolic.structs import GroundOperator
 
 NAME = "PointRooms"
 AREAS = {"home": (0.35, 0.5), "goal": (0.65, 0.5), "button": (0.35, 0.85)}

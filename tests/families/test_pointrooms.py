@@ -146,7 +146,7 @@ def test_a_start_place_behind_a_failing_prefix_is_given_up_with_a_warning():
     place up, says so, and starts at the first step of the operator it can reach; here there is
     none either, so the reset still fails with the prefix's reason."""
     from surmount.envs.operator_mdp import SAME_FAILURE_LIMIT, make_env
-    from surmount.symbolic.structs import Conjunction
+    from surmount.symbolic.atoms import Conjunction
 
     env = make_env("PointRooms", "drop", novelty="Mirror")
     env.unwrapped.where = Conjunction(positive=frozenset({env.unwrapped.world.task.atom("at", "r", "goal")}))

@@ -11,7 +11,7 @@ from surmount.learning.grid import (
     NumericCondition,
     NumericEffect,
 )
-from surmount.symbolic.structs import OBJECT, Conjunction, Object, Predicate, Type, Variable
+from surmount.symbolic.atoms import OBJECT, Conjunction, Object, Predicate, Type, Variable
 
 OBJ, LOC, GRIP, DOOR = (
     Type("obj", OBJECT),

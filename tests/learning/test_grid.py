@@ -8,7 +8,7 @@ from surmount.learning.grid_compile import compile_task
 from surmount.learning.grid_search import grid_astar, validate_grid_plan
 from surmount.planning import PlanStatus, make_planner, validate_plan
 from surmount.symbolic import domain_to_pddl, parse_domain, parse_problem, task_to_pddl
-from surmount.symbolic.structs import Conjunction
+from surmount.symbolic.atoms import Conjunction
 from tests.learning._grid_examples import AT, AT_GRIPPER, CAN, DROP, GRASPED, GRIPPER, PICK, pickplace_task
 
 
@@ -95,7 +95,7 @@ def test_compiled_grid_domain_round_trips_through_our_parser():
 def test_range_and_negated_conditions_compile_to_range_predicates_and_negations():
     from surmount.learning.grid import GridOperator, NumericEffect
     from surmount.learning.grid_compile import compile_domain
-    from surmount.symbolic.structs import Variable
+    from surmount.symbolic.atoms import Variable
 
     g = Variable("?g", AT_GRIPPER.types[0])
     op = GridOperator(

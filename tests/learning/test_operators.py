@@ -12,7 +12,7 @@ from surmount.learning.operators import (
     split_operator,
 )
 from surmount.symbolic import domain_to_pddl, parse_domain
-from surmount.symbolic.structs import Object
+from surmount.symbolic.atoms import Object
 from tests.learning._grid_examples import (
     ACTIVATE,
     AT,
@@ -139,7 +139,7 @@ def test_learned_domain_is_plain_pddl_for_our_parser_and_fast_downward():
     assert "(decrease (at_gripper ?v0 activate) 1)" in numeric  # merged: canonical names
     from surmount.learning.grid import GridTask
     from surmount.learning.grid_compile import compile_task
-    from surmount.symbolic.structs import Conjunction
+    from surmount.symbolic.atoms import Conjunction
 
     task = GridTask(
         learner.domain(),

@@ -17,16 +17,8 @@ from surmount.learning.reward_machine import (
     goal_decoders,
     imagination_reset,
 )
-from surmount.symbolic.structs import (
-    Atom,
-    Conjunction,
-    LiftedOperator,
-    Object,
-    Predicate,
-    State,
-    Type,
-    Variable,
-)
+from surmount.symbolic.atoms import Atom, Conjunction, Object, Predicate, State, Type, Variable
+from surmount.symbolic.structs import LiftedOperator
 
 # ---------------------------------------------------------------------- a tiny line domain
 

@@ -7,7 +7,7 @@ from surmount.learning.evaluation import syntactic_scores, validate_in_true_doma
 from surmount.learning.strips_learner import ObservedTransition, infer_signature, learn_strips_operators
 from surmount.planning import make_planner
 from surmount.symbolic import domain_to_pddl, parse_domain, parse_problem
-from surmount.symbolic.structs import State
+from surmount.symbolic.atoms import State
 
 DOMAIN = """
 (define (domain logistics-mini)
@@ -129,7 +129,7 @@ def test_negative_preconditions_are_the_atoms_false_before_every_application(tas
 
 
 def test_scores_follow_amlgyms_definitions(task):
-    from surmount.symbolic.structs import Conjunction
+    from surmount.symbolic.atoms import Conjunction
 
     load = task.domain.operator("load")
     drive = task.domain.operator("drive")

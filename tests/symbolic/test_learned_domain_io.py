@@ -3,7 +3,8 @@ constant and with a variable in the same slot (a frozenset of such atoms has no 
 and an empty precondition (written ``(and)``)."""
 
 from surmount.symbolic import domain_to_pddl, parse_domain
-from surmount.symbolic.structs import Conjunction, LiftedOperator, Variable
+from surmount.symbolic.atoms import Conjunction, Variable
+from surmount.symbolic.structs import LiftedOperator
 
 DOMAIN = """(define (domain d) (:requirements :strips :typing) (:types loc)
   (:constants home - loc) (:predicates (at ?l - loc) (seen ?l - loc))

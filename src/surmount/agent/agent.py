@@ -35,7 +35,8 @@ from surmount.executors.base import Executor, ExecutorLibrary, ExecutorResult, E
 from surmount.executors.selection import SELECTIONS, ExecutorRecord, ObservedSelection
 from surmount.executors.watch import StallWatch
 from surmount.planning.base import Planner, PlanResult
-from surmount.symbolic.structs import Atom, Domain, GroundOperator, State, Task
+from surmount.symbolic.atoms import Atom, State
+from surmount.symbolic.structs import Domain, GroundOperator, Task
 from surmount.symbolic.transforms import restrict, restrict_ground
 from surmount.world import RestorableWorld, World
 

@@ -13,7 +13,8 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
-from surmount.symbolic.structs import GroundOperator, State, Task
+from surmount.symbolic.atoms import State
+from surmount.symbolic.structs import GroundOperator, Task
 
 
 @dataclass(frozen=True)

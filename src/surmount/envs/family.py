@@ -23,7 +23,8 @@ import numpy as np
 from surmount.config import from_dict, to_dict
 from surmount.goals import STEP_REWARD, SUCCESS_REWARD
 from surmount.registry import Registry
-from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
+from surmount.symbolic.atoms import Atom, Conjunction, State
+from surmount.symbolic.structs import GroundOperator, Task
 
 
 @dataclass(frozen=True)

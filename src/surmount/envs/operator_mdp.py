@@ -37,7 +37,8 @@ from surmount.errors import ValidationError
 from surmount.novelties import apply_novelties
 from surmount.planning import make_planner
 from surmount.seeds import training_seed_from
-from surmount.symbolic.structs import Atom, Conjunction, GroundOperator
+from surmount.symbolic.atoms import Atom, Conjunction
+from surmount.symbolic.structs import GroundOperator
 from surmount.world import RestorableWorld
 
 PREFIX_RETRIES = 20

@@ -21,7 +21,8 @@ from typing import Any, Protocol, runtime_checkable
 import numpy as np
 
 from surmount.errors import ValidationError
-from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State
+from surmount.symbolic.atoms import Atom, Conjunction, State
+from surmount.symbolic.structs import GroundOperator
 from surmount.world import World
 
 

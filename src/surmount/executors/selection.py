@@ -28,7 +28,7 @@ from typing import Any
 
 from surmount.errors import ValidationError
 from surmount.executors.base import Executor
-from surmount.symbolic.structs import Conjunction, State
+from surmount.symbolic.atoms import Conjunction, State
 
 SELECTIONS = ("label", "observed")
 """``label``: the paper's rule, by the novelty the agent is told (§5.2); ``observed``:

@@ -24,7 +24,8 @@ from surmount.errors import ValidationError
 from surmount.executors.base import Executor
 from surmount.executors.skills import SequencePolicy
 from surmount.io import atomic_write_json
-from surmount.symbolic.structs import Conjunction, State, Task
+from surmount.symbolic.atoms import Conjunction, State
+from surmount.symbolic.structs import Task
 
 Loader = Callable[[Path, dict, Task, Any], Executor]
 LOADERS: dict[str, Loader] = {}

@@ -14,7 +14,7 @@ import math
 from typing import Any
 
 from surmount.errors import ValidationError
-from surmount.symbolic.structs import Atom, Conjunction
+from surmount.symbolic.atoms import Atom, Conjunction
 
 PROGRESS_EPS = 1e-3
 """A decrease of :func:`beta_distance` smaller than this is no progress (a millimetre, in metres)."""

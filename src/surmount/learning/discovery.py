@@ -29,18 +29,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from surmount.agent.transitions import Transition
-from surmount.symbolic.structs import (
-    Atom,
-    Conjunction,
-    Domain,
-    GroundOperator,
-    LiftedAtom,
-    LiftedOperator,
-    Object,
-    State,
-    Task,
-    Variable,
-)
+from surmount.symbolic.atoms import Atom, Conjunction, LiftedAtom, Object, State, Variable
+from surmount.symbolic.structs import Domain, GroundOperator, LiftedOperator, Task
 
 
 def groundings(task: Task, name: str) -> list[GroundOperator]:

@@ -13,7 +13,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from surmount.planning.base import validate_plan
-from surmount.symbolic.structs import Domain, LiftedAtom, LiftedOperator, Task, Variable
+from surmount.symbolic.atoms import LiftedAtom, Variable
+from surmount.symbolic.structs import Domain, LiftedOperator, Task
 
 CATEGORIES = ("precs_pos", "precs_neg", "eff_pos", "eff_neg")
 

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 from surmount.errors import ValidationError
-from surmount.symbolic.structs import (
+from surmount.symbolic.atoms import (
     Atom,
     Conjunction,
     LiftedAtom,

@@ -31,21 +31,18 @@ from surmount.learning.grid import (
     GroundGridOperator,
     NumericCondition,
 )
-from surmount.symbolic.structs import (
+from surmount.symbolic.atoms import (
     OBJECT,
     Atom,
     Conjunction,
-    Domain,
-    GroundOperator,
     LiftedAtom,
-    LiftedOperator,
     Object,
     Predicate,
     State,
-    Task,
     Type,
     Variable,
 )
+from surmount.symbolic.structs import Domain, GroundOperator, LiftedOperator, Task
 
 CELL = Type("cell", OBJECT)
 NEXT = Predicate("cell-next", (CELL, CELL))

@@ -49,7 +49,8 @@ from surmount.learning.reward_machine import (
     PlanRewardMachine,
 )
 from surmount.planning.base import PlanStatus
-from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, Task
+from surmount.symbolic.atoms import Atom, Conjunction
+from surmount.symbolic.structs import GroundOperator, Task
 
 # ---------------------------------------------------------------------- grid states of a detector
 

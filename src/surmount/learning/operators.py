@@ -39,7 +39,8 @@ from surmount.learning.grid import (
     NumericEffect,
 )
 from surmount.learning.grid_compile import compile_domain
-from surmount.symbolic.structs import Atom, Conjunction, Domain, LiftedAtom, Object, Variable
+from surmount.symbolic.atoms import Atom, Conjunction, LiftedAtom, Object, Variable
+from surmount.symbolic.structs import Domain
 
 
 @dataclass(frozen=True)

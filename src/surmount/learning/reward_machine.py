@@ -48,7 +48,8 @@ import numpy as np
 
 from surmount.envs.rewards import RewardTerm
 from surmount.errors import ValidationError
-from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State
+from surmount.symbolic.atoms import Atom, Conjunction, State
+from surmount.symbolic.structs import GroundOperator
 
 Plan = Sequence[GroundOperator]
 GOAL_MACHINES_CAP = 1024

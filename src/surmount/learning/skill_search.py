@@ -31,7 +31,7 @@ import numpy as np
 
 from surmount.envs.family import ParametrisedExecutor, SkillParameter
 from surmount.executors.watch import beta_distance
-from surmount.symbolic.structs import Atom, Conjunction
+from surmount.symbolic.atoms import Atom, Conjunction
 
 STARTUPS = ("sparse", "uniform")
 """How the search's first trials are drawn (see the module doc)."""

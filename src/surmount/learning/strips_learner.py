@@ -24,19 +24,18 @@ from dataclasses import dataclass
 
 from surmount.agent.transitions import Transition
 from surmount.errors import ValidationError
-from surmount.symbolic.structs import (
+from surmount.symbolic.atoms import (
     OBJECT,
     Atom,
     Conjunction,
-    Domain,
     LiftedAtom,
-    LiftedOperator,
     Object,
     Predicate,
     State,
     Type,
     Variable,
 )
+from surmount.symbolic.structs import Domain, LiftedOperator
 
 
 @dataclass(frozen=True)

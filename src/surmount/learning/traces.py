@@ -22,7 +22,8 @@ from pathlib import Path
 from surmount.errors import SurmountError, UnknownNameError, ValidationError
 from surmount.io import unreadable_file
 from surmount.learning.strips_learner import ObservedTransition
-from surmount.symbolic.structs import OBJECT, Atom, Domain, Object, Predicate, State, Task, Type
+from surmount.symbolic.atoms import OBJECT, Atom, Object, Predicate, State, Type
+from surmount.symbolic.structs import Domain, Task
 
 
 class TraceError(SurmountError):

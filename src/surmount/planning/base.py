@@ -13,7 +13,8 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 
 from surmount.errors import ValidationError
-from surmount.symbolic.structs import GroundOperator, State, Task
+from surmount.symbolic.atoms import State
+from surmount.symbolic.structs import GroundOperator, Task
 
 
 class PlanStatus(enum.Enum):

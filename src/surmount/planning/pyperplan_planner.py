@@ -19,8 +19,9 @@ from pyperplan.task import Task as StripsTask
 
 from surmount.errors import UnknownNameError
 from surmount.planning.base import Planner, PlanResult, PlanStats, PlanStatus
+from surmount.symbolic.atoms import Atom
 from surmount.symbolic.grounding import ground_task
-from surmount.symbolic.structs import Atom, GroundOperator, Task
+from surmount.symbolic.structs import GroundOperator, Task
 
 SEARCHES = ("gbf", "astar", "wastar", "bfs")
 HEURISTICS = ("hff", "hadd", "hmax", "lmcut", "blind")

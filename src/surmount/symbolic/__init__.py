@@ -3,6 +3,17 @@
 Imports no simulator and no torch.
 """
 
+from surmount.symbolic.atoms import (
+    OBJECT,
+    Atom,
+    Conjunction,
+    LiftedAtom,
+    Object,
+    Predicate,
+    State,
+    Type,
+    Variable,
+)
 from surmount.symbolic.grounding import ground_task, static_predicates
 from surmount.symbolic.pddl_io import (
     domain_to_pddl,
@@ -13,21 +24,7 @@ from surmount.symbolic.pddl_io import (
     task_to_pddl,
     write_task,
 )
-from surmount.symbolic.structs import (
-    OBJECT,
-    Atom,
-    Conjunction,
-    Domain,
-    GroundOperator,
-    LiftedAtom,
-    LiftedOperator,
-    Object,
-    Predicate,
-    State,
-    Task,
-    Type,
-    Variable,
-)
+from surmount.symbolic.structs import Domain, GroundOperator, LiftedOperator, Task
 from surmount.symbolic.transforms import restrict
 
 __all__ = [

@@ -11,16 +11,8 @@ from __future__ import annotations
 from collections import defaultdict
 from collections.abc import Iterator
 
-from surmount.symbolic.structs import (
-    Atom,
-    GroundOperator,
-    LiftedAtom,
-    LiftedOperator,
-    Object,
-    Predicate,
-    Task,
-    Variable,
-)
+from surmount.symbolic.atoms import Atom, LiftedAtom, Object, Predicate, Variable
+from surmount.symbolic.structs import GroundOperator, LiftedOperator, Task
 
 
 def static_predicates(task: Task) -> frozenset[Predicate]:

@@ -26,6 +26,17 @@ from pddl.parser.problem import ProblemParser
 from pddl.requirements import Requirements as R
 
 from surmount.errors import PDDLError
+from surmount.symbolic.atoms import (
+    OBJECT,
+    Atom,
+    Conjunction,
+    LiftedAtom,
+    Object,
+    Predicate,
+    State,
+    Type,
+    Variable,
+)
 from surmount.symbolic.pddl_text import (
     ADL,
     ROOT_TYPE,
@@ -35,20 +46,7 @@ from surmount.symbolic.pddl_text import (
     rename_root_type,
     syntax_error,
 )
-from surmount.symbolic.structs import (
-    OBJECT,
-    Atom,
-    Conjunction,
-    Domain,
-    LiftedAtom,
-    LiftedOperator,
-    Object,
-    Predicate,
-    State,
-    Task,
-    Type,
-    Variable,
-)
+from surmount.symbolic.structs import Domain, LiftedOperator, Task
 
 
 @functools.cache

@@ -4,20 +4,8 @@ an object renamed (a family whose task is written for one object and run with an
 from __future__ import annotations
 
 from surmount.errors import ValidationError
-from surmount.symbolic.structs import (
-    Atom,
-    Conjunction,
-    Domain,
-    GroundOperator,
-    LiftedAtom,
-    LiftedOperator,
-    Object,
-    Predicate,
-    State,
-    Task,
-    Type,
-    Variable,
-)
+from surmount.symbolic.atoms import Atom, Conjunction, LiftedAtom, Object, Predicate, State, Type, Variable
+from surmount.symbolic.structs import Domain, GroundOperator, LiftedOperator, Task
 
 
 def restrict(task: Task, operator: str, first_argument: str) -> Task:

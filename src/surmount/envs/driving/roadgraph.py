@@ -25,19 +25,8 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 from surmount.errors import UnknownNameError, ValidationError
-from surmount.symbolic.structs import (
-    OBJECT,
-    Atom,
-    Conjunction,
-    Domain,
-    LiftedOperator,
-    Object,
-    Predicate,
-    State,
-    Task,
-    Type,
-    Variable,
-)
+from surmount.symbolic.atoms import OBJECT, Atom, Conjunction, Object, Predicate, State, Type, Variable
+from surmount.symbolic.structs import Domain, LiftedOperator, Task
 
 DIRECTIONS = ("e", "n", "w", "s")
 """Counter-clockwise from +x: index k is the heading k·90°."""

@@ -32,7 +32,8 @@ from surmount.envs.driving.sim import (
     road_graph_of,
 )
 from surmount.errors import ValidationError
-from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
+from surmount.symbolic.atoms import Atom, Conjunction, State
+from surmount.symbolic.structs import GroundOperator, Task
 
 
 @dataclass(frozen=True)

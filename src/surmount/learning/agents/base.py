@@ -19,7 +19,8 @@ from typing import Any, ClassVar
 
 from surmount.config import to_dict
 from surmount.registry import Registry
-from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
+from surmount.symbolic.atoms import Atom, Conjunction, State
+from surmount.symbolic.structs import GroundOperator, Task
 
 
 @dataclass

@@ -29,7 +29,7 @@ from surmount.errors import ValidationError
 from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent, sb3_agent
 from surmount.learning.her_buffer import HER_DONES
 from surmount.planning import make_planner
-from surmount.symbolic.structs import State
+from surmount.symbolic.atoms import State
 from surmount.symbolic.transforms import restrict
 
 

@@ -21,7 +21,8 @@ from surmount.executors.base import ExecutorResult
 from surmount.learning.agents.unified.repairs import skill_executor
 from surmount.learning.agents.unified.stage import GOING_ON, OFFERED, Outcome, Stage, StageContext, hand_over
 from surmount.learning.discovery import CuriosityExplorer, groundings, learn_specialised_domain, unspecialise
-from surmount.symbolic.structs import GroundOperator, State
+from surmount.symbolic.atoms import State
+from surmount.symbolic.structs import GroundOperator
 
 
 class DiscoveryStage(Stage):

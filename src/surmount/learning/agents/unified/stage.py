@@ -25,8 +25,9 @@ from surmount.learning.agents.unified.config import UnifiedConfig
 from surmount.learning.discovery import Specialisation
 from surmount.planning import make_planner
 from surmount.seeds import training_seed
+from surmount.symbolic.atoms import Atom, Conjunction, State
 from surmount.symbolic.pddl_io import domain_to_pddl
-from surmount.symbolic.structs import Atom, Conjunction, Domain, GroundOperator, State
+from surmount.symbolic.structs import Domain, GroundOperator
 from surmount.world import StepCap
 
 
