@@ -11,8 +11,9 @@ import time
 from collections import Counter
 from dataclasses import dataclass, field
 
-from surmount.agent.agent import AgentConfig, EpisodeResult, PlanningAgent
+from surmount.agent.agent import AgentConfig, PlanningAgent
 from surmount.agent.events import EventLog
+from surmount.agent.outcomes import EpisodeResult
 from surmount.executors.base import ExecutorLibrary
 from surmount.planning import make_planner
 from surmount.planning.base import Planner
