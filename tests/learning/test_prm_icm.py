@@ -14,9 +14,9 @@ import pytest
 
 from surmount.envs.family import family
 from surmount.learning.grid import GridConfig, GridState
+from surmount.learning.grid_machine import GridPlanRewardMachine
 from surmount.learning.imagination import (
     GridLabel,
-    GridPlanRewardMachine,
     Imagination,
     ImaginationSpec,
     grid_state,
@@ -291,7 +291,7 @@ def _her_machine(world):
     import numpy as np
 
     from surmount.envs.operator_mdp import make_env
-    from surmount.learning.imagination import GoalGrid
+    from surmount.learning.grid_machine import GoalGrid
     from surmount.learning.reward_machine import PlanMachineConfig
 
     env = make_env(

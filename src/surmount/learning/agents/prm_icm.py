@@ -3,7 +3,7 @@
 The paper's runs (§6.1) train ``sac_augmented`` (the observation extended with the detector
 vector, the family's own success test, +1000 / −1) inside two reward terms:
 
-- the **plan reward machine** (:class:`~surmount.learning.imagination.GridPlanRewardMachine`):
+- the **plan reward machine** (:class:`~surmount.learning.grid_machine.GridPlanRewardMachine`):
   every abstract transition of the grid state is learned as operators; on the logarithmic reset
   schedule the agent plans in that learned domain to its goal and the plan's partial states reward
   progress, ``max(r_env, −1 + 0.8 · progress)``, −2 when the held object is lost;
@@ -14,7 +14,7 @@ vector, the family's own success test, +1000 / −1) inside two reward terms:
 Registered: ``prm_icm`` (both, the paper's), the ablations ``icm`` and ``prm``, and ``prm_her``
 (the original's ``--prm_her``: the machine on a goal-conditioned MDP with HER, symbolic goals as
 HyGOAL's; a relabelled goal is rewarded by the machine of a plan imagined to it from the last
-imagined reset state, :class:`~surmount.learning.imagination.GoalGrid`). Each learns from
+imagined reset state, :class:`~surmount.learning.grid_machine.GoalGrid`). Each learns from
 scratch per novelty (``--no_transfer`` of the paper runs). ``surmount sequence --transfer`` (and
 ``adapt --transfer`` with ``--prior``) carries from the closest earlier executor its policy, as for
 every SB3 agent, and here also its ICM weights and its learned operators: the executor directory
@@ -37,8 +37,9 @@ from surmount.errors import UnknownNameError, ValidationError
 from surmount.io import atomic_write_json, atomic_write_text
 from surmount.learning.agents.hygoal import HERConfig
 from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent, sb3_agent
+from surmount.learning.grid_machine import GoalGrid, GridPlanRewardMachine
 from surmount.learning.icm import ICM, CuriosityReward, ICMCallback, ICMConfig, ICMTrainer
-from surmount.learning.imagination import GoalGrid, GridPlanRewardMachine, imagination_for
+from surmount.learning.imagination import imagination_for
 from surmount.learning.operators import LearnerConfig
 from surmount.learning.reward_machine import PlanMachineConfig
 
