@@ -8,9 +8,9 @@ import dataclasses
 import numpy as np
 import pytest
 
+from surmount.envs.driving.config import DrivingConfig
 from surmount.envs.driving.novelties import make_driving_novelties
 from surmount.envs.driving.render import CAR, OBSTACLE, ROUTE, route_roads, top_down
-from surmount.envs.driving.world import DrivingConfig
 from surmount.errors import ValidationError
 
 

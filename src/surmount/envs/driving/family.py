@@ -13,7 +13,9 @@ from __future__ import annotations
 
 from typing import Any
 
+from surmount.envs.driving.config import DrivingConfig
 from surmount.envs.driving.detector import predicate_table
+from surmount.envs.driving.effects import initiation_from_failure
 from surmount.envs.driving.executors import (
     CONTROL_PARAMETERS,
     DRIVE_PARAMETERS,
@@ -23,7 +25,7 @@ from surmount.envs.driving.executors import (
     scripted_library,
 )
 from surmount.envs.driving.novelties import NOVELTY_ORDER
-from surmount.envs.driving.world import DrivingConfig, DrivingWorld, initiation_from_failure, last_graph
+from surmount.envs.driving.world import DrivingWorld, last_graph
 from surmount.envs.family import (
     FAMILIES,
     CliOption,

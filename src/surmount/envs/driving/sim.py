@@ -12,15 +12,12 @@ import ctypes.util
 import os
 import sys
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from surmount.envs.driving import roadgraph as rg
 from surmount.envs.driving.assets import require_assets
-
-if TYPE_CHECKING:
-    from surmount.envs.driving.world import DrivingConfig
+from surmount.envs.driving.config import DrivingConfig
 
 DRIVING_LANE = -1
 """Scripted executors keep to the outer (right-hand) lane; obstacles are put in it."""
