@@ -9,14 +9,12 @@ from surmount.learning.grid_search import grid_astar, validate_grid_plan
 from surmount.planning import PlanStatus, make_planner, validate_plan
 from surmount.symbolic import domain_to_pddl, parse_domain, parse_problem, task_to_pddl
 from surmount.symbolic.atoms import Conjunction
-from tests.learning._grid_examples import AT, AT_GRIPPER, CAN, DROP, GRASPED, GRIPPER, PICK, pickplace_task
+from tests.learning._grid_examples import AT, AT_GRIPPER, CAN, DROP, GRIPPER, PICK, pickplace_task
 
 
 def test_distances_become_five_centimetre_cells_clipped_to_the_grid():
     cfg = GridConfig()
     assert [cfg.to_cells(d) for d in (0.0, 0.049, 0.05, 0.26, 9.99, 100.0, -1.0)] == [0, 0, 1, 5, 199, 200, 0]
-    state = GridState.from_detector({GRASPED(CAN): True}, {AT(CAN, DROP): 0.12}, cfg)
-    assert state.literals() == ["(grasped can)", "(= (at can drop) 2)"]
 
 
 def test_compiled_operators_read_as_cells_and_successors():

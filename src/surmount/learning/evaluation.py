@@ -42,9 +42,6 @@ class SyntacticScores:
     recall: dict[str, float]
     per_operator: dict[str, dict[str, float]]
 
-    def as_dict(self) -> dict:
-        return {"precision": self.precision, "recall": self.recall, "per_operator": self.per_operator}
-
 
 def _norm(name: str) -> str:
     return name.replace("_", "-")

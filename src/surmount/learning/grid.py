@@ -83,17 +83,6 @@ class GridState:
     ) -> GridState:
         return cls(frozenset(true), frozenset(false), tuple((values or {}).items()))
 
-    @classmethod
-    def from_detector(
-        cls, booleans: Mapping[Atom, bool], distances_m: Mapping[Atom, float], config: GridConfig
-    ) -> GridState:
-        """The grid state of a detector reading: booleans as given, distances discretised (§3.5)."""
-        return cls.of(
-            (a for a, v in booleans.items() if v),
-            (a for a, v in booleans.items() if not v),
-            {f: config.to_cells(d) for f, d in distances_m.items()},
-        )
-
     @cached_property
     def value_of(self) -> dict[Atom, int]:
         return dict(self.values)
@@ -252,14 +241,6 @@ class GridOperator:
 
     def constants(self) -> set[Object]:
         return {t for a in self.lifted_terms() for t in _terms(a) if isinstance(t, Object)}
-
-    @property
-    def effect_count(self) -> int:
-        return len(self.add_effects) + len(self.delete_effects) + len(self.numeric_effects)
-
-    @property
-    def has_effect(self) -> bool:
-        return self.effect_count > 0
 
     def ground(self, objects: Iterable[Object]) -> GroundGridOperator:
         objs = tuple(objects)

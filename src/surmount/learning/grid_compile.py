@@ -59,11 +59,10 @@ def _range_predicate(lo: int, hi: int) -> Predicate:
 
 @dataclass(frozen=True)
 class CompiledGrid:
-    """A grid task compiled to STRIPS, with the maps back to grid operators and states."""
+    """A grid task compiled to STRIPS, with the map back to grid operators."""
 
     source: GridTask
     task: Task
-    fluent_predicates: dict[str, Predicate]
 
     def decode_plan(
         self, plan: tuple[GroundOperator, ...] | list[GroundOperator]
@@ -75,14 +74,6 @@ class CompiledGrid:
             op = ops[step.name]
             out.append(op.ground(step.objects[: len(op.parameters)]))
         return tuple(out)
-
-    def encode_state(self, state) -> State:
-        """A grid state as a compiled STRIPS state (booleans, fluent-cell atoms, static cell facts)."""
-        return State(frozenset(state.true) | _fluent_atoms(self.fluent_predicates, state) | self._statics)
-
-    @property
-    def _statics(self) -> frozenset[Atom]:
-        return frozenset(a for a in self.task.init.atoms if a.predicate.name.startswith("cell-"))
 
 
 def compile_domain(domain: GridDomain, max_cells: int, ranges: set[tuple[int, int]] | None = None) -> Domain:
@@ -116,7 +107,7 @@ def compile_task(task: GridTask) -> CompiledGrid:
         assert isinstance(c.fluent, Atom), f"a goal is ground, got {c.fluent}"
         (neg if c.negated else pos).add(_fluent_atom(fl, c.fluent, c.lo))
     compiled = Task(domain, task.objects, State(init), Conjunction(frozenset(pos), frozenset(neg)), task.name)
-    return CompiledGrid(task, compiled, fl)
+    return CompiledGrid(task, compiled)
 
 
 def _ranges(domain: GridDomain) -> set[tuple[int, int]]:

@@ -169,16 +169,3 @@ def _most_specific(name: str, types: list[Type]) -> Type:
         elif not best.is_subtype_of(t):
             raise ValidationError(f"object {name!r} fills slots of unrelated types {best} and {t}")
     return best
-
-
-def write_observations(observations: Iterable[ObservedTransition], path: str | Path) -> None:
-    """Write observations in the looser JSON-lines format (the inverse of :func:`read_observations`)."""
-    with Path(path).open("w") as f:
-        for ob in observations:
-            rec = {
-                "state_before": ob.state_before.literals(),
-                "action": ob.action,
-                "arguments": [o.name for o in ob.arguments],
-                "state_after": ob.state_after.literals(),
-            }
-            f.write(json.dumps(rec) + "\n")

@@ -123,10 +123,6 @@ class RoadGraph:
                 return t
         raise ValidationError(f"{location} has no road from facing {dir_in} to facing {dir_out}")
 
-    def junction_names(self, kinds: Iterable[str] = ("x", "t", "i")) -> list[str]:
-        wanted = set(kinds)
-        return [x.name for x in self.locations if x.kind in wanted]
-
     def arrivals(self, location: str) -> list[str]:
         """Directions in which the car can arrive at ``location``."""
         return sorted({e.arrive for e in self.edges if e.dst == location})
