@@ -13,7 +13,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from surmount.planning.base import validate_plan
-from surmount.symbolic.structs import Domain, LiftedAtom, LiftedOperator, Task, Variable
+from surmount.symbolic.atoms import LiftedAtom, Variable
+from surmount.symbolic.structs import Domain, LiftedOperator, Task
 
 CATEGORIES = ("precs_pos", "precs_neg", "eff_pos", "eff_neg")
 
@@ -40,9 +41,6 @@ class SyntacticScores:
     precision: dict[str, float]
     recall: dict[str, float]
     per_operator: dict[str, dict[str, float]]
-
-    def as_dict(self) -> dict:
-        return {"precision": self.precision, "recall": self.recall, "per_operator": self.per_operator}
 
 
 def _norm(name: str) -> str:

@@ -25,19 +25,8 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 from surmount.errors import UnknownNameError, ValidationError
-from surmount.symbolic.structs import (
-    OBJECT,
-    Atom,
-    Conjunction,
-    Domain,
-    LiftedOperator,
-    Object,
-    Predicate,
-    State,
-    Task,
-    Type,
-    Variable,
-)
+from surmount.symbolic.atoms import OBJECT, Atom, Conjunction, Object, Predicate, State, Type, Variable
+from surmount.symbolic.structs import Domain, LiftedOperator, Task
 
 DIRECTIONS = ("e", "n", "w", "s")
 """Counter-clockwise from +x: index k is the heading k·90°."""
@@ -133,10 +122,6 @@ class RoadGraph:
             if (t.location, t.dir_in, t.dir_out) == (location, dir_in, dir_out):
                 return t
         raise ValidationError(f"{location} has no road from facing {dir_in} to facing {dir_out}")
-
-    def junction_names(self, kinds: Iterable[str] = ("x", "t", "i")) -> list[str]:
-        wanted = set(kinds)
-        return [x.name for x in self.locations if x.kind in wanted]
 
     def arrivals(self, location: str) -> list[str]:
         """Directions in which the car can arrive at ``location``."""
