@@ -182,7 +182,7 @@ def test_prm_icm_trains_writes_its_model_and_resumes_a_kill_exactly(tmp_path, re
     root = Path(__file__).resolve().parents[2]
     script = tmp_path / "run.py"
     script.write_text(SCRIPT)
-    env = {**os.environ, "OMP_NUM_THREADS": "1", "PYTHONPATH": str(root)}
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "PYTHONPATH": f"{root / 'src'}{os.pathsep}{root}"}
     run = [sys.executable, str(script)]
     # the uninterrupted run "a" goes on beside the run "b" that is killed (two cores)
     uninterrupted = subprocess.Popen(
@@ -235,7 +235,7 @@ def test_the_learned_domain_does_not_depend_on_the_hash_seed():
     texts = {
         subprocess.run(
             [sys.executable, "-c", LEARN, str(HISTORY)],
-            env={**os.environ, "PYTHONHASHSEED": str(seed), "PYTHONPATH": str(root)},
+            env={**os.environ, "PYTHONHASHSEED": str(seed), "PYTHONPATH": f"{root / 'src'}{os.pathsep}{root}"},
             cwd=root,
             capture_output=True,
             text=True,
