@@ -152,6 +152,10 @@ def test_the_default_selection_is_the_label_rule_without_adapt(tmp_path, capsys)
         (["--adapt", "--agent", "unifed"], "did you mean 'unified'"),
         (["--adapt", "--set", "search_trial=3"], "did you mean 'search_trials'"),
         (["--selection", "oracle"], "invalid choice: 'oracle'"),
+        (["--schedule", "Pillar@2,Gate@1-3"], "novelty phases overlap"),
+        (["--schedule", "Pillar@2-12"], "lies past the last episode"),
+        (["--schedule", "Pillar"], "is not NAME@START[-END]"),
+        (["--schedule", "Pillar@2", "--novelty", "Gate"], "--schedule replaces --novelty"),
     ],
 )
 def test_bad_online_input_is_one_line(tmp_path, capsys, argv, message):
@@ -159,3 +163,22 @@ def test_bad_online_input_is_one_line(tmp_path, capsys, argv, message):
     err = capsys.readouterr().err
     assert code == 2 and message in err and len(err.strip().splitlines()) == 1, err
     assert not (tmp_path / "o").exists()
+
+
+def test_a_schedule_injects_one_novelty_after_another_unannounced(tmp_path, capsys):
+    """Two novelties, the first removed before the second: each phase is summarised on its own,
+    the clean episodes between them succeed, and the agent is told nothing."""
+    out = tmp_path / "schedule"
+    code = main(
+        ["run", "--env", "PointRooms", "--schedule", "Pillar@2-5,Gate@8", "--episodes", "11"]
+        + ["--selection", "observed", "--out", str(out), "--quiet"]
+    )
+    assert code == 0, capsys.readouterr().err
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["schedule"] == ["Pillar@2-5", "Gate@8"]
+    phases = [(p["novelty"], p["inject_at"], p["remove_at"]) for p in summary["novelties"]]
+    assert phases == [("Pillar", 2, 5), ("Gate", 8, None)]
+    episodes = _episodes(out)
+    assert [e["novelty"] is not None for e in episodes] == [i in (2, 3, 4, 8, 9, 10) for i in range(11)]
+    assert all(e["success"] for e in episodes[:2] + episodes[5:8])
+    assert not any(e["success"] for e in episodes[2:5] + episodes[8:])  # no adaptation: impasses stay

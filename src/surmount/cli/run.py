@@ -36,6 +36,7 @@ from surmount.experiments.online import (
     NoveltyPhase,
     OnlineAdaptConfig,
     OnlineAdapter,
+    check_phases,
     summarise_phases,
 )
 from surmount.experiments.rundir import run_metadata
@@ -65,10 +66,19 @@ class RunConfig:
     """Learned executors (a run's ``executor/`` folder) added to the library, e.g. from ``adapt``."""
     adapt: OnlineAdaptConfig | None = None
     """Adapt on the spot at an impasse (``--adapt``); None: the agent only re-plans."""
+    schedule: tuple[str, ...] = ()
+    """Novelties one after another, unannounced (``--schedule``, instead of ``--novelty``): each
+    ``NAME@START`` or ``NAME@START-END`` (episode indices; NAME as ``--novelty``), on from START
+    until END, or else until the next one starts (the last: to the end)."""
 
     def __post_init__(self) -> None:
         if self.episodes <= 0:
             raise ValidationError(f"--episodes must be > 0, got {self.episodes}")
+        if self.schedule:
+            if self.novelty or self.inject_at or self.remove_at is not None:
+                raise ValidationError("--schedule replaces --novelty, --inject-at and --remove-at: give one or the other")
+            object.__setattr__(self, "schedule", tuple(self.schedule))
+            check_phases(self.phases)
         if isinstance(self.novelty, str) and not self.novelty.strip():
             raise ValidationError(
                 f"--novelty {self.novelty!r} names no novelty: give one or more names joined with '+' "
@@ -95,8 +105,34 @@ class RunConfig:
 
     @property
     def phases(self) -> list[NoveltyPhase]:
-        """The novelty's phase (none without a novelty)."""
+        """The novelty's phase, or the schedule's (none without a novelty)."""
+        if self.schedule:
+            return parse_schedule(self.schedule, self.env, self.episodes)
         return [NoveltyPhase(self.novelty, self.inject_at, self.remove_at)] if self.novelty else []
+
+
+def parse_schedule(items: tuple[str, ...], env: str, episodes: int) -> list[NoveltyPhase]:
+    """``("Hole@20-60", "Door@80")`` -> the phases (see :attr:`RunConfig.schedule`)."""
+    usage = "give NAME@START or NAME@START-END, e.g. --schedule Hole@20-60,Elevated@80,Door@140"
+    parsed: list[tuple[NoveltySpec, int, int | None]] = []
+    for item in items:
+        name, at, span = item.partition("@")
+        start, _, end = span.partition("-")
+        if not at or not name.strip() or not start.strip().isdigit() or (end and not end.strip().isdigit()):
+            raise ValidationError(f"--schedule item {item!r} is not NAME@START[-END]: {usage}")
+        parsed.append((novelty_field(name.strip(), env, where="schedule"), int(start), int(end) if end else None))
+    parsed.sort(key=lambda p: p[1])
+    phases = []
+    for i, (spec, start, end) in enumerate(parsed):
+        if end is None and i + 1 < len(parsed):
+            end = parsed[i + 1][1]  # until the next one starts
+        if start >= episodes or (end is not None and end > episodes):
+            raise ValidationError(
+                f"--schedule {spec}@{start}{'-' + str(end) if end is not None else ''} lies past the last "
+                f"episode (episodes 0..{episodes - 1})"
+            )
+        phases.append(NoveltyPhase(spec, start, end if end != episodes else None))
+    return phases
 
 
 def add_parser(sub) -> None:
@@ -119,6 +155,13 @@ def add_parser(sub) -> None:
         type=int,
         default=None,
         help="episode at which the novelty is removed, unannounced (default: it stays)",
+    )
+    p.add_argument(
+        "--schedule",
+        default=None,
+        metavar="NAME@START[-END],...",
+        help="novelties one after another, unannounced, instead of --novelty: each on from episode START until "
+        "END or the next one's START, e.g. Hole@20-60,Elevated@80,Door@140",
     )
     p.add_argument(
         "--executor",
@@ -181,6 +224,7 @@ def resolve_config(args: argparse.Namespace) -> RunConfig:
         "novelty": args.novelty,
         "inject_at": args.inject_at,
         "remove_at": args.remove_at,
+        "schedule": [x.strip() for x in (args.schedule or "").split(",") if x.strip()],
     }
     defaults = to_dict(RunConfig())
     for key, value in flags.items():
@@ -236,7 +280,8 @@ def _validate_names(cfg: RunConfig) -> None:
 
 
 def default_out(cfg: RunConfig) -> Path:
-    return Path("runs") / f"run__{cfg.env}__{'-'.join(cfg.novelty.names) or 'none'}__seed{cfg.seed}"
+    names = [n for p in cfg.phases for n in p.novelty.names]
+    return Path("runs") / f"run__{cfg.env}__{'-'.join(names) or 'none'}__seed{cfg.seed}"
 
 
 def run(args: argparse.Namespace) -> int:
@@ -410,7 +455,9 @@ def summarise(cfg: RunConfig, episodes: list[dict], wall_s: float, planner=None)
         pre = [e for e in episodes if e["episode"] < cfg.inject_at]
         summary["success_rate_pre"] = round(sum(e["success"] for e in pre) / len(pre), 4) if pre else None
         summary["success_rate_post"] = round(sum(e["success"] for e in post) / len(post), 4) if post else None
-    if cfg.adapt is not None or cfg.remove_at is not None:
+    if cfg.schedule:
+        summary["schedule"] = list(cfg.schedule)
+    if cfg.adapt is not None or cfg.remove_at is not None or cfg.schedule:
         summary["remove_at"] = cfg.remove_at
         summary["selection"] = cfg.agent.selection
         summary["novelties"] = summarise_phases(cfg.phases, episodes)

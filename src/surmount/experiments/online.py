@@ -223,7 +223,7 @@ class Deployment:
         """``agent`` acts in its world with its library; episode ``i`` is seeded ``seed + i`` and
         each phase's novelty with ``seed``. ``tell_label``: while a phase is on, the agent is told
         its novelty's names (the paper's label rule, §5.2); a removed novelty is not announced."""
-        _check_phases(phases)
+        check_phases(phases)
         self.agent, self.phases, self.seed = agent, tuple(phases), seed
         self.adapter, self.tell_label = adapter, tell_label
         self.world, self.events = agent.world, agent.events
@@ -311,7 +311,7 @@ class Deployment:
         return record
 
 
-def _check_phases(phases: Sequence[NoveltyPhase]) -> None:
+def check_phases(phases: Sequence[NoveltyPhase]) -> None:
     ordered = sorted(phases, key=lambda p: p.inject_at)
     for a, b in zip(ordered, ordered[1:], strict=False):
         if a.remove_at is None or a.remove_at > b.inject_at:
