@@ -123,15 +123,15 @@ def parse_schedule(items: tuple[str, ...], env: str, episodes: int) -> list[Nove
         parsed.append((novelty_field(name.strip(), env, where="schedule"), int(start), int(end) if end else None))
     parsed.sort(key=lambda p: p[1])
     phases = []
-    for i, (spec, start, end) in enumerate(parsed):
-        if end is None and i + 1 < len(parsed):
-            end = parsed[i + 1][1]  # until the next one starts
-        if start >= episodes or (end is not None and end > episodes):
+    for i, (spec, first, last) in enumerate(parsed):
+        if last is None and i + 1 < len(parsed):
+            last = parsed[i + 1][1]  # until the next one starts
+        if first >= episodes or (last is not None and last > episodes):
             raise ValidationError(
-                f"--schedule {spec}@{start}{'-' + str(end) if end is not None else ''} lies past the last "
+                f"--schedule {spec}@{first}{'-' + str(last) if last is not None else ''} lies past the last "
                 f"episode (episodes 0..{episodes - 1})"
             )
-        phases.append(NoveltyPhase(spec, start, end if end != episodes else None))
+        phases.append(NoveltyPhase(spec, first, last if last != episodes else None))
     return phases
 
 
