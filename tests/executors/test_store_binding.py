@@ -43,3 +43,21 @@ def test_binding_needs_exactly_one_new_object_of_the_type():
         bind_objects({"bread": "object", "can": "object", "door": "object"}, milk)
     with pytest.raises(ValidationError, match="learned with object 'robot' \\(arm\\)"):
         bind_objects({"robot": "arm"}, milk)
+
+
+def test_repairs_of_several_runs_share_a_library_with_the_one_being_learned(tmp_path):
+    """Every unified repair of move is saved as ``move/unified``: a sequence's library holds the
+    earlier phases' under the name of their run, beside the run's own."""
+    from surmount.experiments.library import PriorExecutors
+
+    can = base_task("can")
+    for run in ("01_Hole", "02_Elevated"):
+        save_executor(_repair(can), tmp_path / run / "executor")
+    priors = PriorExecutors.load([tmp_path / "01_Hole" / "executor", tmp_path / "02_Elevated" / "executor"], can)
+    assert [x.name for x in priors.executors] == ["move/unified@01_Hole", "move/unified@02_Elevated"]
+    library = priors.library(family("PickPlaceCan").make_library, _repair(can))
+    assert [x.name for x in library.executors("move")][-3:] == [
+        "move/unified@01_Hole",
+        "move/unified@02_Elevated",
+        "move/unified",
+    ]

@@ -11,6 +11,7 @@ command on a killed run resumes after its last finished episode; a finished run 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import shutil
 import time
@@ -31,6 +32,7 @@ from surmount.errors import ConfigError, ValidationError
 from surmount.executors.selection import SELECTIONS, ExecutorRecord, record_context
 from surmount.executors.store import load_executor
 from surmount.experiments.evaluator import novelty_field
+from surmount.experiments.library import prior_name
 from surmount.experiments.online import (
     Deployment,
     NoveltyPhase,
@@ -372,7 +374,8 @@ def execute(cfg: RunConfig, out: Path, done: list[dict], progress: bool = True, 
         import surmount.learning.agents  # noqa: F401  # lazy: torch (registers the loaders of learned executors)
 
         for d in cfg.executors:
-            library.add(load_executor(d, world.task, fam))
+            x = load_executor(d, world.task, fam)
+            library.add(dataclasses.replace(x, name=prior_name(x, d)))
             events.emit("executor_loaded", path=d)
     agent = PlanningAgent(
         world, library, planner, cfg.agent, events, record=ExecutorRecord(record_context(fam))

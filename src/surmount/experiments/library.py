@@ -7,6 +7,7 @@ in every library the run builds: the one that meets the novelty and the one of e
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
@@ -47,6 +48,14 @@ def load_executor(path: str | Path, task: Any, family: Any = None) -> Executor:
     return load_any(p, task, family)
 
 
+def prior_name(executor: Executor, path: str | Path) -> str:
+    """``move/unified@01_Hole``: a saved executor's name and the run it comes from (the folder
+    that holds ``executor/``, or the folder itself), so that the repairs of several runs, and the
+    one a run is learning, can share a library; their saved names are all ``OPERATOR/AGENT``."""
+    p = Path(path)
+    return f"{executor.name}@{p.parent.name if p.name == 'executor' else p.name}"
+
+
 @dataclass(frozen=True)
 class PriorExecutors:
     """Executors learned in earlier runs, added to every library a run builds."""
@@ -55,8 +64,15 @@ class PriorExecutors:
 
     @classmethod
     def load(cls, paths: Iterable[str | Path], task: Any, family: Any = None) -> PriorExecutors:
-        """Load each saved executor in ``paths`` (in order: the order breaks selection ties)."""
-        return cls(tuple(load_executor(p, task, family) for p in paths))
+        """Load each saved executor in ``paths`` (in order: the order breaks selection ties), each
+        named after the run it comes from (:func:`prior_name`)."""
+        return cls(
+            tuple(
+                dataclasses.replace(x, name=prior_name(x, p))
+                for p in paths
+                for x in [load_executor(p, task, family)]
+            )
+        )
 
     def library(self, base: Callable[[], ExecutorLibrary], *extra: Executor) -> ExecutorLibrary:
         """A fresh ``base()`` library with the prior executors, then ``extra``, added."""
