@@ -6,8 +6,9 @@
 - ``online ROOT...``: each ``surmount run --adapt`` directory's ``summary.json``, one row per
   novelty phase (the episode of the impasse, the adaptation's steps, the episodes and steps to the
   first success after it, the success of the next 20 episodes);
-- ``transfer ROOT``: the ``surmount adapt`` directories of a transfer experiment, named
-  ``TARGET_transfer`` (with ``--prior``) and ``TARGET_scratch``: per target the zero-shot success
+- ``transfer ROOT...``: per novelty and seed, the ``surmount adapt`` directories of a transfer experiment, named
+  ``can_kinova3`` (the source), ``TARGET_transfer`` (with ``--prior`` its executor) and
+  ``TARGET_scratch``: per target the zero-shot success
   (the step-0 evaluation, the carried repair in the library) and T_adapt with and without it.
 
     python benchmarks/lifelong_tables.py sequence results/sequence/unified_seed0
@@ -41,7 +42,9 @@ def sequence(roots: list[str]) -> None:
         seed = next((ln.split(":", 1)[1].strip() for ln in cfg.splitlines() if ln.startswith("seed:")), "?")
         print(f"**{root.name}** (seed {seed}):")
         print()
-        print("| after phase | phase | evaluated on | label rule | observed rule | learned executors | learned executors that ran (observed) |")
+        print(
+            "| sequence step | phase | evaluated on | label rule | observed rule | learned executors | learned executors that ran (observed) |"
+        )
         print("|---|---|---|---|---|---|---|")
         cells: dict[tuple[str, str, str], dict[str, dict[str, str]]] = {}
         for r in rows:
@@ -61,7 +64,9 @@ def sequence(roots: list[str]) -> None:
         print("|---|---|---|---|---|")
         for run in sorted(p.parent for p in root.glob("*/summary.json")):
             d = json.loads((run / "summary.json").read_text())
-            print(f"| {run.name[:2]} | {d['novelty']} | {_t_adapt(d)} | {d['success_post']:.2f} | {_n(d['steps'])} |")
+            print(
+                f"| {run.name[:2]} | {d['novelty']} | {_t_adapt(d)} | {d['success_post']:.2f} | {_n(d['steps'])} |"
+            )
         print()
 
 
@@ -70,19 +75,39 @@ def _rate(row: dict[str, str] | None) -> str:
 
 
 def online(roots: list[str]) -> None:
-    print("| run | novelty | episodes on | impasse at episode | adaptation steps (accepted) | episodes / steps to the first success | success of the next 20 episodes |")
-    print("|---|---|---|---|---|---|---|")
+    print(
+        "| run | novelty | episodes on | impasse at episode | adaptation: training + checking steps | episodes / robot steps to the first success | success of the next 20 episodes | success while on |"
+    )
+    print("|---|---|---|---|---|---|---|---|")
     for root in map(Path, roots):
         d = json.loads((root / "summary.json").read_text())
+        episodes = [json.loads(line) for line in (root / "episodes.jsonl").read_text().splitlines()]
         for p in d["novelties"]:
+            on = [
+                e
+                for e in episodes
+                if e.get("novelty") is not None
+                and p["inject_at"]
+                <= e["episode"]
+                < (p["remove_at"] if p["remove_at"] is not None else d["episodes"])
+            ]
             span = f"{p['inject_at']}–{p['remove_at'] if p['remove_at'] is not None else d['episodes']}"
-            adaptations = ", ".join(
-                f"{_n(a['steps'])} ({'yes' if a['accepted'] else 'no'})" for a in p["adaptations"]
-            ) or "—"
+            adaptations = (
+                ", ".join(
+                    f"{_n(a['train_steps'])} + {_n(a['check_steps'])} checking, by {a.get('stage') or '—'}"
+                    f" ({'accepted' if a['accepted'] else 'not accepted'})"
+                    for a in p["adaptations"]
+                )
+                or "none"
+            )
             first = "—"
             if p.get("episodes_to_first_success") is not None:
                 first = f"{p['episodes_to_first_success']} / {_n(p.get('steps_to_first_success') or 0)}"
             after = p.get("success_rate_next_20")
+            if after is None and p["impasse_episode"] is not None:  # summaries from before the field
+                end = p["remove_at"] if p["remove_at"] is not None else d["episodes"]
+                nxt = [e for e in episodes if p["impasse_episode"] < e["episode"] < end][:20]
+                after = sum(bool(e["success"]) for e in nxt) / len(nxt) if nxt else None
             cells = [
                 root.name,
                 p["novelty"],
@@ -91,27 +116,42 @@ def online(roots: list[str]) -> None:
                 adaptations,
                 first,
                 f"{after:.2f}" if after is not None else "—",
+                f"{sum(bool(e['success']) for e in on) / len(on):.2f} ({len(on)})" if on else "—",
             ]
             print("| " + " | ".join(cells) + " |")
 
 
-def transfer(root_arg: str) -> None:
-    root = Path(root_arg)
-    print("| target | zero-shot success of the carried repair | T_adapt with it | T_adapt from scratch |")
-    print("|---|---|---|---|")
-    for run in sorted(root.glob("*_transfer")):
-        target = run.name[: -len("_transfer")]
-        with_it = json.loads((run / "summary.json").read_text()) if (run / "summary.json").exists() else None
-        scratch_dir = root / f"{target}_scratch"
-        scratch = json.loads((scratch_dir / "summary.json").read_text()) if (scratch_dir / "summary.json").exists() else None
-        zero = _rows(run / "results.csv")[0]["success_rate"] if (run / "results.csv").exists() else None
-        cells = [
-            target.replace("_", " "),
-            f"{float(zero):.2f}" if zero is not None else "—",
-            _t_adapt(with_it) if with_it else "not run",
-            _t_adapt(scratch) if scratch else "not run",
-        ]
-        print("| " + " | ".join(cells) + " |")
+def transfer(roots: list[str]) -> None:
+    print(
+        "| novelty | seed | target | zero-shot success of the carried repair | T_adapt with it | T_adapt from scratch |"
+    )
+    print("|---|---|---|---|---|---|")
+    for root in map(Path, roots):
+        source = json.loads((root / "can_kinova3" / "summary.json").read_text())
+        print(
+            f"| {source['novelty']} | {source['seed']} | can, Kinova3 (the source) | — | — | {_t_adapt(source)} |"
+        )
+        for run in sorted(root.glob("*_transfer")):
+            target = run.name[: -len("_transfer")]
+            with_it = _summary(run)
+            scratch = _summary(root / f"{target}_scratch")
+            zero = _rows(run / "results.csv")[0]["success_rate"] if (run / "results.csv").exists() else None
+            cells = [
+                source["novelty"],
+                str(source["seed"]),
+                target.replace("_", ", ")
+                .replace("kinova3", "Kinova3")
+                .replace("panda", "Panda")
+                .replace("sawyer", "Sawyer"),
+                f"{float(zero):.2f}" if zero is not None else "—",
+                _t_adapt(with_it) if with_it else "not run",
+                _t_adapt(scratch) if scratch else "not run",
+            ]
+            print("| " + " | ".join(cells) + " |")
+
+
+def _summary(run: Path) -> dict | None:
+    return json.loads((run / "summary.json").read_text()) if (run / "summary.json").exists() else None
 
 
 if __name__ == "__main__":
@@ -121,6 +161,6 @@ if __name__ == "__main__":
     elif what == "online":
         online(args)
     elif what == "transfer":
-        transfer(args[0])
+        transfer(args)
     else:
         sys.exit(f"usage: {sys.argv[0]} sequence|online|transfer ROOT...")

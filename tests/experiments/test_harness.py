@@ -131,9 +131,10 @@ def test_outputs_of_a_run(tmp_path, monkeypatch):
     argv = ["run", "--novelty", "Door", "--executor", str(out / "executor"), "--episodes", "1"]
     assert main([*argv, "--out", str(tmp_path / "replay"), "--quiet"]) == 0
     events = [json.loads(line) for line in (tmp_path / "replay" / "events.jsonl").read_text().splitlines()]
+    # named after the run it comes from (`prior_name`): the repairs of several runs share a library
     moves = [e for e in events if e["event"] == "operator_start" and e["operator"].startswith("(move")]
-    assert moves[0]["candidates"][0] == "move/rapid/Door"
-    assert any(e["event"] == "executor" and e["executor"] == "move/rapid/Door" for e in events)
+    assert moves[0]["candidates"][0] == "move/rapid/Door@r"
+    assert any(e["event"] == "executor" and e["executor"] == "move/rapid/Door@r" for e in events)
     # another config in the same directory is refused
     with pytest.raises(ConfigError, match="different config"):
         run_adaptation(

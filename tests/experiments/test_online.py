@@ -182,3 +182,21 @@ def test_a_schedule_injects_one_novelty_after_another_unannounced(tmp_path, caps
     assert [e["novelty"] is not None for e in episodes] == [i in (2, 3, 4, 8, 9, 10) for i in range(11)]
     assert all(e["success"] for e in episodes[:2] + episodes[5:8])
     assert not any(e["success"] for e in episodes[2:5] + episodes[8:])  # no adaptation: impasses stay
+
+
+def test_an_adaptation_told_nothing_finds_the_earlier_repair_that_serves(tmp_path, capsys):
+    """``adapt --selection observed`` with a prior repair of the same novelty: the agent that
+    meets the novelty tries the prior where its I holds, without the novelty's name, and meets no
+    impasse; a run told nothing and given no prior meets one."""
+    common = ["--env", "PointRooms", "--novelty", "Pillar", "--max-steps", "3000", "--eval-every", "500"]
+    common += ["--eval-episodes", "3", "--quiet"]
+    first = tmp_path / "first"
+    assert main(["adapt", *common, "--out", str(first)]) == 0
+    assert json.loads((first / "summary.json").read_text())["converged"]
+    again = tmp_path / "again"
+    argv = ["adapt", *common, "--prior", str(first / "executor"), "--selection", "observed", "--out", str(again)]
+    assert main(argv) == 0
+    summary = json.loads((again / "summary.json").read_text())
+    assert summary["T_adapt"] == 0 and summary["success_post"] == 1.0
+    assert "selection: observed" in (again / "config.yaml").read_text()
+    capsys.readouterr()

@@ -109,6 +109,12 @@ def add_adapt_parser(sub) -> None:
         metavar="DIR",
         help="a saved executor (a run's executor/ folder) already in the library (repeatable)",
     )
+    p.add_argument(
+        "--selection",
+        default="label",
+        help="how the agent that meets the novelty, and every evaluation, picks among an operator's "
+        "executors: label (default, the paper's: told the novelty) or observed (told nothing)",
+    )
     p.add_argument("--out", default=None, help="run directory (default runs/AGENT__NOVELTY__seedS)")
     p.add_argument(
         "--extend",
@@ -140,6 +146,7 @@ def adapt(args: argparse.Namespace) -> int:
             "world": world_overrides(args, args.env),
             "prior_executors": list(args.prior),
             "transfer": args.transfer,
+            "selection": args.selection,
         },
     )
     cfg.validate()
@@ -317,6 +324,12 @@ def add_sequence_parser(sub) -> None:
         help="comma-separated rules each phase is evaluated under: label (the paper's, told the "
         "novelty), observed (told nothing); default label",
     )
+    p.add_argument(
+        "--adapt-selection",
+        default="label",
+        help="the rule of the adaptation runs, which meet each novelty with the earlier phases' "
+        "executors: label (default, told the novelty) or observed (told nothing)",
+    )
     p.add_argument("--out", required=True)
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=sequence)
@@ -339,6 +352,7 @@ def sequence(args: argparse.Namespace) -> int:
             "agent_params": set_overrides(args.set),
             "transfer": args.transfer,
             "selections": [s.strip() for s in args.selection.split(",") if s.strip()],
+            "adapt_selection": args.adapt_selection,
         },
     )
     rows = run_sequence(cfg, Path(args.out), progress=not args.quiet)

@@ -28,6 +28,7 @@ from surmount.config import from_dict
 from surmount.envs import DEFAULT_FAMILY
 from surmount.envs.family import family
 from surmount.errors import ValidationError
+from surmount.executors.selection import SELECTIONS, ExecutorRecord, record_context
 from surmount.executors.store import record_task_objects
 from surmount.experiments.checkpointer import Checkpointer
 from surmount.experiments.evaluator import (
@@ -88,9 +89,16 @@ class AdaptConfig(ProtocolConfig):
     transfer: bool = False
     """Warm start from the closest prior executor of the same operator (the paper's -T flag, §5.3):
     the one whose novelty pattern overlaps the current one most."""
+    selection: str = "label"
+    """How the agent that meets the novelty, and every evaluation, ranks an operator's executors
+    (:attr:`~surmount.agent.AgentConfig.selection`): ``label``, told the novelty (the paper's);
+    ``observed``, told nothing (a prior executor is tried where its I holds and its record here
+    does not say it failed)."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
+        if self.selection not in SELECTIONS:
+            raise ValidationError(f"selection must be one of {', '.join(SELECTIONS)}, got {self.selection!r}")
         spec = novelty_field(self.novelty, self.env)
         if not spec:
             raise ValidationError("an adaptation run needs a novelty (--novelty NAME, names joined with '+')")
@@ -98,8 +106,9 @@ class AdaptConfig(ProtocolConfig):
 
     @property
     def novelty_patterns(self) -> frozenset[str]:
-        """The novelty names the agent is told (Q7 of §12: a supplied label)."""
-        return self.novelty.patterns
+        """The novelty names the agent is told (Q7 of §12: a supplied label; none under the
+        ``observed`` selection)."""
+        return self.novelty.patterns if self.selection == "label" else frozenset()
 
     def agent_config(self) -> Any:
         """The agent's Config dataclass with ``agent_params`` applied (strictly)."""
@@ -115,6 +124,7 @@ class AdaptConfig(ProtocolConfig):
             self.novelty_patterns,
             self.prior_executors,
             self.eval_fallback,
+            self.selection,
         )
 
     def validate(self) -> None:
@@ -171,15 +181,16 @@ def meet_novelty(
     episodes are run until one ends in an impasse; episode ``k`` is seeded from the ``meet``
     training stream of run seed ``seed`` (:mod:`surmount.seeds`: never an evaluation scene).
     """
-    patterns = evaluator.spec.novelty_patterns
+    spec = evaluator.spec
     agent = PlanningAgent(
         evaluator.world,
         evaluator.library(),
         evaluator.planner,
-        AgentConfig(snapshots=True),
+        AgentConfig(snapshots=True, selection=spec.selection),
         events=events,
-        novelty_patterns=patterns,
+        novelty_patterns=spec.novelty_patterns,
         transitions=TransitionLog(transitions),
+        record=ExecutorRecord(record_context(family(spec.world.env))) if spec.selection == "observed" else None,
     )
     events.emit("meet_novelty", novelty=str(novelty))
     for attempt in range(MEET_ATTEMPTS):

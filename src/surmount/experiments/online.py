@@ -336,6 +336,7 @@ def phase_summary(phase: NoveltyPhase, episodes: Sequence[dict[str, Any]], until
         "episodes_to_first_success": None,
         "steps_to_first_success": None,
         "success_rate_after": None,
+        "success_rate_next_20": None,
     }
     met = next((i for i, e in enumerate(during) if e["impasses"] and not e["success"]), None)
     if met is not None:
@@ -343,6 +344,7 @@ def phase_summary(phase: NoveltyPhase, episodes: Sequence[dict[str, Any]], until
         out["impasse_operator"] = during[met]["impasses"][0]
         after = during[met + 1 :]
         out["success_rate_after"] = _rate(after)
+        out["success_rate_next_20"] = _rate(after[:20])
         first = next((i for i, e in enumerate(after) if e["success"]), None)
         if first is not None:
             span = during[met : met + first + 2]

@@ -64,11 +64,18 @@ class SequenceConfig(ProtocolConfig):
     """Warm start each new executor from the closest earlier one (Q3 of §12: default from scratch)."""
     selections: tuple[str, ...] = ("label",)
     """The selection rules each phase is evaluated under (``label``, ``observed``; see
-    :attr:`~surmount.agent.AgentConfig.selection`): one row per rule. The adaptation runs
-    themselves are the harness's (told the novelty they adapt to)."""
+    :attr:`~surmount.agent.AgentConfig.selection`): one row per rule."""
+    adapt_selection: str = "label"
+    """The rule of the adaptation runs (:attr:`~surmount.experiments.harness.AdaptConfig.selection`):
+    ``label``, told the novelty they adapt to (the paper's); ``observed``, told nothing, so that an
+    earlier phase's repair that serves the new novelty is found without its name."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
+        if self.adapt_selection not in SELECTIONS:
+            raise ValidationError(
+                f"adapt_selection must be one of {', '.join(SELECTIONS)}, got {self.adapt_selection!r}"
+            )
         bad = [s for s in self.selections if s not in SELECTIONS]
         if bad or not self.selections or len(set(self.selections)) < len(self.selections):
             raise ValidationError(
@@ -90,6 +97,7 @@ class SequenceConfig(ProtocolConfig):
             world=dict(self.world),
             prior_executors=prior,
             transfer=self.transfer,
+            selection=self.adapt_selection,
         )
 
 
