@@ -163,3 +163,31 @@ def test_symbolic_goals_name_the_worlds_object():
             ]
         finally:
             env.close()
+
+
+@pytest.mark.integration
+def test_the_pick_turns_the_fingers_across_a_rotated_box():
+    """Cereal at seed 11 stands with its 10 cm side 14 deg off the fingers' axis, which open less
+    than that: the pick turns the gripper until they close across its 3 cm side, then picks it."""
+    from surmount.envs.pickplace.world import PickPlaceWorld
+
+    world = PickPlaceWorld(PickPlaceConfig(object="cereal"), seed=0)
+    try:
+        world.reset(11)
+        assert sorted(world.detector.geometry["cereal"].footprint) == pytest.approx([0.030, 0.100], abs=2e-3)
+        narrow = world.object_narrow_yaw("cereal")
+        off = (narrow - world.finger_yaw() + np.pi / 2) % np.pi - np.pi / 2
+        assert abs(np.degrees(off)) > 60  # the long side along the fingers
+        lib = family("PickPlaceCan").make_library()
+        pick = world.task.ground_operator("pick", "cereal", "pick", "gripper")
+        result = lib.executors("pick")[0].execute(world, pick, world.expected_effects(pick))
+        assert result.succeeded, result
+        off = (world.object_narrow_yaw("cereal") - world.finger_yaw() + np.pi / 2) % np.pi - np.pi / 2
+        assert abs(np.degrees(off)) < 10
+    finally:
+        world.close()
+
+
+@pytest.mark.integration
+def test_a_round_object_has_no_narrow_axis(world):
+    assert world.object_narrow_yaw("can") is None

@@ -153,6 +153,8 @@ class ObjectGeometry:
     """Height of its grasp point above its position (0.0 for the can; :func:`grasp_offset`)."""
     picked_above: float
     rest_above: float
+    footprint: tuple[float, float] = (0.0, 0.0)
+    """Its lengths along its own x and y axes (the can: 0.064, 0.064; cereal: 0.100, 0.030)."""
 
 
 class PickPlaceDetector(TableDetector):
@@ -207,6 +209,7 @@ class PickPlaceDetector(TableDetector):
             grasp_dz=grasp_offset(top, palm_m),
             picked_above=rest_limit(bottom, PICKED_UP_ABOVE_BIN1),
             rest_above=rest_limit(bottom, DROPPED_BELOW),
+            footprint=env.target_footprint(name),
         )
 
     # ----------------------------------------------------------------------------- public

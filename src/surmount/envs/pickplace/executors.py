@@ -26,6 +26,11 @@ STALL_M = 0.005
 """A move that gives up on a stall (the searched one) does so when its end effector moved less than
 this over its ``stall_steps``: blocked (a plate, a wall), it would only run out its phase limit."""
 STALL_STEPS = 15
+YAW_TOLERANCE = np.radians(5.0)
+"""The pick descends onto an elongated object once its fingers close within this of the object's
+narrow axis (``world.object_narrow_yaw``); a round one (the can) has none and is not turned."""
+MAX_TURN = 0.15
+"""Largest turn of the gripper's goal orientation per step (rad) while the pick aligns it."""
 DESCEND_Z = {"drop": 0.12, "pick": 0.15}
 """Approach height above a bin's base for a move that ends at a bin (or a cell of bin 2: the
 drop's); other areas: their centre."""
@@ -76,21 +81,42 @@ class PickPolicy:
         self.phase, self.t = "approach", 0
         self._obj = operator.objects[0].name
         self._grasp_dz = float(world.object_grasp_dz(self._obj))
+        self._turns = bool(getattr(world, "can_turn_gripper", False))
 
     def _next(self, phase: str) -> None:
         self.phase, self.t = phase, 0
+
+    def _yaw_error(self, world) -> float:
+        """How far (rad, in (-pi/2, pi/2]) the fingers' closing axis is from the object's narrow
+        horizontal axis; 0.0 for a round object or a world that cannot turn the gripper."""
+        if not self._turns:
+            return 0.0
+        narrow = world.object_narrow_yaw(self._obj)
+        if narrow is None:
+            return 0.0
+        return float((narrow - world.finger_yaw() + np.pi / 2) % np.pi - np.pi / 2)
+
+    def _align(self, world) -> bool:
+        """Turn the gripper toward the object's narrow axis (this step); whether it is there."""
+        error = self._yaw_error(world)
+        if error:
+            world.turn_gripper(float(np.clip(error, -MAX_TURN, MAX_TURN)))
+        return abs(error) < YAW_TOLERANCE
 
     def act(self, world):
         s = world.sensors(self._obj)
         self.t += 1
         if self.t > self.PHASE_LIMIT:
             return None
+        if self.phase in ("approach", "descend"):
+            aligned = self._align(world)
         if self.phase == "approach":
             target = s.obj + np.array([0.0, 0.0, self._grasp_dz + self.hover_dz])
             if (
                 np.linalg.norm(s.eef[:2] - s.obj[:2]) < self.align_xy
                 and abs(s.eef[2] - target[2]) < self.align_z
                 and s.finger_gap > world.detector.open_gap_m
+                and aligned
             ):
                 self._next("descend")
             return goto(s.eef, target, OPEN, max_speed=self.approach_speed)

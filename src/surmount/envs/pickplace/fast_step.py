@@ -74,6 +74,10 @@ class FastOSCStep:
             raise ValidationError("the fast step reproduces lite_physics=True (robosuite's default)")
         self.env = env
         self.kernel = kernel
+        self.turn_rad = 0.0
+        """A turn of the goal orientation about the world's z axis (rad) at each policy step, on
+        top of what the action asks: the scripted pick's yaw under ``OSC_POSITION``, which holds
+        no orientation of its own (0: robosuite's law, bit for bit)."""
         self._torques = self._torques_robosuite if kernel == "robosuite" else self._torques_cholesky
         self._data: Any = None
         self._stale: Any = None
@@ -259,6 +263,8 @@ class FastOSCStep:
         rotation = T.quat2mat(T.axisangle2quat(scaled[3:6] if osc.use_ori else np.zeros(3)))
         self._goal_pos = origin_pos + np.dot(origin_ori, goal_pos)
         self._goal_ori = np.dot(origin_ori, np.dot(rotation, current_ori))
+        if self.turn_rad:
+            self._goal_ori = _z_rotation(self.turn_rad) @ self._goal_ori
         self._kp_goal = self._kp[:3] * self._goal_pos
         self._kp_ori_err = self._kp[3:, None] * _orientation_error_matrix(self._goal_ori)
         if self._gripper_part:
@@ -384,3 +390,8 @@ def _orientation_error_matrix(desired: np.ndarray) -> np.ndarray:
         g[i, j] = 0.5 * desired[n]
         g[i, n] = -0.5 * desired[j]
     return g.reshape(3, 9)
+
+
+def _z_rotation(angle: float) -> np.ndarray:
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])

@@ -269,18 +269,30 @@ class SurmountPickPlace(PickPlace):
         axis, relative to the position the detector reads (its root body), in metres: from
         MuJoCo's bounding boxes of the compiled geoms (the can: -0.040, +0.040; milk: -0.061,
         +0.083), whatever the pose."""
+        corners = self._target_corners(name)[:, 2]
+        return float(corners.min()), float(corners.max())
+
+    def target_footprint(self, name: str | None = None) -> tuple[float, float]:
+        """Lengths (m) of object ``name``'s contact geoms along its own x and y axes (the can:
+        0.064, 0.064; cereal: 0.100, 0.030), whatever the pose."""
+        corners = self._target_corners(name)
+        x, y = corners[:, 0], corners[:, 1]
+        return float(x.max() - x.min()), float(y.max() - y.min())
+
+    def _target_corners(self, name: str | None) -> np.ndarray:
+        """The corners of object ``name``'s contact geoms' bounding boxes in its root body's frame."""
         m, d = self.sim.model, self.sim.data
         name = name or self.object_types[0]
         body = self.target_body_ids[name]
         rot = d.body_xmat[body].reshape(3, 3)
         corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
-        zs = []
+        out = []
         for g in self.target_geom_id_sets[name]:
             centre, half = m._model.geom_aabb[g][:3], m._model.geom_aabb[g][3:]
             local = centre + corners * half  # the geom's frame
             world = d.geom_xpos[g] + local @ d.geom_xmat[g].reshape(3, 3).T
-            zs.extend(((world - d.body_xpos[body]) @ rot)[:, 2])
-        return float(min(zs)), float(max(zs))
+            out.append((world - d.body_xpos[body]) @ rot)
+        return np.concatenate(out)
 
     def door_aperture(self) -> float:
         """Relative hinge opening in [0, 1] (1 when the door has been removed)."""

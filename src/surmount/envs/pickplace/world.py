@@ -15,7 +15,7 @@ import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -25,6 +25,9 @@ from surmount.errors import UnknownNameError, ValidationError
 from surmount.symbolic.pddl_io import parse_problem, read_task
 from surmount.symbolic.structs import Atom, Conjunction, GroundOperator, State, Task
 from surmount.symbolic.transforms import rename_object
+
+if TYPE_CHECKING:
+    from surmount.envs.pickplace.fast_step import FastOSCStep
 
 PACKAGE_DIR = Path(__file__).parent
 DOMAIN_FILE = PACKAGE_DIR / "domain.pddl"
@@ -214,6 +217,8 @@ class Sensors:
 ActionTransform = Callable[["PickPlaceWorld", np.ndarray], np.ndarray]
 """``transform(world, action) -> action``: read before the step, so it may read the world's state."""
 
+ELONGATED = 1.15
+"""Length over width of an object's footprint from which it has a narrow axis to grasp across."""
 CONSTRUCTION_DRAWS = 5
 """Seeds drawn for an unseeded world's construction before robosuite's placement error stands."""
 
@@ -283,8 +288,8 @@ class PickPlaceWorld:
         (novelties of the action path: :class:`~surmount.envs.pickplace.novelties.ActionNovelty`)."""
         self._steps = 0
         self._obs: dict[str, np.ndarray] = {}
+        self._fast_step: FastOSCStep | None = None
         self.reset(seed)
-        self._fast_step = None
         if self.config.step == "fast":
             self._fast_step = _fast_step_or_none(self.env, self.config.robot)
 
@@ -331,12 +336,46 @@ class PickPlaceWorld:
             action = transform(self, action)
         if self._fast_step is not None:
             self._obs = self._fast_step.step(action)
+            self._fast_step.turn_rad = 0.0
         else:
             self._obs, _, _, _ = self.env.step(action)
         self._steps += 1
 
     def detect(self) -> State:
         return self.detector.detect()
+
+    @property
+    def can_turn_gripper(self) -> bool:
+        """Whether :meth:`turn_gripper` turns it: on the fast step only (robosuite's own step
+        sets its controller's goal inside ``env.step``)."""
+        return self._fast_step is not None
+
+    def turn_gripper(self, rad: float) -> None:
+        """Turn the gripper's goal orientation by ``rad`` about the vertical at the next step only,
+        on top of the action's motion. A scripted controller's channel: the 4-D action of
+        ``OSC_POSITION`` holds no orientation (§2.1), and a box whose long side lies along the
+        fingers cannot be grasped. No-op where :attr:`can_turn_gripper` is False."""
+        if self._fast_step is not None:
+            self._fast_step.turn_rad = float(rad)
+
+    def finger_yaw(self) -> float:
+        """Direction (rad, world frame, about the vertical) of the line from the right finger to
+        the left one: the axis along which the gripper closes."""
+        x = self.env.sim.data.body_xpos
+        d = x[self.detector.left_finger] - x[self.detector.right_finger]
+        return float(np.arctan2(d[1], d[0]))
+
+    def object_narrow_yaw(self, obj: str) -> float | None:
+        """Direction (rad, world frame, about the vertical) of object ``obj``'s shorter horizontal
+        axis, from its pose and footprint; None for an object whose footprint is round or nearly
+        square (:data:`ELONGATED`)."""
+        geo = self.detector.geometry[obj]
+        long, short = sorted(geo.footprint, reverse=True)
+        if short <= 0.0 or long / short < ELONGATED:
+            return None
+        rot = self.env.sim.data.body_xmat[geo.body].reshape(3, 3)
+        axis = rot[:, 1] if geo.footprint[0] >= geo.footprint[1] else rot[:, 0]
+        return float(np.arctan2(axis[1], axis[0]))
 
     def rebuild(self) -> None:
         """Recompile the simulator model (MJCF-level novelties) and start a new episode."""
