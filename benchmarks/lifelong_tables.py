@@ -35,8 +35,17 @@ def _t_adapt(d: dict) -> str:
     return _n(d["T_adapt"]) if d["converged"] else f"> {_n(d['T_adapt'])}"
 
 
-def sequence(roots: list[str]) -> None:
+def _expand(roots: list[str], marker: str) -> list[Path]:
+    """Each root that holds ``marker``, or else its sub-directories that do (in name order)."""
+    out: list[Path] = []
     for root in map(Path, roots):
+        depth = len(Path(marker).parts)
+        out += [root] if (root / marker).exists() else sorted(p.parents[depth - 1] for p in root.glob(f"*/{marker}"))
+    return out
+
+
+def sequence(roots: list[str]) -> None:
+    for root in _expand(roots, "sequence.csv"):
         rows = _rows(root / "sequence.csv")
         cfg = (root / "sequence.yaml").read_text()
         seed = next((ln.split(":", 1)[1].strip() for ln in cfg.splitlines() if ln.startswith("seed:")), "?")
@@ -126,7 +135,7 @@ def transfer(roots: list[str]) -> None:
         "| novelty | seed | target | zero-shot success of the carried repair | T_adapt with it | T_adapt from scratch |"
     )
     print("|---|---|---|---|---|---|")
-    for root in map(Path, roots):
+    for root in _expand(roots, "can_kinova3/summary.json"):
         source = json.loads((root / "can_kinova3" / "summary.json").read_text())
         print(
             f"| {source['novelty']} | {source['seed']} | can, Kinova3 (the source) | — | — | {_t_adapt(source)} |"

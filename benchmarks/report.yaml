@@ -80,6 +80,50 @@ sections:
       surmount sweep sweeps/stage3_new_novelties.yaml --out results/stage3_new_novelties/sparse
       git checkout 6be2f57 && surmount sweep sweeps/stage3_new_novelties_fitness.yaml --out results/stage3_new_novelties/fitness
     script: benchmarks/new_novelties_table.py results/new_novelties results/stage3_new_novelties/sparse=sparse results/stage3_new_novelties/fitness=fitness "results/stage3_new_novelties/sparse30k=sparse, --extend to 30 000" "results/stage3_new_novelties/fitness30k=fitness, --extend to 30 000"
+  - title: Objects and arms before any novelty
+    text: |
+      Issue 36: the planning agent with the scripted executors, 20 episodes (seed 0) per object
+      and arm, on robosuite's PickPlace objects (`--object`), and the task with two objects, can
+      and milk, each into its own half of bin 2 (`--objects can,milk`, a 7-step plan).
+    command: |
+      for r in Kinova3 Panda Sawyer UR5e IIWA; do for o in can milk bread cereal; do
+        surmount run --object $o --robot $r --episodes 20 --seed 0 --out results/objects/run__${o}__$r; done
+        surmount run --objects can,milk --robot $r --episodes 20 --seed 0 --out results/objects/run__can-milk__$r; done
+    script: benchmarks/objects_table.py results/objects
+  - title: Repairs carried to other objects and arms
+    text: |
+      Issue 36: the unified agent's repair learned for the can on Kinova3 (`can_kinova3`, from
+      scratch) is put in the library of a run on another object or arm under the same novelty
+      (`adapt --prior`; its I is bound to the new object, `executors/store.py`). Zero-shot: the
+      first evaluation (step 0, 20 episodes) with the carried repair; T_adapt 0 when the agent
+      meets no impasse with it. Beside it the same run from scratch. Cap 30 000, 20 evaluation
+      episodes every 1 000 steps, threshold 0.9, the learned executor alone.
+    command: |
+      surmount adapt --agent unified --novelty Door --seed 0 --max-steps 30000 --eval-every 1000 --eval-episodes 20 --threshold 0.9 --out results/transfer/Door_seed0/can_kinova3
+      surmount adapt ... --object milk --prior results/transfer/Door_seed0/can_kinova3/executor --out results/transfer/Door_seed0/milk_kinova3_transfer   # and without --prior: _scratch
+    script: benchmarks/lifelong_tables.py transfer results/transfer
+  - title: The novelty sequence, with and without the label
+    text: |
+      Issue 35: `surmount sequence` with the unified agent over the paper's order, cap 30 000 per
+      phase, 20 evaluation episodes every 1 000 steps, threshold 0.9. Every evaluation runs twice:
+      under the paper's label rule (told the novelty evaluated on) and under the observed rule
+      (told nothing: I and the record of the evaluation's earlier episodes). `unified_seed0`'s
+      adaptation runs are told their novelty (the harness's label rule); the `unified_observed_*`
+      sequences are told nothing anywhere (`--adapt-selection observed`), so an earlier repair that
+      serves a new novelty is found without its name. Beside each, T_adapt per phase.
+    command: |
+      surmount sequence --agent unified --seed 0 --max-steps 30000 --eval-every 1000 --eval-episodes 20 --threshold 0.9 --selection label,observed --out results/sequence/unified_seed0
+      surmount sequence ... --selection label,observed --adapt-selection observed --out results/sequence/unified_observed_seed0
+    script: benchmarks/lifelong_tables.py sequence results/sequence
+  - title: Adapting while deployed
+    text: |
+      Issue 35: `surmount run --adapt` (the unified agent, 10 000 steps per impasse, the observed
+      rule), 200 episodes; Hole from episode 20 to 60, nothing until 80, Elevated from 80, Door from
+      140 (it replaces Elevated), none announced. Per novelty: the episode of the impasse, each
+      adaptation's steps, the episodes and robot steps (episodes, training and checks) to the
+      first success after it, the success of the next 20 episodes and of all its episodes.
+    command: surmount run --adapt --schedule Hole@20-60,Elevated@80,Door@140 --episodes 200 --seed 0 --adapt-steps 10000 --out results/online/unified_seed0
+    script: benchmarks/lifelong_tables.py online results/online/unified_seed0
   - title: The nested hierarchy on Driving (code before issue 32)
     text: |
       Run after the wheel fix but before issue 32: evaluated with the scripted fallback, at a cap

@@ -52,7 +52,7 @@ def scripted_then_random(world, rng, n_random: int):
     from surmount.envs.pickplace.executors import PickPolicy
 
     policy = PickPolicy()
-    policy.reset(world, None)
+    policy.reset(world, world.task.ground_operator("pick", "can", "pick", "gripper"))
     while (action := policy.act(world)) is not None and policy.phase != "lift":
         yield action
     for _ in range(10):  # lift a little
