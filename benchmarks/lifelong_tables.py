@@ -21,6 +21,8 @@ import json
 import sys
 from pathlib import Path
 
+import yaml
+
 
 def _n(x: float | int) -> str:
     return f"{int(x):,}".replace(",", " ")
@@ -49,7 +51,10 @@ def sequence(roots: list[str]) -> None:
         rows = _rows(root / "sequence.csv")
         cfg = (root / "sequence.yaml").read_text()
         seed = next((ln.split(":", 1)[1].strip() for ln in cfg.splitlines() if ln.startswith("seed:")), "?")
-        print(f"**{root.name}** (seed {seed}):")
+        order = yaml.safe_load(cfg).get("novelties") or []
+        done = len(list(root.glob("*/summary.json")))
+        partial = f"; {done} of {len(order)} phases finished when committed" if done < len(order) else ""
+        print(f"**{root.name}** (seed {seed}{partial}):")
         print()
         print(
             "| sequence step | phase | evaluated on | label rule | observed rule | learned executors | learned executors that ran (observed) |"
@@ -153,8 +158,8 @@ def transfer(roots: list[str]) -> None:
                 .replace("panda", "Panda")
                 .replace("sawyer", "Sawyer"),
                 f"{float(zero):.2f}" if zero is not None else "—",
-                _t_adapt(with_it) if with_it else "not run",
-                _t_adapt(scratch) if scratch else "not run",
+                _t_adapt(with_it) if with_it else "not finished",
+                _t_adapt(scratch) if scratch else "not finished",
             ]
             print("| " + " | ".join(cells) + " |")
 

@@ -84,7 +84,11 @@ sections:
     text: |
       Issue 36: the planning agent with the scripted executors, 20 episodes (seed 0) per object
       and arm, on robosuite's PickPlace objects (`--object`), and the task with two objects, can
-      and milk, each into its own half of bin 2 (`--objects can,milk`, a 7-step plan).
+      and milk, each into its own half of bin 2 (`--objects can,milk`, a 7-step plan). Bread and
+      cereal ran on the pick that turns its fingers across an elongated object (0688fc0), the
+      others at 787e16e (identical for a round or square object). IIWA runs on robosuite's own
+      step, which cannot turn the gripper: its cereal misses are boxes caught along their long
+      side. Milk on Panda and the two objects on Sawyer were not examined further.
     command: |
       for r in Kinova3 Panda Sawyer UR5e IIWA; do for o in can milk bread cereal; do
         surmount run --object $o --robot $r --episodes 20 --seed 0 --out results/objects/run__${o}__$r; done
@@ -97,7 +101,8 @@ sections:
       (`adapt --prior`; its I is bound to the new object, `executors/store.py`). Zero-shot: the
       first evaluation (step 0, 20 episodes) with the carried repair; T_adapt 0 when the agent
       meets no impasse with it. Beside it the same run from scratch. Cap 30 000, 20 evaluation
-      episodes every 1 000 steps, threshold 0.9, the learned executor alone.
+      episodes every 1 000 steps, threshold 0.9, the learned executor alone. One seed; the cereal
+      row ran before the pick turned across an elongated object (its pre-novelty success was 0.75).
     command: |
       surmount adapt --agent unified --novelty Door --seed 0 --max-steps 30000 --eval-every 1000 --eval-episodes 20 --threshold 0.9 --out results/transfer/Door_seed0/can_kinova3
       surmount adapt ... --object milk --prior results/transfer/Door_seed0/can_kinova3/executor --out results/transfer/Door_seed0/milk_kinova3_transfer   # and without --prior: _scratch
