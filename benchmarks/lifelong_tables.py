@@ -34,6 +34,8 @@ def _rows(path: Path) -> list[dict[str, str]]:
 
 
 def _t_adapt(d: dict) -> str:
+    if d["steps"] == 0 and not d["converged"]:  # the agent met no impasse, and scored below the threshold
+        return f"no impasse met, nothing learned ({d['success_post']:.2f})"
     return _n(d["T_adapt"]) if d["converged"] else f"> {_n(d['T_adapt'])}"
 
 
