@@ -171,12 +171,8 @@ def _summary(run: Path) -> dict | None:
 
 
 if __name__ == "__main__":
-    what, args = sys.argv[1], sys.argv[2:]
-    if what == "sequence":
-        sequence(args)
-    elif what == "online":
-        online(args)
-    elif what == "transfer":
-        transfer(args)
-    else:
-        sys.exit(f"usage: {sys.argv[0]} sequence|online|transfer ROOT...")
+    commands = {"sequence": sequence, "online": online, "transfer": transfer}
+    if len(sys.argv) < 3 or sys.argv[1] not in commands:
+        print(f"usage: {sys.argv[0]} sequence|online|transfer ROOT...", file=sys.stderr)
+        sys.exit(2)
+    commands[sys.argv[1]](sys.argv[2:])

@@ -33,7 +33,7 @@ from surmount.agent.outcomes import EpisodeResult, Impasse
 from surmount.agent.transitions import Transition, TransitionLog
 from surmount.errors import ValidationError
 from surmount.executors.base import Executor, ExecutorLibrary, ExecutorResult, ExecutorStatus
-from surmount.executors.selection import SELECTIONS, ExecutorRecord, ObservedSelection
+from surmount.executors.selection import ExecutorRecord, ObservedSelection, check_selection
 from surmount.executors.watch import StallWatch
 from surmount.planning.base import Planner, PlanResult
 from surmount.symbolic.atoms import Atom, State
@@ -80,8 +80,7 @@ class AgentConfig:
     tried from where the agent is; 0 (default): off, an executor runs to β, its give-up or its cap."""
 
     def __post_init__(self) -> None:
-        if self.selection not in SELECTIONS:
-            raise ValidationError(f"selection must be one of {', '.join(SELECTIONS)}, got {self.selection!r}")
+        check_selection(self.selection)
         if self.stall_steps < 0:
             raise ValidationError(f"stall_steps must be >= 0 (0: off), got {self.stall_steps}")
         if self.restriction not in ("first_argument", "ground"):

@@ -34,6 +34,14 @@ SELECTIONS = ("label", "observed")
 """``label``: the paper's rule, by the novelty the agent is told (§5.2); ``observed``:
 :class:`ObservedSelection`."""
 
+
+
+def check_selection(value: str, field: str = "selection") -> None:
+    """Refuse a selection rule that is not one of :data:`SELECTIONS`, in one line."""
+    if value not in SELECTIONS:
+        raise ValidationError(f"{field} must be one of {', '.join(SELECTIONS)}, got {value!r}")
+
+
 Context = frozenset[str]
 ContextFn = Callable[[State], Iterable[str]]
 

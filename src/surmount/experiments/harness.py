@@ -28,7 +28,7 @@ from surmount.config import from_dict
 from surmount.envs import DEFAULT_FAMILY
 from surmount.envs.family import family
 from surmount.errors import ValidationError
-from surmount.executors.selection import SELECTIONS, ExecutorRecord, record_context
+from surmount.executors.selection import ExecutorRecord, check_selection, record_context
 from surmount.executors.store import record_task_objects
 from surmount.experiments.checkpointer import Checkpointer
 from surmount.experiments.evaluator import (
@@ -97,8 +97,7 @@ class AdaptConfig(ProtocolConfig):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        if self.selection not in SELECTIONS:
-            raise ValidationError(f"selection must be one of {', '.join(SELECTIONS)}, got {self.selection!r}")
+        check_selection(self.selection)
         spec = novelty_field(self.novelty, self.env)
         if not spec:
             raise ValidationError("an adaptation run needs a novelty (--novelty NAME, names joined with '+')")

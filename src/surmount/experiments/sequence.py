@@ -22,7 +22,7 @@ from surmount.config import dump_yaml
 from surmount.envs import DEFAULT_FAMILY
 from surmount.envs.family import family
 from surmount.errors import ValidationError
-from surmount.executors.selection import SELECTIONS
+from surmount.executors.selection import SELECTIONS, check_selection
 from surmount.experiments.evaluator import EvaluationSpec, Evaluator, WorldSpec, novelty_field
 from surmount.experiments.harness import AdaptConfig, run_adaptation
 from surmount.experiments.protocol import ProtocolConfig
@@ -72,10 +72,7 @@ class SequenceConfig(ProtocolConfig):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        if self.adapt_selection not in SELECTIONS:
-            raise ValidationError(
-                f"adapt_selection must be one of {', '.join(SELECTIONS)}, got {self.adapt_selection!r}"
-            )
+        check_selection(self.adapt_selection, "adapt_selection")
         bad = [s for s in self.selections if s not in SELECTIONS]
         if bad or not self.selections or len(set(self.selections)) < len(self.selections):
             raise ValidationError(
