@@ -472,6 +472,34 @@ def test_a_run_with_no_impasse_reports_its_wall_time(tmp_path, monkeypatch):
     assert summary["operator"] is None and summary["wall_s"] >= 0.3
 
 
+def test_a_library_below_the_threshold_without_an_impasse_meets_the_novelty_on_more_tasks(
+    tmp_path, monkeypatch
+):
+    """A carried repair that passed the first meeting episodes but fails on some evaluation tasks
+    is not reported as "nothing to learn": the run meets the novelty on more tasks first (issue 36)."""
+    from surmount.experiments import harness
+    from tests.families.pointrooms import register
+
+    register()
+    calls: list[range] = []
+
+    def meet_nothing(
+        evaluator, events, novelty, seed, transitions=None, attempts=range(harness.MEET_ATTEMPTS)
+    ):
+        calls.append(attempts)
+        return None
+
+    monkeypatch.setattr(harness, "meet_novelty", meet_nothing)
+    cfg = AdaptConfig(env="PointRooms", novelty="Gate", agent="sac", eval_episodes=2, agent_params=TINY)
+    summary = run_adaptation(cfg, tmp_path / "run", progress=False)
+    assert summary["success_post"] < cfg.threshold  # the pre-novelty library under the gate
+    assert calls == [range(harness.MEET_ATTEMPTS), range(harness.MEET_ATTEMPTS, harness.MEET_MORE)]
+    events = [
+        json.loads(line)["event"] for line in (tmp_path / "run" / "events.jsonl").read_text().splitlines()
+    ]
+    assert "below_threshold_without_impasse" in events and events[-1] == "no_impasse"
+
+
 def test_a_restart_before_the_first_checkpoint_marks_where_its_events_start(tmp_path, monkeypatch):
     """A killed run that goes on meets the novelty again: a ``restart`` event says that the events
     after it (the meeting, the step-0 evaluation) come again, and whether a checkpoint was kept."""

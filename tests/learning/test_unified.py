@@ -277,3 +277,87 @@ def test_a_stage_added_to_the_order_runs_in_its_place(tmp_path):
     assert agent.shared.story[1] == {"stage": "nothing", "steps": 0, "outcome": "nothing to try"}
     assert agent.shared.resolved_by == "discovery" and agent.shared.stage_steps["nothing"] == 0
     agent.close()
+
+
+def _out_of_reach(path) -> str:
+    """The saved repair at ``path`` with an I that never holds: as a prior in the library it does
+    not serve the meeting (the run meets its impasse), as in a task where its I, learned for
+    another object or arm, does not carry over; its path."""
+    meta = json.loads((path / "executor.json").read_text())
+    meta["initiation"] = [*meta["initiation"], "(not (holding t))"]
+    (path / "executor.json").write_text(json.dumps(meta))
+    return str(path)
+
+
+def _transfer_config(novelty: str, prior: str) -> AdaptConfig:
+    return AdaptConfig(
+        env="PointRooms",
+        novelty=novelty,
+        agent="unified",
+        seed=1,
+        max_steps=3000,
+        eval_every=200,
+        eval_episodes=5,
+        prior_executors=(prior,),
+        transfer=True,
+    )
+
+
+@pytest.mark.parametrize(
+    ("novelty", "kind", "novelty_class"), [("Gate", "skill", "local"), ("Pillar", "parameters", "global")]
+)
+def test_a_carried_repair_is_verified_and_offered_before_anything_is_learned(
+    tmp_path, novelty, kind, novelty_class
+):
+    """Transfer (issue 36): the repair of another run, given as ``--prior`` with ``--transfer``,
+    is tried first in a stage of its own; verified, it resolves the run in its verification's
+    steps (the run from scratch explores and searches first)."""
+    scratch = _run(tmp_path, novelty, seed=1)
+    _run(tmp_path, novelty, seed=0)
+    prior = _out_of_reach(tmp_path / f"unified__{novelty}__seed0" / "executor")
+    cfg = _transfer_config(novelty, prior)
+    s = run_adaptation(cfg, tmp_path / "transfer", progress=False)
+    assert s["converged"] and s["stage_resolved"] == "carried" and s["repair"]["type"] == kind
+    assert s["novelty_class"] == novelty_class and s["plan_changed"] == (kind == "skill")
+    assert [e["stage"] for e in s["story"]] == ["replan", "carried"]
+    assert 0 < s["T_adapt"] == s["steps_per_stage"]["carried"] < scratch["T_adapt"]
+
+
+def test_a_carried_repair_that_fails_hands_over_and_anchors_the_search(tmp_path):
+    """A carried parameter point that fails its verification hands over to stage 1, and the
+    search's start-up is drawn around it (its anchor)."""
+    from surmount.learning.agents.unified.carried import CarriedStage
+    from surmount.learning.agents.unified.search import search_anchor
+
+    _run(tmp_path, "Pillar", seed=0)
+    prior = _out_of_reach(tmp_path / "unified__Pillar__seed0" / "executor")
+    params = json.loads((tmp_path / "unified__Pillar__seed0" / "executor" / "executor.json").read_text())[
+        "params"
+    ]
+    cfg = _transfer_config("Pillar", prior)
+    anchors = []
+    real = search_anchor
+
+    def watched(spec, ctx):
+        anchors.append(real(spec, ctx))
+        return anchors[-1]
+
+    def refuted(self, budget, ctx):
+        ctx.charge(self.name)
+        from surmount.learning.agents.unified.stage import hand_over
+
+        return hand_over("refuted for the test")
+
+    import surmount.learning.agents.unified.search as search
+
+    mp = pytest.MonkeyPatch()
+    mp.setattr(search, "search_anchor", watched)
+    mp.setattr(CarriedStage, "run", refuted)
+    try:
+        s = run_adaptation(cfg, tmp_path / "transfer", progress=False)
+    finally:
+        mp.undo()
+    assert [e["stage"] for e in s["story"]][:3] == ["replan", "carried", "discovery"]
+    assert s["stage_resolved"] != "carried"
+    assert anchors and all(anchors[0][k] == v for k, v in params.items() if k in anchors[0])
+    assert set(params) <= set(anchors[0])

@@ -65,6 +65,10 @@ __all__ = [
 PROGRESS_EVERY_STEPS = 500
 MEET_ATTEMPTS = 10
 """Episodes of the pre-novelty agent that :func:`meet_novelty` runs, at most, to meet an impasse."""
+MEET_MORE = 50
+"""Meeting episodes, in all, where the first ``MEET_ATTEMPTS`` met no impasse but the agent's library
+scores below the threshold (a carried repair that fails on some tasks): the run meets the novelty
+on more tasks before it says that nothing needed learning."""
 STALL_SLICES = 3
 """Learning slices in a row without an environment step after which a run stops (an agent that
 cannot start its episodes would otherwise be evaluated forever)."""
@@ -170,15 +174,16 @@ def meet_novelty(
     novelty: NoveltySpec | str,
     seed: int,
     transitions: Path | None = None,
+    attempts: range = range(MEET_ATTEMPTS),
 ) -> Impasse | None:
     """One episode (seed ``seed``) of the pre-novelty agent in the evaluator's world, which holds
     the novelty: the impasse it hits, if any, with a snapshot of where its operator started (where
     the world can save one). Its executed transitions go to ``transitions`` (JSON lines).
 
     An impasse that the restricted re-plan got around needs no new executor (§5.3). Where a
-    novelty breaks only some tasks (a short drive on ice may pass), up to ``MEET_ATTEMPTS``
-    episodes are run until one ends in an impasse; episode ``k`` is seeded from the ``meet``
-    training stream of run seed ``seed`` (:mod:`surmount.seeds`: never an evaluation scene).
+    novelty breaks only some tasks (a short drive on ice may pass), the episodes ``attempts`` are run
+    until one ends in an impasse; episode ``k`` is seeded from the ``meet`` training stream of run
+    seed ``seed`` (:mod:`surmount.seeds`: never an evaluation scene).
     """
     spec = evaluator.spec
     agent = PlanningAgent(
@@ -192,7 +197,7 @@ def meet_novelty(
         record=ExecutorRecord(record_context(family(spec.world.env))) if spec.selection == "observed" else None,
     )
     events.emit("meet_novelty", novelty=str(novelty))
-    for attempt in range(MEET_ATTEMPTS):
+    for attempt in attempts:
         result = agent.run_episode(-1, seed=training_seed(seed, "meet", attempt))
         if result.impasses and not result.success:
             return result.impasses[0]
@@ -225,7 +230,15 @@ class _Adaptation:
         transitions.unlink(missing_ok=True)  # a resumed run meets the novelty again
         impasse = meet_novelty(self.evaluator, self.events, cfg.novelty, cfg.seed, transitions)
         if impasse is None:
-            return self._no_impasse()
+            first = Evaluation.at(0, self.evaluator.evaluate(None), self._wall_s())
+            if first.success_rate >= cfg.threshold:
+                return self._no_impasse(first)
+            # the library (a carried repair) fails on some tasks: meet the novelty on more of them
+            self.events.emit("below_threshold_without_impasse", success_rate=first.success_rate)
+            more = range(MEET_ATTEMPTS, MEET_MORE)
+            impasse = meet_novelty(self.evaluator, self.events, cfg.novelty, cfg.seed, transitions, more)
+            if impasse is None:
+                return self._no_impasse(first)
         agent = self._make_agent(impasse)
         self._resume(agent)
         self.start = time.perf_counter()
@@ -351,8 +364,9 @@ class _Adaptation:
         self.run.write_results(self.evaluations)  # drop evaluations newer than the checkpoint
         self.events.emit("resumed", steps=agent.steps)
 
-    def _no_impasse(self) -> dict[str, Any]:
-        ev = Evaluation.at(0, self.evaluator.evaluate(None), self._wall_s())
+    def _no_impasse(self, ev: Evaluation) -> dict[str, Any]:
+        """The run's end where no meeting episode ended in an impasse: ``ev``, the library's
+        evaluation, is its only one."""
         self.evaluations.append(ev)
         self.run.write_results(self.evaluations)
         self.events.emit("no_impasse", success_rate=ev.success_rate)
