@@ -8,7 +8,13 @@ import pytest
 
 from surmount.agent import PlanningAgent
 from surmount.envs import environment_ids, family
-from surmount.envs.pickplace.detector import GRASP_TOP_REACH, grasp_offset, predicate_table, rest_limit
+from surmount.envs.pickplace.detector import (
+    GRASP_TOP_REACH,
+    grasp_offset,
+    grip_axis,
+    predicate_table,
+    rest_limit,
+)
 from surmount.envs.pickplace.geometry import OBJECTS
 from surmount.envs.pickplace.world import PickPlaceConfig, base_task
 from surmount.errors import UnknownNameError
@@ -175,19 +181,53 @@ def test_the_pick_turns_the_fingers_across_a_rotated_box():
     try:
         world.reset(11)
         assert sorted(world.detector.geometry["cereal"].footprint) == pytest.approx([0.030, 0.100], abs=2e-3)
-        narrow = world.object_narrow_yaw("cereal")
+        narrow = world.object_grip_yaw("cereal")
         off = (narrow - world.finger_yaw() + np.pi / 2) % np.pi - np.pi / 2
         assert abs(np.degrees(off)) > 60  # the long side along the fingers
         lib = family("PickPlaceCan").make_library()
         pick = world.task.ground_operator("pick", "cereal", "pick", "gripper")
         result = lib.executors("pick")[0].execute(world, pick, world.expected_effects(pick))
         assert result.succeeded, result
-        off = (world.object_narrow_yaw("cereal") - world.finger_yaw() + np.pi / 2) % np.pi - np.pi / 2
+        off = (world.object_grip_yaw("cereal") - world.finger_yaw() + np.pi / 2) % np.pi - np.pi / 2
         assert abs(np.degrees(off)) < 10
     finally:
         world.close()
 
 
 @pytest.mark.integration
-def test_a_round_object_has_no_narrow_axis(world):
-    assert world.object_narrow_yaw("can") is None
+def test_a_round_object_has_no_grip_axis(world):
+    assert world.object_grip_yaw("can") is None
+
+
+def test_the_grip_axis_is_the_narrow_one_or_the_upright_one():
+    """An elongated footprint is gripped across its narrow axis; a square one along the axis whose
+    faces stay upright where the fingers hold it (a gable top slopes across its ridge); a round
+    one, or one upright on both axes, along any."""
+    upright = np.array([[0.04, 0.04], [0.04, 0.04]])
+    gable = np.array([[0.024, 0.04], [0.009, 0.04], [0.001, 0.04]])
+    assert grip_axis((0.10, 0.03), upright) == 1 and grip_axis((0.03, 0.10), upright) == 0
+    assert grip_axis((0.04, 0.04), gable) == 1 and grip_axis((0.04, 0.04), gable[:, ::-1]) == 0
+    assert grip_axis((0.052, 0.052), upright) is None
+    assert grip_axis((0.04, 0.04), np.zeros((0, 2))) is None
+
+
+@pytest.mark.integration
+def test_the_milk_is_gripped_on_its_gables_upright_ends():
+    """robosuite's milk carton has a gable top (its slices 4 cm along the ridge, down to 0.1 cm
+    across it) where Panda's short fingers hold it: at seed 17 the pick closed across the ridge
+    and held nothing (the run's 2 failures of 20); gripped along the ridge, it picks it."""
+    from surmount.envs.pickplace.world import PickPlaceWorld
+
+    world = PickPlaceWorld(PickPlaceConfig(object="milk", robot="Panda"), seed=0)
+    try:
+        geo = world.detector.geometry["milk"]
+        top = world.env.target_slice_extents("milk", np.array([0.0, 0.075]))
+        assert top[0] == pytest.approx([0.04, 0.04], abs=2e-3) and top[1][0] < 0.01 < 0.035 < top[1][1]
+        assert geo.grip_axis == 1
+        world.reset(17)
+        lib = family("PickPlaceCan").make_library()
+        pick = world.task.ground_operator("pick", "milk", "pick", "gripper")
+        result = lib.executors("pick")[0].execute(world, pick, world.expected_effects(pick))
+        assert result.succeeded, result
+    finally:
+        world.close()

@@ -79,6 +79,33 @@ def grasp_offset(top: float, palm: float = float("inf")) -> float:
     return top - min(GRASP_TOP_REACH, palm)
 
 
+ELONGATED = 1.15
+"""Length over width of an object's footprint from which the fingers close across its narrow axis."""
+UPRIGHT, SLOPED = 0.8, 0.5
+"""Share of its footprint's length that an object keeps along an axis throughout the fingers' band
+(:func:`grip_axis`): from ``UPRIGHT`` its faces there are upright, below ``SLOPED`` they slope (the
+milk carton's gable top: 2.4 cm of 4 down to 0.1 cm across its ridge, 4 cm along it)."""
+
+
+def grip_axis(footprint: tuple[float, float], band: np.ndarray) -> int | None:
+    """The object's own horizontal axis (0: x, 1: y) that the fingers close along; None: any.
+
+    An elongated footprint (:data:`ELONGATED`) is gripped across its narrow axis. Otherwise, where
+    the fingers hold it (``band``: its slices' lengths along x and y, one row per height), along
+    the axis whose faces are upright when the other's slope (a gable top, a wedge): fingers
+    closing on a slope slide up it and hold nothing. A round object (the can) has no such axis."""
+    x, y = footprint
+    long, short = max(x, y), min(x, y)
+    if short > 0.0 and long / short >= ELONGATED:
+        return 1 if x >= y else 0
+    if short <= 0.0 or len(band) == 0:
+        return None
+    kept = band.min(axis=0) / np.array([x, y])
+    if kept.max() >= UPRIGHT and kept.min() < SLOPED:
+        return int(kept.argmax())
+    return None
+
+
 def rest_limit(bottom: float, base_margin: float) -> float:
     """Height above a bin's base below which the object's position counts as resting in it (or,
     above the pick bin, not yet picked up): ``base_margin``, or more for an object whose bottom
@@ -155,6 +182,8 @@ class ObjectGeometry:
     rest_above: float
     footprint: tuple[float, float] = (0.0, 0.0)
     """Its lengths along its own x and y axes (the can: 0.064, 0.064; cereal: 0.100, 0.030)."""
+    grip_axis: int | None = None
+    """Its own horizontal axis that the fingers close along (:func:`grip_axis`; None: any)."""
 
 
 class PickPlaceDetector(TableDetector):
@@ -201,15 +230,20 @@ class PickPlaceDetector(TableDetector):
     def _geometry(self, name: str, palm_m: float) -> ObjectGeometry:
         env = self.env
         bottom, top = env.target_z_extent(name)
+        grasp_dz = grasp_offset(top, palm_m)
+        footprint = env.target_footprint(name)
+        # where the fingers hold it: from the grasp point up to the palm (or the reach), below its top
+        band = np.arange(grasp_dz, min(grasp_dz + min(palm_m, GRASP_TOP_REACH), top - 0.002), 0.005)
         return ObjectGeometry(
             body=env.target_body_ids[name],
             geoms=frozenset(env.target_geom_id_sets[name]),
             bottom=bottom,
             top=top,
-            grasp_dz=grasp_offset(top, palm_m),
+            grasp_dz=grasp_dz,
             picked_above=rest_limit(bottom, PICKED_UP_ABOVE_BIN1),
             rest_above=rest_limit(bottom, DROPPED_BELOW),
-            footprint=env.target_footprint(name),
+            footprint=footprint,
+            grip_axis=grip_axis(footprint, env.target_slice_extents(name, band)),
         )
 
     # ----------------------------------------------------------------------------- public

@@ -27,8 +27,8 @@ STALL_M = 0.005
 this over its ``stall_steps``: blocked (a plate, a wall), it would only run out its phase limit."""
 STALL_STEPS = 15
 YAW_TOLERANCE = np.radians(5.0)
-"""The pick descends onto an elongated object once its fingers close within this of the object's
-narrow axis (``world.object_narrow_yaw``); a round one (the can) has none and is not turned."""
+"""The pick descends onto an object once its fingers close within this of the object's
+grip axis (``world.object_grip_yaw``); a round one (the can) has none and is not turned."""
 MAX_TURN = 0.15
 """Largest turn of the gripper's goal orientation per step (rad) while the pick aligns it."""
 DESCEND_Z = {"drop": 0.12, "pick": 0.15}
@@ -87,14 +87,14 @@ class PickPolicy:
         self.phase, self.t = phase, 0
 
     def _yaw_error(self, world) -> float:
-        """How far (rad, in (-pi/2, pi/2]) the fingers' closing axis is from the object's narrow
-        horizontal axis; 0.0 for a round object or a world that cannot turn the gripper."""
+        """How far (rad, in (-pi/2, pi/2]) the fingers' closing axis is from the object's grip
+        axis; 0.0 for a round object or a world that cannot turn the gripper."""
         if not self._turns:
             return 0.0
-        narrow = world.object_narrow_yaw(self._obj)
-        if narrow is None:
+        grip = world.object_grip_yaw(self._obj)
+        if grip is None:
             return 0.0
-        return float((narrow - world.finger_yaw() + np.pi / 2) % np.pi - np.pi / 2)
+        return float((grip - world.finger_yaw() + np.pi / 2) % np.pi - np.pi / 2)
 
     def _align(self, world) -> bool:
         """Turn the gripper toward the object's narrow axis (this step); whether it is there."""

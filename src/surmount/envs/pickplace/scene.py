@@ -41,6 +41,8 @@ from surmount.envs.pickplace.geometry import (
 )
 from surmount.envs.pickplace.gripper import check_parallel_gripper
 
+MESH_GEOM = 7
+"""MuJoCo's ``mjGEOM_MESH``."""
 PLACEMENT_DRAWS = 50
 """Placements a reset of a several-object scene draws before it gives up (about 1 in 3 of the
 §2.2 spawn area's keeps two objects :data:`MIN_SEPARATION_M` apart)."""
@@ -278,6 +280,49 @@ class SurmountPickPlace(PickPlace):
         corners = self._target_corners(name)
         x, y = corners[:, 0], corners[:, 1]
         return float(x.max() - x.min()), float(y.max() - y.min())
+
+    def target_slice_extents(self, name: str, heights: np.ndarray) -> np.ndarray:
+        """Lengths (m) along object ``name``'s own x and y axes of its contact geoms' horizontal
+        slices at ``heights`` (its own z, relative to its position): one row per height, zeros
+        where nothing is cut. A slice's extreme points lie on the geoms' edges (a mesh's triangle
+        edges; a primitive's bounding box's)."""
+        out = np.zeros((len(heights), 2))
+        for a, b in self._target_edges(name):
+            za, zb = a[:, 2], b[:, 2]
+            low, high = np.minimum(za, zb), np.maximum(za, zb)
+            span = np.where(high - low > 1e-12, zb - za, 1.0)
+            for k, z in enumerate(heights):
+                cut = (low <= z) & (high >= z)
+                if not cut.any():
+                    continue
+                t = np.clip((z - za[cut]) / span[cut], 0.0, 1.0)
+                xy = a[cut, :2] + t[:, None] * (b[cut, :2] - a[cut, :2])
+                out[k] = np.maximum(out[k], xy.max(0) - xy.min(0))
+        return out
+
+    def _target_edges(self, name: str) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Each contact geom's edges as two arrays of end points, in object ``name``'s root body
+        frame: a mesh's triangle edges, or every pair of a primitive's bounding-box corners."""
+        m, d = self.sim.model._model, self.sim.data
+        body = self.target_body_ids[name]
+        rot = d.body_xmat[body].reshape(3, 3)
+        corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
+        out = []
+        for g in self.target_geom_id_sets[name]:
+            mesh = int(m.geom_dataid[g]) if int(m.geom_type[g]) == MESH_GEOM else -1
+            if mesh >= 0:
+                start, n = m.mesh_vertadr[mesh], m.mesh_vertnum[mesh]
+                local = np.asarray(m.mesh_vert[start : start + n], dtype=float)
+                faces = np.asarray(
+                    m.mesh_face[m.mesh_faceadr[mesh] : m.mesh_faceadr[mesh] + m.mesh_facenum[mesh]]
+                )
+                i, j = faces[:, [0, 1, 2]].ravel(), faces[:, [1, 2, 0]].ravel()
+            else:
+                local = m.geom_aabb[g][:3] + corners * m.geom_aabb[g][3:]
+                i, j = np.triu_indices(len(local), 1)
+            pts = ((d.geom_xpos[g] + local @ d.geom_xmat[g].reshape(3, 3).T) - d.body_xpos[body]) @ rot
+            out.append((pts[i], pts[j]))
+        return out
 
     def _target_corners(self, name: str | None) -> np.ndarray:
         """The corners of object ``name``'s contact geoms' bounding boxes in its root body's frame."""

@@ -217,8 +217,6 @@ class Sensors:
 ActionTransform = Callable[["PickPlaceWorld", np.ndarray], np.ndarray]
 """``transform(world, action) -> action``: read before the step, so it may read the world's state."""
 
-ELONGATED = 1.15
-"""Length over width of an object's footprint from which it has a narrow axis to grasp across."""
 CONSTRUCTION_DRAWS = 5
 """Seeds drawn for an unseeded world's construction before robosuite's placement error stands."""
 
@@ -365,16 +363,15 @@ class PickPlaceWorld:
         d = x[self.detector.left_finger] - x[self.detector.right_finger]
         return float(np.arctan2(d[1], d[0]))
 
-    def object_narrow_yaw(self, obj: str) -> float | None:
-        """Direction (rad, world frame, about the vertical) of object ``obj``'s shorter horizontal
-        axis, from its pose and footprint; None for an object whose footprint is round or nearly
-        square (:data:`ELONGATED`)."""
+    def object_grip_yaw(self, obj: str) -> float | None:
+        """Direction (rad, world frame, about the vertical) that the fingers should close along on
+        object ``obj``: its own axis of the detector's ``grip_axis`` (the narrow one of an elongated
+        object, the upright one under a sloped top), from its pose; None for an object with none
+        (the can)."""
         geo = self.detector.geometry[obj]
-        long, short = sorted(geo.footprint, reverse=True)
-        if short <= 0.0 or long / short < ELONGATED:
+        if geo.grip_axis is None:
             return None
-        rot = self.env.sim.data.body_xmat[geo.body].reshape(3, 3)
-        axis = rot[:, 1] if geo.footprint[0] >= geo.footprint[1] else rot[:, 0]
+        axis = self.env.sim.data.body_xmat[geo.body].reshape(3, 3)[:, geo.grip_axis]
         return float(np.arctan2(axis[1], axis[0]))
 
     def rebuild(self) -> None:
