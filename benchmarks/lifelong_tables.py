@@ -139,13 +139,15 @@ def online(roots: list[str]) -> None:
 
 def transfer(roots: list[str]) -> None:
     print(
-        "| novelty | seed | target | zero-shot success of the carried repair | T_adapt with it | T_adapt from scratch |"
+        "| novelty | seed | target | zero-shot success of the carried repair | T_adapt with it | resolved by "
+        "| T_adapt from scratch |"
     )
-    print("|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|")
     for root in _expand(roots, "can_kinova3/summary.json"):
         source = json.loads((root / "can_kinova3" / "summary.json").read_text())
         print(
-            f"| {source['novelty']} | {source['seed']} | can, Kinova3 (the source) | — | — | {_t_adapt(source)} |"
+            f"| {source['novelty']} | {source['seed']} | can, Kinova3 (the source) | — | — | "
+            f"{source.get('stage_resolved') or '—'} | {_t_adapt(source)} |"
         )
         for run in sorted(root.glob("*_transfer")):
             target = run.name[: -len("_transfer")]
@@ -161,6 +163,7 @@ def transfer(roots: list[str]) -> None:
                 .replace("sawyer", "Sawyer"),
                 f"{float(zero):.2f}" if zero is not None else "—",
                 _t_adapt(with_it) if with_it else "not finished",
+                (with_it.get("stage_resolved") or "—") if with_it else "—",
                 _t_adapt(scratch) if scratch else "not finished",
             ]
             print("| " + " | ".join(cells) + " |")

@@ -290,18 +290,21 @@ def _out_of_reach(path) -> str:
     return str(path)
 
 
-def _transfer_config(novelty: str, prior: str) -> AdaptConfig:
+def _config(novelty: str, seed: int = 0, **fields) -> AdaptConfig:
     return AdaptConfig(
         env="PointRooms",
         novelty=novelty,
         agent="unified",
-        seed=1,
+        seed=seed,
         max_steps=3000,
         eval_every=200,
         eval_episodes=5,
-        prior_executors=(prior,),
-        transfer=True,
+        **fields,
     )
+
+
+def _transfer_config(novelty: str, prior: str) -> AdaptConfig:
+    return _config(novelty, seed=1, prior_executors=(prior,), transfer=True)
 
 
 @pytest.mark.parametrize(
@@ -377,15 +380,7 @@ def test_verify_task_checks_the_rest_of_the_plan(tmp_path, monkeypatch):
         return real(self, state, episode)
 
     monkeypatch.setattr(PlanningAgent, "go_on", go_on)
-    cfg = AdaptConfig(
-        env="PointRooms",
-        novelty="Pillar",
-        agent="unified",
-        max_steps=3000,
-        eval_every=200,
-        eval_episodes=5,
-        agent_params={"verify": "task"},
-    )
+    cfg = _config("Pillar", agent_params={"verify": "task"})
     s = run_adaptation(cfg, tmp_path / "task", progress=False)
     assert s["converged"] and s["stage_resolved"] == "search" and len(calls) >= 2
 
