@@ -86,14 +86,19 @@ sections:
       and arm, on robosuite's PickPlace objects (`--object`), and the task with two objects, can
       and milk, each into its own half of bin 2 (`--objects can,milk`, a 7-step plan). Bread and
       cereal ran on the pick that turns its fingers across an elongated object (0688fc0), the
-      others at 787e16e (identical for a round or square object). IIWA runs on robosuite's own
-      step, which cannot turn the gripper: its cereal misses are boxes caught along their long
-      side. Milk on Panda and the two objects on Sawyer were not examined further.
+      can at 787e16e (identical since: the can is not turned). The milk and the two objects on
+      Kinova3, Panda, Sawyer and UR5e ran on the pick that grips the milk carton along its gable's
+      ridge, where its faces are upright (25baf51, `results/objects_grip`; before it: Panda milk
+      0.90, the fingers closing across the ridge held nothing; two objects Panda 0.90, Sawyer 0.55).
+      IIWA runs on robosuite's own step, which cannot turn the gripper (its rows are the earlier
+      ones): its cereal misses are boxes caught along their long side. The two objects on Sawyer
+      (0.75) fail at pick, move and drop alike; not examined further.
     command: |
       for r in Kinova3 Panda Sawyer UR5e IIWA; do for o in can milk bread cereal; do
         surmount run --object $o --robot $r --episodes 20 --seed 0 --out results/objects/run__${o}__$r; done
         surmount run --objects can,milk --robot $r --episodes 20 --seed 0 --out results/objects/run__can-milk__$r; done
-    script: benchmarks/objects_table.py results/objects
+      # the milk's grip (25baf51): the milk and can,milk runs again for Kinova3 Panda Sawyer UR5e into results/objects_grip
+    script: benchmarks/objects_table.py results/objects results/objects_grip
   - title: Repairs carried to other objects and arms
     text: |
       Issue 36: the unified agent's repair learned for the can on Kinova3 (`can_kinova3`, from
