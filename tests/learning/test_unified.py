@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 import uuid
-from dataclasses import replace
 
 import pytest
 
@@ -365,38 +364,3 @@ def test_a_carried_repair_that_fails_hands_over_and_anchors_the_search(tmp_path)
     assert s["stage_resolved"] != "carried"
     assert anchors and all(anchors[0][k] == v for k, v in params.items() if k in anchors[0])
     assert set(params) <= set(anchors[0])
-
-
-def test_verify_task_checks_the_rest_of_the_plan(tmp_path, monkeypatch):
-    """``verify=task``: a verification episode succeeds only where the rest of the plan reaches the
-    goal after the repair; a repair whose β holds but after which the plan fails is not offered."""
-    from surmount.agent import PlanningAgent
-
-    calls = []
-    real = PlanningAgent.go_on
-
-    def go_on(self, state, episode=0):
-        calls.append(episode)
-        return real(self, state, episode)
-
-    monkeypatch.setattr(PlanningAgent, "go_on", go_on)
-    cfg = _config("Pillar", agent_params={"verify": "task"})
-    s = run_adaptation(cfg, tmp_path / "task", progress=False)
-    assert s["converged"] and s["stage_resolved"] == "search" and len(calls) >= 2
-
-    def fails(self, state, episode=0):
-        result = real(self, state, episode)
-        result.success = False  # the rest of the plan never reaches the goal
-        return result
-
-    monkeypatch.setattr(PlanningAgent, "go_on", fails)
-    s = run_adaptation(replace(cfg, max_steps=1500), tmp_path / "refuted", progress=False)
-    assert s["stage_resolved"] is None and not s["converged"]
-
-
-def test_verify_must_be_operator_or_task():
-    from surmount.errors import ValidationError
-    from surmount.learning.agents.unified import UnifiedConfig
-
-    with pytest.raises(ValidationError, match="verify must be one of operator, task, got 'goal'"):
-        UnifiedConfig(verify="goal")

@@ -242,16 +242,6 @@ class PlanningAgent:
         )
         return result
 
-    def go_on(self, state: State, episode: int = 0) -> EpisodeResult:
-        """Act from the world's current state (believed to be ``state``; no reset) until the
-        task's goal or an impasse: the rest of the plan after a step that another loop ran (a
-        repair checked in its plan)."""
-        result = EpisodeResult(episode, None, False, 0, 0.0)
-        result.reason = self._pursue(self.task, state, result)
-        result.success = self.task.goal_reached(self.world.detect())
-        result.steps = self.world.steps
-        return result
-
     def reach(
         self, operator: str, episode: int = 0, where: Callable[[State], bool] | None = None
     ) -> tuple[GroundOperator | None, EpisodeResult]:

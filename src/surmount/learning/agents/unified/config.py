@@ -8,9 +8,6 @@ from surmount.errors import ValidationError
 from surmount.learning.agents.residual import ResidualConfig
 from surmount.learning.skill_search import STARTUPS
 
-VERIFY = ("operator", "task")
-"""What a verification episode must reach (:attr:`UnifiedConfig.verify`)."""
-
 
 @dataclass(frozen=True)
 class UnifiedConfig:
@@ -22,11 +19,6 @@ class UnifiedConfig:
     """Explored ground operators per exploration episode."""
     verify_episodes: int = 2
     """Episodes a found repair must succeed on (every one) before it is offered."""
-    verify: str = "operator"
-    """What a verification episode must reach: ``operator``, the failed operator's β (the paper's
-    operator MDP); ``task``, the goal, the rest of the plan run after the repair with the scripted
-    executors (a repair whose β holds but leaves the next step unable: a milk carton released
-    so that it cannot be dropped)."""
     search_startup_trials: int = 20
     """Start-up trials before Optuna's TPE sampler models the fitness (the first version: 5)."""
     search_startup: str = "sparse"
@@ -60,8 +52,6 @@ class UnifiedConfig:
         ):
             if getattr(self, name) <= 0:
                 raise ValidationError(f"{name} must be > 0, got {getattr(self, name)}")
-        if self.verify not in VERIFY:
-            raise ValidationError(f"verify must be one of {', '.join(VERIFY)}, got {self.verify!r}")
         if self.repair_initiation not in ("failure", "any"):
             raise ValidationError(f"repair_initiation must be failure or any, got {self.repair_initiation!r}")
         if self.search_startup not in STARTUPS:

@@ -126,19 +126,13 @@ class StageContext:
 
     def verify(self, make: Callable[[], Executor], stage: str) -> tuple[bool, ExecutorResult | None]:
         """Whether the executor ``make()`` succeeds on ``verify_episodes`` fresh episodes (it stops
-        at the first failure), and the last episode's result (None: the operator not reached).
-        With ``verify = "task"`` an episode succeeds only if the rest of the plan then reaches the
-        goal (:meth:`~surmount.agent.PlanningAgent.go_on`, the scripted executors)."""
+        at the first failure), and the last episode's result (None: the operator not reached)."""
         last: ExecutorResult | None = None
         for _ in range(self.config.verify_episodes):
             op = self.start("verification")
             last = None if op is None else make().execute(self.world, op, self.world.expected_effects(op))
-            ok = last is not None and last.succeeded
-            if ok and self.config.verify == "task":  # cut by the cap: the callers retry
-                after = self.world.detect().union(self.world.expected_effects(op).positive)
-                ok = self.agent.go_on(after, self.episodes).success
             self.charge(stage)
-            if not ok:
+            if last is None or not last.succeeded:
                 return False, last
         return True, last
 
