@@ -2,10 +2,6 @@
 
 0. **Re-plan** in the restricted domain: the harness's first episode under the novelty already did
    it (§5.3); the agent exists only because that did not reach the goal, so it costs 0 steps here.
-
-   **The carried repair** (:mod:`.carried`, only with ``--transfer``): a repair learned for another
-   object, arm or task under the same novelty is rebuilt for this impasse, verified and offered
-   before anything is learned; failed, its parameters anchor stage 2's start-up.
 1. **Operator discovery** (:mod:`.discovery`): a plan over the executors the agent has, through
    operators learned from exploring with them; resolving here makes the novelty **local**.
 2. **Skill-parameter search** (:mod:`.search`): the family's parametrised executor of the

@@ -10,7 +10,6 @@ from surmount.executors.base import Executor
 from surmount.executors.store import save_executor
 from surmount.io import atomic_write_json
 from surmount.learning.agents.base import AdaptationAgent, StepCallback, register_agent
-from surmount.learning.agents.unified.carried import CarriedStage, carried_repair
 from surmount.learning.agents.unified.config import UnifiedConfig
 from surmount.learning.agents.unified.discovery import DiscoveryStage
 from surmount.learning.agents.unified.repairs import repair_executor
@@ -31,17 +30,6 @@ NOVELTY_CLASS = {
     "discovery+search": "global",
     "residual": "global",
 }
-
-
-def novelty_class(stage: str, found: dict[str, Any] | None) -> str | None:
-    """The class of the novelty a repair resolved (seed §IV-A): a plan over the executors the
-    agent had is local; a re-parametrised or learned control is global. A carried repair's class
-    is that of what it carries."""
-    if stage != "carried":
-        return NOVELTY_CLASS.get(stage)
-    if found is None:
-        return None
-    return "local" if found["type"] == "skill" and "searched" not in found else "global"
 
 
 @register_agent(
@@ -71,17 +59,6 @@ class UnifiedAgent(AdaptationAgent):
         self.shared = StageContext(self.context, self.config, ["replan", *(s.name for s in self.stages)])
         self.at = 0
         self.stage.enter(self.shared)
-
-    def warm_start(self, executor: Executor) -> None:
-        """Transfer: a carried repair the agent can express (:func:`~.carried.carried_repair`) is
-        tried first, by a stage of its own, before stage 1 (:mod:`.carried`)."""
-        found = carried_repair(executor)
-        if found is None or self.shared.steps > 0:
-            return
-        self.shared.carried = found
-        self.stages = (CarriedStage(), *self.stages)
-        self.shared.stage_steps.setdefault(CarriedStage.name, 0)
-        self.at = 0
 
     @property
     def stage(self) -> Stage:
@@ -157,7 +134,7 @@ class UnifiedAgent(AdaptationAgent):
         changed = stage is not None and ctx.found is not None and ctx.found["type"] == "skill"
         return {
             "stage_resolved": stage,
-            "novelty_class": novelty_class(stage, ctx.found) if stage else None,
+            "novelty_class": NOVELTY_CLASS.get(stage) if stage else None,
             "plan_changed": changed,
             "steps_per_stage": dict(ctx.stage_steps),
             "plan_before": ctx.plan_before,

@@ -37,15 +37,13 @@ class DiscoveryStage(Stage):
         self.transitions: list[Transition] = []
         self.explorer = CuriosityExplorer(seed)
         self._groundings: list[GroundOperator] | None = None
-        self._entered = False
 
     def enter(self, ctx: StageContext) -> None:
         """The impasse's failed attempts: evidence of what the failed operator needs (free: the
-        harness's first episode made them); once, where a carried repair's stage came first."""
+        harness's first episode made them)."""
         imp = ctx.adapt.impasse
-        if imp is None or self._entered:
+        if imp is None:
             return
-        self._entered = True
         before = ctx.belief(imp.state_before, imp.operator)
         for r in imp.tried:
             self._record(Transition(before, imp.operator, r.state_after, r.steps, r.executor, False))

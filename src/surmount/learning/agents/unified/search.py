@@ -129,14 +129,11 @@ class SearchStage(Stage):
 
 
 def search_anchor(spec: ParametrisedExecutor, ctx: StageContext) -> dict[str, Any]:
-    """The search's nominal point for its start-up: a carried repair's parameters (transfer), and
-    stage 1's lead over them: a location where the failed operator had an effect that no
+    """Stage 1's lead for stage 2: a location where the failed operator had an effect that no
     operator of the domain has (entering the activate area unlocked the door) becomes the
-    nominal value of a parameter that can name it (a via-point)."""
-    carried = ctx.carried
-    start = dict(carried["params"]) if carried is not None and carried["type"] == "parameters" else {}
+    nominal value of a parameter that can name it (a via-point), for the search's start-up."""
     if ctx.learned is None:
-        return start
+        return {}
     task = ctx.adapt.task
     known = {a.predicate.name for o in task.domain.operators for a in (*o.add_effects, *o.delete_effects)}
     leads = [
@@ -149,7 +146,7 @@ def search_anchor(spec: ParametrisedExecutor, ctx: StageContext) -> dict[str, An
         free = [x for x in leads if x in p.choices and x not in anchor.values()]
         if p.active_if is None and free:
             anchor[p.name] = free[0]
-    return {**start, **anchor}
+    return anchor
 
 
 def _partial_steps(ctx: StageContext) -> tuple[list[GroundOperator], int]:

@@ -91,9 +91,6 @@ class StageContext:
         and the failed ``step``'s index (stage 2 then searches that step inside the plan)."""
         self.best_params: dict[str, Any] = {}
         """The best parameters stage 2 tried when it handed over (stage 3 corrects that executor)."""
-        self.carried: dict[str, Any] | None = None
-        """The repair a transfer run was given (:mod:`.carried`), as repair JSON; given again on a
-        resume (the harness warm-starts before it loads)."""
 
     @property
     def steps(self) -> int:
