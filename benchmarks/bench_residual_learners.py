@@ -1,7 +1,7 @@
-"""Which learner makes the residual (stage 3 of ``unified``) fastest: SAC, RLPD's prior sampling,
-LayerNorm networks at two updates per step (issue 11, stage 3). CrossQ and the plan reward
-machine were measured too; they are deleted, and commit 90df918 reruns them
-(``docs/notes/2026-12-24-deleted-switches.md``).
+"""Which learner makes the residual (stage 3 of ``unified``) fastest: SAC, LayerNorm networks at
+two updates per step (issue 11, stage 3). CrossQ and the plan reward machine were measured too and
+are deleted (commit 90df918 reruns them), and so is RLPD's prior sampling (7ea49c1;
+``docs/notes/2026-12-24-deleted-switches.md``).
 
 Runs the ``residual`` agent (base: the nominal move) on PointRooms' Mirror, where no plan and no
 via-point helps and only a new control does, once per variant and seed, as ``surmount adapt`` does,
@@ -30,13 +30,11 @@ FIRST = {"layer_norm": False, "gradient_steps": 1}
 """The residual's first version: SAC, one update per step."""
 VARIANTS: dict[str, dict] = {
     "sac": FIRST,
-    "sac_prior": {**FIRST, "prior_steps": 300},
     "sac_layernorm_utd2": {"layer_norm": True, "gradient_steps": 2},
-    "rlpd": {"prior_steps": 300, "layer_norm": True, "gradient_steps": 2},
 }
 """Each variant names every setting it measures, so that a rerun does not depend on the
-defaults (the residual's default became ``sac_layernorm_utd2`` after this measurement).
-``prior_steps=300`` is 20 episodes of the base alone (15 steps each)."""
+defaults (the residual's default became ``sac_layernorm_utd2`` after this measurement). RLPD's
+prior data (``sac_prior``, ``rlpd``) were measured without a gain and deleted; they run at 7ea49c1."""
 
 
 def main(argv: list[str] | None = None) -> int:

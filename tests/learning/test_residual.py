@@ -96,51 +96,12 @@ def test_unified_escalates_to_the_residual_and_breaks_the_mirror(tmp_path):
     assert x.kind == "control" and x.meta["type"] == "residual"
 
 
-def test_the_prior_steps_are_the_base_alone_and_half_of_every_batch(tmp_path):
-    """RLPD: the first prior_steps store a zero correction (the base executor acting alone), and
-    a batch draws prior_ratio of its transitions from them however much new data follows."""
-    ctx = adapt_context("Mirror", tmp_path)
-    agent = ResidualAgent(ResidualConfig(**SMALL, prior_steps=40, prior_ratio=0.5), ctx)
-    agent.setup()
-    agent.learn(200)
-    buf = agent.model.replay_buffer
-    assert buf.pos == 200
-    assert np.all(buf.actions[:40] == 0.0)
-    assert np.abs(buf.actions[40:200]).sum(axis=-1).min() > 0.0  # the actor's own actions after
-    # Mark each stored transition by its index, then look at where a large batch comes from.
-    buf.rewards[:200, 0] = np.arange(200)
-    drawn = buf.sample(4000).rewards.numpy().ravel()
-    assert abs(np.mean(drawn < 40) - 0.5) < 0.03
-    assert drawn.max() >= 150  # the new data are sampled too
-    agent.save(tmp_path / "ckpt")  # and a resumed run keeps both
-    again = ResidualAgent(agent.config, adapt_context("Mirror", tmp_path / "b"))
-    again.setup()
-    again.load(tmp_path / "ckpt")
-    assert again.model.replay_buffer.prior_steps == 40 and again.model.replay_buffer.pos == 200
-    assert len(vars(again.model)["action_hooks"]) == 1  # the base-first sampler, installed again
-
-
-def test_the_prior_buffer_samples_uniformly_without_prior_steps():
-    from gymnasium import spaces
-
-    from surmount.learning.prior_buffer import PriorReplayBuffer
-
-    box = spaces.Box(-1.0, 1.0, (1,), dtype=np.float32)
-    buf = PriorReplayBuffer(1000, box, box, device="cpu", prior_steps=0)
-    for i in range(500):
-        buf.add(
-            np.array([[i]]), np.array([[i]]), np.zeros((1, 1)), np.array([float(i)]), np.array([0.0]), [{}]
-        )
-    drawn = buf.sample(5000).rewards.numpy().ravel()
-    assert abs(np.mean(drawn < 100) - 0.2) < 0.03
-
-
 def test_layer_norm_networks_train_and_the_executor_reloads(tmp_path):
     from surmount.executors.store import load_executor, save_executor
     from surmount.learning.nets import LayerNormReLU
 
     ctx = adapt_context("Mirror", tmp_path)
-    agent = ResidualAgent(ResidualConfig(**SMALL, layer_norm=True, gradient_steps=2, prior_steps=20), ctx)
+    agent = ResidualAgent(ResidualConfig(**SMALL, layer_norm=True, gradient_steps=2), ctx)
     agent.setup()
     assert any(isinstance(m, LayerNormReLU) for m in agent.model.critic.modules())
     agent.learn(60)

@@ -11,12 +11,6 @@ parametrised executor of the operator at the best searched parameters, or its no
 - The observation is the operator MDP's with ``b`` appended (the base's phase is internal to it).
 - ``learning_starts = 0``: the first actions come from the actor (the base plus a little noise),
   not from uniform random actions, so the replay buffer starts near the base executor's rollouts.
-- ``prior_steps > 0`` (RLPD, :mod:`surmount.learning.prior_buffer`): the first ``prior_steps``
-  environment steps are the base executor alone (a zero correction, stored as such), and every
-  batch then draws ``prior_ratio`` of its transitions from them. They count in T_adapt like every
-  other step. 0 (the default) is the first version: one buffer, sampled uniformly. No gain on
-  PointRooms' Mirror, whose base is wrong; kept for issue 33 to measure on a base that is nearly
-  right (``docs/notes/2026-12-24-deleted-switches.md``).
 - The policy acts on the components the operator does not hold (``free_actions = True``): an
   output the environment overwrites stops SAC learning on this code base's measurements.
 - ``residual_scale = 2`` lets the correction reach every action from every base action: the base is
@@ -61,7 +55,6 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import torch
 from stable_baselines3.sac.policies import SACPolicy
 
@@ -89,7 +82,6 @@ from surmount.learning.agents.corrections import (
     resolve_correction,
 )
 from surmount.learning.agents.sb3 import Recipe, SACConfig, SB3Agent
-from surmount.learning.prior_buffer import PriorReplayBuffer
 
 CORRECTIONS = ("action", "parameters", "auto")
 OPERATOR_SCOPES = ("failed", "family")
@@ -111,10 +103,6 @@ class ResidualConfig(SACConfig):
     """a = clip(base + residual_scale · r, −1, 1) with r in [−1, 1]."""
     initial_log_std: float = -1.5
     """The actor's log σ at the start (σ ≈ 0.22 before tanh): exploration near the base."""
-    prior_steps: int = 0
-    """RLPD: the first steps act with the base executor alone; they are the prior data."""
-    prior_ratio: float = 0.5
-    """RLPD: the share of every batch drawn from the prior data (with ``prior_steps > 0``)."""
     operators: str = "failed"
     """``failed``: a residual for the failed operator; ``family``: one for every operator of
     the family with a parametrised executor (see the module docstring)."""
@@ -134,18 +122,10 @@ class ResidualConfig(SACConfig):
         super().__post_init__()
         if self.residual_scale <= 0:
             raise ValidationError(f"residual_scale must be > 0, got {self.residual_scale}")
-        if self.prior_steps < 0 or not 0.0 <= self.prior_ratio <= 1.0:
-            raise ValidationError(
-                f"prior_steps must be >= 0 and prior_ratio in [0, 1], got {self.prior_steps} and {self.prior_ratio}"
-            )
         if self.operators not in OPERATOR_SCOPES:
             raise UnknownNameError("operators", self.operators, OPERATOR_SCOPES)
         if self.correction not in CORRECTIONS:
             raise UnknownNameError("correction", self.correction, CORRECTIONS)
-        if self.prior_steps >= self.buffer_size:
-            raise ValidationError(
-                f"prior_steps ({self.prior_steps}) must be below buffer_size ({self.buffer_size})"
-            )
 
 
 def _residual_wrap(env, agent: SB3Agent):
@@ -233,16 +213,6 @@ class ResidualAgent(SB3Agent):
             [self.operator_env(name, world, where=name == failed) for name in self.operator_names]
         )
 
-    def model_kwargs(self) -> dict[str, Any]:
-        kw = super().model_kwargs()
-        if self.config.prior_steps > 0:
-            kw["replay_buffer_class"] = PriorReplayBuffer
-            kw["replay_buffer_kwargs"] = {
-                "prior_steps": self.config.prior_steps,
-                "prior_ratio": self.config.prior_ratio,
-            }
-        return kw
-
     def setup(self) -> None:
         self._spec()
         super().setup()
@@ -252,17 +222,15 @@ class ResidualAgent(SB3Agent):
             actor.mu.bias.zero_()
             actor.log_std.weight.zero_()
             actor.log_std.bias.fill_(self.config.initial_log_std)
-        self._base_first()
 
     def save(self, path: Path) -> None:
-        super().save(path)  # (without the prior phase's sampler: it holds the env)
+        super().save(path)
         mix = self._mix()
         if mix is not None:
             atomic_write_json(path / "operator_mix.json", mix.state_dict())
 
     def load(self, path: Path) -> None:
         super().load(path)
-        self._base_first()
         mix = self._mix()
         if mix is not None and (path / "operator_mix.json").exists():
             mix.load_state_dict(json.loads((path / "operator_mix.json").read_text()))
@@ -273,21 +241,6 @@ class ResidualAgent(SB3Agent):
         while env is not None and not isinstance(env, OperatorMix):
             env = getattr(env, "env", None)
         return env
-
-    def _base_first(self) -> None:
-        """The first ``prior_steps`` steps take a zero correction (the base alone) and store it."""
-        n = self.config.prior_steps
-        if n == 0:
-            return
-        model = self.model
-
-        def sample_action(learning_starts, action_noise=None, n_envs=1):
-            if model.num_timesteps < n:
-                zero = np.zeros((n_envs, *model.action_space.shape), dtype=np.float32)
-                return zero, zero
-            return None  # SB3's own
-
-        model.add_action_hook(sample_action)
 
     def executor(self, name: str):
         ctx = self.context

@@ -259,7 +259,7 @@ class SB3Agent(AdaptationAgent):
         top = self.make_env()
         self.core = top.unwrapped
         self.env = Monitor(top)
-        self.model = HookedSAC(
+        self.model = SAC(
             self._policy_name,
             self.env,
             seed=self.context.seed,
@@ -381,13 +381,13 @@ class SB3Agent(AdaptationAgent):
 
     def save(self, path: Path) -> None:
         path.mkdir(parents=True, exist_ok=True)
-        self.model.save(path / "model.zip")  # without its action hooks (ActionHooks)
+        self.model.save(path / "model.zip")
         save_buffer(self.model.replay_buffer, path / "replay_buffer.npz")
         save_rng(path / "rng.npz", {"action_space": self.model.action_space, "env": self.core})
 
     def load(self, path: Path) -> None:
         self.model = load_model(
-            HookedSAC, path / "model.zip", self.env, device=self.config.device, **self._load_kwargs()
+            SAC, path / "model.zip", self.env, device=self.config.device, **self._load_kwargs()
         )
         load_buffer(self.model.replay_buffer, path / "replay_buffer.npz")
         load_rng(path / "rng.npz", {"action_space": self.model.action_space, "env": self.core})
@@ -414,35 +414,6 @@ def step_callback(outer: StepCallback | None) -> Any:
             return True if outer is None else outer(int(self.model.num_timesteps), metrics)
 
     return _Step()
-
-
-class ActionHooks:
-    """Mixin for an SB3 off-policy algorithm: ``_sample_action`` (the method SB3's off-policy
-    algorithms sample their rollout actions with) asks :attr:`action_hooks` in turn (each
-    ``hook(learning_starts, action_noise, n_envs)`` returns ``(action, scaled)`` or None to pass)
-    before SB3's own sampling. A residual's base-first steps (RLPD's prior data) plug in here
-    instead of replacing the method on the instance; the hooks are not saved with the model
-    (they hold the environment)."""
-
-    action_hooks: list
-
-    def _sample_action(self, learning_starts, action_noise=None, n_envs=1):
-        for hook in self.__dict__.get("action_hooks", ()):
-            out = hook(learning_starts, action_noise, n_envs)
-            if out is not None:
-                return out
-        return super()._sample_action(learning_starts, action_noise, n_envs)  # type: ignore[misc]
-
-    def _excluded_save_params(self) -> list[str]:
-        return [*super()._excluded_save_params(), "action_hooks"]  # type: ignore[misc]
-
-    def add_action_hook(self, hook, first: bool = False) -> None:
-        hooks = self.__dict__.setdefault("action_hooks", [])
-        hooks.insert(0, hook) if first else hooks.append(hook)
-
-
-class HookedSAC(ActionHooks, SAC):
-    """SB3's SAC with :class:`ActionHooks`."""
 
 
 def sb3_agent(name: str, description: str, recipe: Recipe, config: type = SACConfig, base: type = SB3Agent):
