@@ -28,6 +28,10 @@ best baseline of each half of Table I is unnamed there; flat SAC stands in for i
 USAGE = "usage: python benchmarks/paper_cells_table.py ROOT..."
 
 
+def _n(x: int) -> str:
+    return f"{x:,}".replace(",", " ")
+
+
 def _row(run: Path) -> str:
     cfg = yaml.safe_load((run / "config.yaml").read_text())
     agent, novelty, seed = cfg["agent"], str(cfg["novelty"]), cfg["seed"]
@@ -39,15 +43,15 @@ def _row(run: Path) -> str:
     if summary.exists():
         s = json.loads(summary.read_text())
         steps, wall, rate = s["steps"], s["wall_s"], s.get("train_steps_per_s")
-        t = f"{s['T_adapt']:,}" if s["converged"] else f"> {s['max_steps']:,}"
+        t = _n(s["T_adapt"]) if s["converged"] else f"> {_n(s['max_steps'])}"
         state = "finished"
     else:
         p = json.loads((run / "progress.json").read_text())
         steps, rate = p["steps"], p.get("steps_per_s")
         wall = float(last["wall_s"]) if last is not None and "wall_s" in last else None
         evaluated = int(last["steps"]) if last is not None else 0
-        t = f"> {evaluated:,} (stopped)"
-        state = f"stopped at {steps:,} of {cfg['max_steps']:,}"
+        t = f"> {_n(evaluated)} (stopped)"
+        state = f"stopped at {_n(steps)} of {_n(cfg['max_steps'])}"
     lastsr = f"{float(last['success_rate']):.2f}" if last is not None else "—"
     hours = f"{wall / 3600:.1f} h" if wall else "—"
     paper = PAPER.get((agent, novelty), "—")

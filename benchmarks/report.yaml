@@ -49,6 +49,22 @@ sections:
       surmount sweep sweeps/unified_baselines_hole.yaml --out results/unified_baselines_hole
       surmount sweep sweeps/unified_baselines_obstacle.yaml --out results/unified_baselines_obstacle
     runs: [results/unified_baselines, results/unified_baselines_hole, results/unified_baselines_obstacle]
+  - title: The paper's own cells (issue 38, started)
+    text: |
+      The seed's Table I puts PRM&ICM first on Elevated (98k) and HyGOAL first on Door (138k).
+      Issue 38's protocol (`sweeps/paper_cells.yaml`): cap 200 000, 10 evaluation episodes every
+      10 000 steps, threshold 0.8 (the paper's), the learned executor alone, disjoint seeds, the
+      agents' faithful settings with 256×256 networks, learning start 1 000 and a 200 000
+      buffer. Both runs were stopped to give the machine's two cores to shorter runs and resume
+      from their last checkpoint (`surmount sweep sweeps/paper_cells.yaml --out DIR`). At
+      30 000 steps PRM&ICM had ended all 60 of its episodes on the time limit, none by β; the
+      can came no closer than 30 cm to the drop area; its 5 imagined plans reached no goal, so no
+      reward machine was built (`benchmarks/diag_prm_icm.py`, `diag_30000.json` in the run). The
+      wall time and steps/s are on the shared 2-core machine, beside 2–4 other runs.
+    command: |
+      surmount sweep sweeps/paper_cells.yaml --out results/paper_cells
+      python benchmarks/diag_prm_icm.py results/paper_cells/prm_icm__Elevated__seed0/checkpoints/latest
+    script: benchmarks/paper_cells_table.py results/paper_cells
   - title: The unified agent on Driving
     text: |
       MetaDrive's town, Obstacle and Obstacle+Mist, on the protocol of the first section, with the
@@ -107,7 +123,12 @@ sections:
       first evaluation (step 0, 20 episodes) with the carried repair; T_adapt 0 when the agent
       meets no impasse with it. Beside it the same run from scratch. Cap 30 000, 20 evaluation
       episodes every 1 000 steps, threshold 0.9, the learned executor alone. One seed; the cereal
-      row ran before the pick turned across an elongated object (its pre-novelty success was 0.75).
+      row ran before the pick turned across an elongated object (its pre-novelty success was 0.75),
+      the milk rows before it gripped the milk along its gable (25baf51; on it the milk's Elevated
+      from scratch takes 2 661). The can's Hole repair on Panda ran on 25baf51. The milk's Elevated
+      repair is the can's with the transport raised 5 cm (1.20 m against 1.15 m) and another release
+      offset: the end effector's heights do not carry to a taller object (lab note
+      `2026-12-25-carried-repairs-grip-cells.md`).
     command: |
       surmount adapt --agent unified --novelty Door --seed 0 --max-steps 30000 --eval-every 1000 --eval-episodes 20 --threshold 0.9 --out results/transfer/Door_seed0/can_kinova3
       surmount adapt ... --object milk --prior results/transfer/Door_seed0/can_kinova3/executor --out results/transfer/Door_seed0/milk_kinova3_transfer   # and without --prior: _scratch
