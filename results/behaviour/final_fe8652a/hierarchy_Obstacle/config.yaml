@@ -1,0 +1,16 @@
+max_steps: 2000
+eval_every: 1000
+eval_episodes: 5
+threshold: 0.8
+stop_at_convergence: true
+eval_seed: 100000
+eval_fallback: false
+env: Driving
+novelty: Obstacle
+agent: hierarchy
+seed: 0
+agent_params: {}
+world: {}
+prior_executors: []
+transfer: false
+selection: label
