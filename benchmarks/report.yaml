@@ -124,8 +124,9 @@ sections:
       meets no impasse with it. Beside it the same run from scratch. Cap 30 000, 20 evaluation
       episodes every 1 000 steps, threshold 0.9, the learned executor alone. One seed; the cereal
       row ran before the pick turned across an elongated object (its pre-novelty success was 0.75),
-      the milk rows before it gripped the milk along its gable (25baf51; on it the milk's Elevated
-      from scratch takes 2 661). The can's Hole repair on Panda ran on 25baf51. The milk's Elevated
+      the milk rows before it gripped the milk along its gable (25baf51; on it the milk from
+      scratch takes 2 661 steps under Elevated and 11 441 under Hole, `results/transfer_grip`).
+      The can's Hole repair on Panda ran on 25baf51. The milk's Elevated
       repair is the can's with the transport raised 5 cm (1.20 m against 1.15 m) and another release
       offset: the end effector's heights do not carry to a taller object (lab note
       `2026-12-25-carried-repairs-grip-cells.md`).
