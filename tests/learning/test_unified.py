@@ -277,3 +277,30 @@ def test_a_stage_added_to_the_order_runs_in_its_place(tmp_path):
     assert agent.shared.story[1] == {"stage": "nothing", "steps": 0, "outcome": "nothing to try"}
     assert agent.shared.resolved_by == "discovery" and agent.shared.stage_steps["nothing"] == 0
     agent.close()
+
+
+def test_transfer_says_so_when_the_agent_cannot_warm_start(tmp_path):
+    """The unified agent has no policy to warm-start: ``--transfer`` warns, and its event says so,
+    instead of passing in silence (its prior still serves through the library)."""
+    import json
+
+    _run(tmp_path, "Gate", seed=0)
+    prior = tmp_path / "unified__Gate__seed0" / "executor"
+    meta = json.loads((prior / "executor.json").read_text())
+    meta["initiation"] = [*meta["initiation"], "(not (holding t))"]  # it does not serve the meeting
+    (prior / "executor.json").write_text(json.dumps(meta))
+    cfg = AdaptConfig(
+        env="PointRooms",
+        novelty="Gate",
+        agent="unified",
+        seed=1,
+        max_steps=3000,
+        eval_every=200,
+        eval_episodes=5,
+        prior_executors=(str(prior),),
+        transfer=True,
+    )
+    with pytest.warns(UserWarning, match="agent 'unified' does not warm-start from a prior executor"):
+        run_adaptation(cfg, tmp_path / "transfer", progress=False)
+    events = (tmp_path / "transfer" / "events.jsonl").read_text()
+    assert '"event": "warm_start_unsupported"' in events and '"event": "warm_start",' not in events

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import shutil
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -194,7 +195,9 @@ def meet_novelty(
         events=events,
         novelty_patterns=spec.novelty_patterns,
         transitions=TransitionLog(transitions),
-        record=ExecutorRecord(record_context(family(spec.world.env))) if spec.selection == "observed" else None,
+        record=ExecutorRecord(record_context(family(spec.world.env)))
+        if spec.selection == "observed"
+        else None,
     )
     events.emit("meet_novelty", novelty=str(novelty))
     for attempt in attempts:
@@ -272,7 +275,7 @@ class _Adaptation:
 
     def _make_agent(self, impasse: Impasse) -> Any:
         """The adaptation agent for the failed operator, set up (and warm-started with transfer)."""
-        from surmount.learning.agents import AdaptContext  # lazy: torch
+        from surmount.learning.agents import AdaptationAgent, AdaptContext  # lazy: torch
 
         cfg, state, fam = self.cfg, impasse.state_before, family(self.cfg.env)
         context = AdaptContext(
@@ -291,7 +294,14 @@ class _Adaptation:
         agent.setup()
         if cfg.transfer:
             source = self.evaluator.priors.closest(impasse.operator.name, cfg.novelty_patterns)
-            if source is not None:
+            if source is not None and type(agent).warm_start is AdaptationAgent.warm_start:
+                warnings.warn(
+                    f"agent {cfg.agent!r} does not warm-start from a prior executor: --transfer has no "
+                    "effect on it (its --prior executors still serve through the library)",
+                    stacklevel=2,
+                )
+                self.events.emit("warm_start_unsupported", agent=cfg.agent, executor=source.name)
+            elif source is not None:
                 agent.warm_start(source)
                 pattern = sorted(source.novelty_pattern)
                 self.events.emit("warm_start", executor=source.name, novelty_pattern=pattern)
