@@ -57,9 +57,10 @@ sections:
       agents' faithful settings with 256×256 networks, learning start 1 000 and a 200 000
       buffer. Both runs were stopped to give the machine's two cores to shorter runs and resume
       from their last checkpoint (`surmount sweep sweeps/paper_cells.yaml --out DIR`). At
-      30 000 steps PRM&ICM had ended all 60 of its episodes on the time limit, none by β; the
-      can came no closer than 30 cm to the drop area; its 5 imagined plans reached no goal, so no
-      reward machine was built (`benchmarks/diag_prm_icm.py`, `diag_30000.json` in the run). The
+      60 000 steps PRM&ICM had ended all 120 of its episodes on the time limit, none by β; the
+      can came no closer than 20 cm to the drop area (30 cm at 30 000); its 5 imagined plans
+      reached no goal, so no reward machine was built (`benchmarks/diag_prm_icm.py`,
+      `diag_30000.json` and `diag_60000.json` in the run). The
       wall time and steps/s are on the shared 2-core machine, beside 2–4 other runs.
     command: |
       surmount sweep sweeps/paper_cells.yaml --out results/paper_cells
