@@ -65,6 +65,13 @@ def main(roots: list[str]) -> int:
     if not roots:
         print(USAGE, file=sys.stderr)
         return 2
+    for root in roots:
+        if not any(Path(root).glob("*/results.csv")):
+            print(
+                f"{root}: no run directories (*/config.yaml and results.csv) under it; {USAGE}",
+                file=sys.stderr,
+            )
+            return 2
     runs = sorted(p.parent for root in roots for p in Path(root).glob("*/config.yaml"))
     print(
         "| agent | novelty | seed | T_adapt (0.8) | last success | best success | evaluations | run | "
